@@ -1,0 +1,31 @@
+# libsfx: the framework (algorithms, registry, experiments). Each concern's folder under src/
+# adds its own sources to this target.
+add_library(sfx SHARED)
+add_library(sfx::sfx ALIAS sfx)
+set_target_properties(sfx PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  EXPORT_NAME sfx)
+target_include_directories(sfx PUBLIC
+  "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/sdk/include>"
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+target_include_directories(sfx PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_link_libraries(sfx
+  PUBLIC Boost::headers
+  PRIVATE Boost::filesystem Boost::iostreams OpenMeshCore CGAL::CGAL Eigen3::Eigen
+          yaml-cpp TBB::tbb SQLite::SQLite3 ZLIB::ZLIB ${CMAKE_DL_LIBS})
+target_compile_definitions(sfx PRIVATE SFX_PLUGIN_INSTALL_DIR="${SFX_PLUGIN_INSTALL_DIR}")
+
+foreach(concern core mesh geometry graph persistence retrieval experiment)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${concern}/CMakeLists.txt")
+    add_subdirectory(src/${concern})
+  endif()
+endforeach()
+
+add_subdirectory(cli)
+
+install(TARGETS sfx EXPORT sfxTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/sfx DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,20 @@
+// Small text helpers shared by error messages.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace sfx {
+
+// Levenshtein edit distance.
+std::size_t edit_distance(const std::string& a, const std::string& b);
+
+// The candidates closest to `name` (at most `limit`, only reasonably close ones), best first:
+// for "did you mean ..." hints.
+std::vector<std::string> closest_names(const std::string& name, const std::vector<std::string>& candidates,
+                                       std::size_t limit = 3);
+
+// "a, b or c"
+std::string join_alternatives(const std::vector<std::string>& items, const std::string& last_sep = " or ");
+
+}  // namespace sfx

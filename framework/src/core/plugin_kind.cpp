@@ -1,0 +1,14 @@
+#include <sfx/plugin.hpp>
+
+namespace sfx {
+
+const char* to_string(PluginKind kind) {
+  switch (kind) {
+    case PluginKind::mapping: return "mapping";
+    case PluginKind::measuring: return "measuring";
+    case PluginKind::distance: return "distance";
+  }
+  return "?";
+}
+
+}  // namespace sfx

@@ -1,0 +1,49 @@
+#include <sfx/text.hpp>
+
+#include <algorithm>
+
+namespace sfx {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::vector<std::string> closest_names(const std::string& name, const std::vector<std::string>& candidates,
+                                       std::size_t limit) {
+  std::vector<std::pair<std::size_t, std::string>> scored;
+  for (const auto& c : candidates) {
+    std::size_t d = edit_distance(name, c);
+    bool prefix = !name.empty() && (c.rfind(name, 0) == 0 || name.rfind(c, 0) == 0);
+    // Accept up to a third of the longer name in edits, or a prefix relation.
+    if (prefix || d * 3 <= std::max(name.size(), c.size())) scored.emplace_back(prefix ? 0 : d, c);
+  }
+  std::stable_sort(scored.begin(), scored.end(), [](const auto& l, const auto& r) { return l.first < r.first; });
+  std::vector<std::string> out;
+  for (const auto& s : scored) {
+    if (out.size() == limit) break;
+    out.push_back(s.second);
+  }
+  return out;
+}
+
+std::string join_alternatives(const std::vector<std::string>& items, const std::string& last_sep) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i) out += (i + 1 == items.size()) ? last_sep : ", ";
+    out += items[i];
+  }
+  return out;
+}
+
+}  // namespace sfx

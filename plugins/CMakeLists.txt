@@ -1,0 +1,10 @@
+# One folder per plugin: plugins/<kind>/<name>/{CMakeLists.txt,<name_with_underscores>.cpp}.
+foreach(kind mapping measuring distance)
+  file(GLOB entries RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}/${kind}" "${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*")
+  list(SORT entries)
+  foreach(entry IN LISTS entries)
+    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${kind}/${entry}/CMakeLists.txt")
+      add_subdirectory(${kind}/${entry})
+    endif()
+  endforeach()
+endforeach()

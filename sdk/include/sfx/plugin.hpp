@@ -1,0 +1,166 @@
+// The plugin interface: three kinds of plugins (mapping, measuring and distance functions),
+// their descriptors, and the entry point a plugin library exports.
+//
+// A plugin library is one .cpp (or a few) that ends with
+//
+//   SFX_PLUGIN_LIBRARY(my_library, "1.0.0") {
+//     registrar.add(sfx::make_measuring_plugin<MyMeasure>({...descriptor...}));
+//   }
+//
+// Built by sfx_add_plugin() it becomes a shared library exporting `sfx_plugin_info` through
+// BOOST_DLL_ALIAS; compiled without SFX_PLUGIN_SHARED_LIBRARY (e.g. into a test) it only defines
+// `void sfx_register_my_library(sfx::Registrar&)`, which the test calls directly.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <sfx/error.hpp>
+#include <sfx/mesh.hpp>
+#include <sfx/params.hpp>
+#include <sfx/scalar_field.hpp>
+#include <sfx/size_function.hpp>
+#include <sfx/skeletal_graph.hpp>
+#include <sfx/version.hpp>
+
+namespace sfx {
+
+enum class PluginKind { mapping = 0, measuring = 1, distance = 2 };
+
+const char* to_string(PluginKind kind);
+
+// f: mesh vertices -> R. The mesh is validated and normalized into the unit sphere.
+// Must be invariant under the transformations the plugin's doc claims. Implementations are
+// called concurrently on different meshes: evaluate() must not mutate shared state.
+class MappingFunction {
+ public:
+  virtual ~MappingFunction() = default;
+  virtual ScalarField evaluate(const TriangleMesh& mesh) const = 0;
+};
+
+// What a measuring function sees: the normalized mesh, the mapping function on it and the
+// skeletal graph it induced.
+struct SizeGraphInput {
+  const TriangleMesh& mesh;
+  const ScalarField& f;
+  const SkeletalGraph& graph;
+};
+
+// φ: nodes of G^f -> R. Returns one finite value per node, in node order.
+class MeasuringFunction {
+ public:
+  virtual ~MeasuringFunction() = default;
+  virtual std::vector<double> evaluate(const SizeGraphInput& input) const = 0;
+};
+
+// A distance between size functions. Must be symmetric, and thread-safe (called concurrently
+// from the distance-matrix workers).
+class Distance {
+ public:
+  virtual ~Distance() = default;
+  virtual double evaluate(const SizeFunction& a, const SizeFunction& b) const = 0;
+};
+
+using MappingFactory = std::function<std::unique_ptr<MappingFunction>(const Params&)>;
+using MeasuringFactory = std::function<std::unique_ptr<MeasuringFunction>(const Params&)>;
+using DistanceFactory = std::function<std::unique_ptr<Distance>(const Params&)>;
+using PluginFactory = std::variant<MappingFactory, MeasuringFactory, DistanceFactory>;
+
+// Everything the framework knows about one plugin. The factory receives Params already
+// checked against `params`.
+struct PluginDescriptor {
+  std::string name;     // kebab-case, equal to the plugin's folder name
+  std::string version;  // the plugin's own version (part of cache keys)
+  std::string summary;  // one line
+  std::string doc;      // definition, invariances, references
+  std::vector<ParamSpec> params;
+  PluginFactory factory;
+
+  PluginKind kind() const { return static_cast<PluginKind>(factory.index()); }
+};
+
+// Descriptor without its factory, filled in by the make_*_plugin helpers.
+struct PluginMetadata {
+  std::string name, version, summary, doc;
+  std::vector<ParamSpec> params;
+};
+
+template <class T>
+PluginDescriptor make_mapping_plugin(PluginMetadata meta) {
+  return {std::move(meta.name), std::move(meta.version), std::move(meta.summary), std::move(meta.doc),
+          std::move(meta.params),
+          MappingFactory([](const Params& p) -> std::unique_ptr<MappingFunction> {
+            return std::make_unique<T>(p);
+          })};
+}
+
+template <class T>
+PluginDescriptor make_measuring_plugin(PluginMetadata meta) {
+  return {std::move(meta.name), std::move(meta.version), std::move(meta.summary), std::move(meta.doc),
+          std::move(meta.params),
+          MeasuringFactory([](const Params& p) -> std::unique_ptr<MeasuringFunction> {
+            return std::make_unique<T>(p);
+          })};
+}
+
+template <class T>
+PluginDescriptor make_distance_plugin(PluginMetadata meta) {
+  return {std::move(meta.name), std::move(meta.version), std::move(meta.summary), std::move(meta.doc),
+          std::move(meta.params),
+          DistanceFactory([](const Params& p) -> std::unique_ptr<Distance> {
+            return std::make_unique<T>(p);
+          })};
+}
+
+// Receives a library's plugins. add() validates the descriptor (name, version, schema) and
+// throws PluginError on a malformed one or a duplicate name.
+class Registrar {
+ public:
+  virtual ~Registrar() = default;
+  virtual void add(PluginDescriptor descriptor) = 0;
+};
+
+using RegisterFunction = void (*)(Registrar&);
+
+// What a plugin library's `sfx_plugin_info` entry returns. The first two members keep their
+// place in every API version so that a mismatch can always be read and reported.
+struct PluginInfo {
+  std::uint32_t api_version;  // SFX_PLUGIN_API_VERSION the library was built with
+  const char* abi_tag;        // SFX_ABI_TAG the library was built with
+  const char* library_name;
+  const char* library_version;
+  RegisterFunction register_plugins;
+};
+
+using PluginInfoFunction = const PluginInfo*();
+
+}  // namespace sfx
+
+// The exported entry's name, looked up by the loader.
+#define SFX_PLUGIN_ENTRY_NAME "sfx_plugin_info"
+
+#if defined(SFX_PLUGIN_SHARED_LIBRARY)
+#include <boost/dll/alias.hpp>
+#define SFX_DETAIL_PLUGIN_ENTRY(ID, VERSION)                                                   \
+  namespace {                                                                                  \
+  const ::sfx::PluginInfo* sfx_plugin_info_impl() {                                            \
+    static const ::sfx::PluginInfo info{SFX_PLUGIN_API_VERSION, SFX_ABI_TAG, #ID, VERSION,     \
+                                        &sfx_register_##ID};                                   \
+    return &info;                                                                              \
+  }                                                                                            \
+  }                                                                                            \
+  BOOST_DLL_ALIAS(sfx_plugin_info_impl, sfx_plugin_info)
+#else
+#define SFX_DETAIL_PLUGIN_ENTRY(ID, VERSION)
+#endif
+
+// Defines `void sfx_register_ID(sfx::Registrar& registrar)` (its body follows the macro) and,
+// in a shared build, the library's exported entry.
+#define SFX_PLUGIN_LIBRARY(ID, VERSION)                 \
+  void sfx_register_##ID(::sfx::Registrar& registrar); \
+  SFX_DETAIL_PLUGIN_ENTRY(ID, VERSION)                  \
+  void sfx_register_##ID(::sfx::Registrar& registrar)
