@@ -40,6 +40,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(TBB REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 include(sdk/cmake/sfxPlugin.cmake)
 

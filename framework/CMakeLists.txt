@@ -13,10 +13,10 @@ target_include_directories(sfx PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(sfx
   PUBLIC Boost::headers
   PRIVATE Boost::filesystem Boost::iostreams OpenMeshCore CGAL::CGAL Eigen3::Eigen
-          yaml-cpp TBB::tbb SQLite::SQLite3 ZLIB::ZLIB ${CMAKE_DL_LIBS})
+          yaml-cpp nlohmann_json::nlohmann_json TBB::tbb SQLite::SQLite3 ZLIB::ZLIB ${CMAKE_DL_LIBS})
 target_compile_definitions(sfx PRIVATE SFX_PLUGIN_INSTALL_DIR="${SFX_PLUGIN_INSTALL_DIR}")
 
-foreach(concern core mesh geometry geodesic graph measures persistence retrieval experiment)
+foreach(concern core mesh geometry geodesic graph measures persistence retrieval cache experiment)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${concern}/CMakeLists.txt")
     add_subdirectory(src/${concern})
   endif()

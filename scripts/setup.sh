@@ -9,7 +9,7 @@ packages=(
   build-essential cmake pkg-config
   libboost-dev libboost-program-options-dev libboost-iostreams-dev libboost-filesystem-dev
   libopenmesh-dev libcgal-dev libgmp-dev libmpfr-dev
-  libyaml-cpp-dev catch2 libeigen3-dev libtbb-dev libsqlite3-dev zlib1g-dev
+  libyaml-cpp-dev nlohmann-json3-dev catch2 libeigen3-dev libtbb-dev libsqlite3-dev zlib1g-dev
   libgudhi-dev libhera-dev
 )
 

@@ -8,7 +8,7 @@ set(SFX_DATASET_DIR "${PROJECT_SOURCE_DIR}/../shared/datasets/shrec07-watertight
 get_filename_component(SFX_DATASET_DIR "${SFX_DATASET_DIR}" ABSOLUTE)
 
 add_library(sfx_test_support STATIC support/catch_main.cpp)
-target_link_libraries(sfx_test_support PUBLIC sfx Catch2::Catch2)
+target_link_libraries(sfx_test_support PUBLIC sfx Catch2::Catch2 Boost::filesystem)
 target_include_directories(sfx_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(sfx_test_support PUBLIC
   SFX_DATASET_DIR="${SFX_DATASET_DIR}"
@@ -35,7 +35,7 @@ file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/builtin_plugins.cpp" CONTENT
 #include <sfx/plugin.hpp>
 ${decls}
 namespace sfx::testing {
-void register_builtin_plugins(sfx::Registrar& registrar) {
+void register_builtin_plugins([[maybe_unused]] sfx::Registrar& registrar) {
 ${calls}}
 }  // namespace sfx::testing
 " @ONLY)

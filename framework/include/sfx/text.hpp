@@ -6,7 +6,7 @@
 
 namespace sfx {
 
-// Levenshtein edit distance.
+// Edit distance with adjacent transpositions (optimal string alignment): 'aera' is 1 from 'area'.
 std::size_t edit_distance(const std::string& a, const std::string& b);
 
 // The candidates closest to `name` (at most `limit`, only reasonably close ones), best first:

@@ -1,0 +1,139 @@
+// Experiment files (YAML, schema v1; see configs/README.md): parsed and validated strictly into
+// plain structs. Every error names the file and line:column. yaml-cpp stays in the .cpp.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <sfx/params.hpp>
+#include <sfx/plugin.hpp>
+
+namespace sfx {
+
+class PluginRegistry;
+struct RegisteredPlugin;
+
+struct SourceLocation {
+  std::string file;
+  int line = 0;    // 1-based; 0 = unknown
+  int column = 0;  // 1-based
+  std::string str() const;  // "file:line:column"
+};
+
+// A parameter as written in the file, before it is checked against the plugin's schema.
+struct RawParam {
+  std::string name;
+  std::string text;         // scalar text
+  bool is_scalar = true;    // false for a sequence or map (always a type error)
+  bool quoted = false;      // written as a quoted string
+  SourceLocation where;     // of the value
+  SourceLocation key_where; // of the parameter's name
+};
+
+// A named plugin instance: `f3: {plugin: integral-geodesic, params: {samples: 64}}`.
+struct PluginInstance {
+  std::string id;           // the user's name for it
+  PluginKind kind = PluginKind::mapping;
+  std::string plugin;       // plugin name
+  std::vector<RawParam> raw_params;
+  SourceLocation where;
+  // Filled by resolve_experiment():
+  const RegisteredPlugin* resolved = nullptr;
+  Params params;            // defaults + the file's values, checked against the schema
+};
+
+struct Descriptor {
+  std::string mapping, measuring, distance;  // instance ids
+  std::string id() const { return mapping + "/" + measuring + "/" + distance; }
+};
+
+struct DatasetConfig {
+  std::string root;         // absolute
+  std::string classes;      // absolute; CSV (file,class) or PSB .cla
+  std::vector<std::string> include_classes, exclude_classes;
+  std::size_t max_per_class = 0;   // 0 = all
+  std::size_t max_faces = 5'000'000;  // a larger mesh is refused before any work starts
+  std::string generate;     // "synth": build the project's own dataset into root if missing
+  std::size_t generate_per_class = 6;
+  std::uint64_t generate_seed = 1;
+  SourceLocation where;
+};
+
+struct SkeletonConfig {
+  int levels = 15;
+  std::vector<double> explicit_levels;
+  bool refine = true;
+  int max_refinement_rounds = 8;
+  std::string canonical() const;  // part of cache keys
+};
+
+struct TrainingConfig {
+  enum class Mode { none, models, per_class } mode = Mode::none;
+  std::vector<std::string> models;  // model names (file stems / paths relative to root)
+  std::size_t per_class = 0;
+  std::uint64_t seed = 1;
+};
+
+struct SweepConfig {
+  bool enabled = false;
+  std::vector<std::string> mappings, measurings;  // instance ids ("all" expanded)
+  std::string distance;
+  TrainingConfig training;
+  std::string criterion = "pr_area";
+  std::size_t top_k = 5;
+  std::size_t combine_top_k = 0;   // 0 = no combined descriptor
+  SourceLocation where;
+};
+
+struct EvaluationConfig {
+  std::vector<std::size_t> recall_at;  // empty = 10, 20, ... up to the collection size
+};
+
+struct OutputConfig {
+  std::string dir;  // absolute
+  bool report = true;
+  bool matrices = true;
+  bool diagrams = true;
+};
+
+struct LimitsConfig {
+  std::size_t max_models = 100000;
+  std::size_t max_descriptors = 1000;
+  std::size_t max_matrix_entries = 400'000'000;  // models² × descriptors
+};
+
+struct Experiment {
+  std::string path;         // the YAML file
+  std::string name;
+  std::vector<std::string> plugin_paths;  // absolute
+  DatasetConfig dataset;
+  SkeletonConfig skeleton;
+  std::vector<PluginInstance> mappings, measurings, distances;
+  std::vector<Descriptor> descriptors;  // explicit + product expansions + sweep pairs, no duplicates
+  SweepConfig sweep;
+  EvaluationConfig evaluation;
+  OutputConfig output;
+  LimitsConfig limits;
+  std::string source_text;  // the file as read, echoed into results
+
+  const PluginInstance* mapping(const std::string& id) const;
+  const PluginInstance* measuring(const std::string& id) const;
+  const PluginInstance* distance(const std::string& id) const;
+};
+
+// Parses and validates the structure (keys, types, references between sections). Plugin names
+// and parameters are checked by resolve_experiment(), which needs the registry.
+Experiment parse_experiment(const std::string& path);
+Experiment parse_experiment_text(const std::string& text, const std::string& path);
+
+// Loads plugin_paths into the registry, resolves plugin names and checks every parameter
+// against its schema. Throws ConfigError naming file:line:column, plugin and parameter.
+void resolve_experiment(Experiment& experiment, PluginRegistry& registry);
+
+// Checks raw values against a schema (also used by CLI --param name=value).
+Params resolve_params(const std::vector<ParamSpec>& schema, const std::vector<RawParam>& raw,
+                      const std::string& plugin_name, const SourceLocation& where);
+
+}  // namespace sfx

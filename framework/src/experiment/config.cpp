@@ -1,0 +1,495 @@
+// Experiment file parsing and validation (schema v1).
+#include <sfx/experiment.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <boost/filesystem.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <sfx/registry.hpp>
+#include <sfx/text.hpp>
+
+namespace sfx {
+
+namespace fs = boost::filesystem;
+
+std::string SourceLocation::str() const {
+  if (line <= 0) return file;
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+std::string SkeletonConfig::canonical() const {
+  std::ostringstream s;
+  s << "levels=";
+  if (explicit_levels.empty()) {
+    s << levels;
+  } else {
+    for (std::size_t i = 0; i < explicit_levels.size(); ++i)
+      s << (i ? "," : "[") << format_param_value(explicit_levels[i]);
+    s << "]";
+  }
+  s << ";refine=" << (refine ? 1 : 0) << ";max_refinement_rounds=" << max_refinement_rounds;
+  return s.str();
+}
+
+namespace {
+
+const PluginInstance* find_instance(const std::vector<PluginInstance>& v, const std::string& id) {
+  for (const auto& p : v)
+    if (p.id == id) return &p;
+  return nullptr;
+}
+
+class Parser {
+ public:
+  explicit Parser(std::string file) : file_(std::move(file)) {}
+
+  SourceLocation at(const YAML::Node& n) const {
+    const auto m = n.Mark();
+    if (m.is_null()) return {file_, 0, 0};
+    return {file_, m.line + 1, m.column + 1};
+  }
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const {
+    throw ConfigError(at(n).str() + ": " + what);
+  }
+
+  // Rejects unknown and duplicate keys; `context` names the section in messages.
+  void check_keys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& context) const {
+    if (!map.IsMap()) fail(map, context + " must be a mapping (key: value lines), found " + kind_of(map));
+    std::set<std::string> seen;
+    for (const auto& kv : map) {
+      if (!kv.first.IsScalar()) fail(kv.first, "keys of " + context + " must be plain names");
+      const std::string key = kv.first.Scalar();
+      if (!seen.insert(key).second) fail(kv.first, "duplicate key '" + key + "' in " + context);
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        std::string msg = "unknown key '" + key + "' in " + context;
+        const auto close = closest_names(key, allowed);
+        if (!close.empty()) msg += "; did you mean '" + close.front() + "'?";
+        msg += " (valid keys: " + join_alternatives(allowed, ", ") + ")";
+        fail(kv.first, msg);
+      }
+    }
+  }
+
+  static std::string kind_of(const YAML::Node& n) {
+    if (n.IsMap()) return "a mapping";
+    if (n.IsSequence()) return "a list";
+    if (n.IsNull()) return "nothing";
+    return "'" + n.Scalar() + "'";
+  }
+
+  std::string scalar(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsScalar()) fail(n, what + " must be a single value, found " + kind_of(n));
+    return n.Scalar();
+  }
+
+  std::string name(const YAML::Node& n, const std::string& what) const {
+    std::string s = scalar(n, what);
+    if (s.empty()) fail(n, what + " must not be empty");
+    return s;
+  }
+
+  long long integer(const YAML::Node& n, const std::string& what, long long min, long long max) const {
+    const std::string s = scalar(n, what);
+    long long v = 0;
+    auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (res.ec != std::errc() || res.ptr != s.data() + s.size())
+      fail(n, what + " must be an integer, found '" + s + "'");
+    if (v < min || v > max)
+      fail(n, what + " must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], found " + s);
+    return v;
+  }
+
+  double real(const YAML::Node& n, const std::string& what) const {
+    const std::string s = scalar(n, what);
+    double v = 0;
+    auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (res.ec != std::errc() || res.ptr != s.data() + s.size() || !std::isfinite(v))
+      fail(n, what + " must be a finite number, found '" + s + "'");
+    return v;
+  }
+
+  bool boolean(const YAML::Node& n, const std::string& what) const {
+    const std::string s = scalar(n, what);
+    if (s == "true" || s == "yes" || s == "on") return true;
+    if (s == "false" || s == "no" || s == "off") return false;
+    fail(n, what + " must be true or false, found '" + s + "'");
+  }
+
+  std::vector<std::string> names(const YAML::Node& n, const std::string& what) const {
+    std::vector<std::string> out;
+    if (n.IsScalar()) {
+      out.push_back(name(n, what));
+      return out;
+    }
+    if (!n.IsSequence()) fail(n, what + " must be a name or a list of names, found " + kind_of(n));
+    for (const auto& item : n) out.push_back(name(item, what + " entry"));
+    return out;
+  }
+
+  // Paths in the file are relative to the file's folder.
+  std::string path(const YAML::Node& n, const std::string& what, const fs::path& base) const {
+    fs::path p = name(n, what);
+    if (p.is_relative()) p = base / p;
+    return p.lexically_normal().string();
+  }
+
+  std::string file_;
+};
+
+void parse_instances(const Parser& P, const YAML::Node& section, PluginKind kind, const std::string& key,
+                     std::vector<PluginInstance>& out) {
+  if (!section.IsMap()) P.fail(section, "'" + key + "' must map instance names to plugins, found " + Parser::kind_of(section));
+  std::set<std::string> seen;
+  for (const auto& kv : section) {
+    PluginInstance inst;
+    inst.kind = kind;
+    inst.id = P.name(kv.first, key + " instance name");
+    inst.where = P.at(kv.first);
+    if (!seen.insert(inst.id).second) P.fail(kv.first, "duplicate " + key + " instance '" + inst.id + "'");
+    if (inst.id == "all") P.fail(kv.first, "'all' is reserved (it means every instance); choose another name");
+    const YAML::Node& v = kv.second;
+    if (v.IsScalar()) {
+      inst.plugin = P.name(v, key + "." + inst.id);
+      inst.where = P.at(v);
+    } else {
+      P.check_keys(v, {"plugin", "params"}, key + "." + inst.id);
+      if (!v["plugin"]) P.fail(v, key + "." + inst.id + " needs 'plugin: <name>'");
+      inst.plugin = P.name(v["plugin"], key + "." + inst.id + ".plugin");
+      inst.where = P.at(v["plugin"]);
+      if (const auto params = v["params"]) {
+        if (!params.IsMap() && !params.IsNull())
+          P.fail(params, key + "." + inst.id + ".params must be a mapping of parameter: value");
+        if (params.IsMap()) {
+          std::set<std::string> pseen;
+          for (const auto& pkv : params) {
+            RawParam rp;
+            rp.name = P.name(pkv.first, "parameter name");
+            if (!pseen.insert(rp.name).second) P.fail(pkv.first, "duplicate parameter '" + rp.name + "'");
+            rp.where = P.at(pkv.second);
+            rp.key_where = P.at(pkv.first);
+            rp.is_scalar = pkv.second.IsScalar();
+            if (rp.is_scalar) {
+              rp.text = pkv.second.Scalar();
+              rp.quoted = pkv.second.Tag() == "!";
+            }
+            if (pkv.second.IsNull()) rp.where = P.at(pkv.first);
+            inst.raw_params.push_back(std::move(rp));
+          }
+        }
+      }
+    }
+    out.push_back(std::move(inst));
+  }
+}
+
+std::vector<std::string> expand_ids(const Parser& P, const YAML::Node& n, const std::vector<PluginInstance>& pool,
+                                    const std::string& what) {
+  std::vector<std::string> ids = P.names(n, what);
+  if (ids.size() == 1 && ids[0] == "all") {
+    ids.clear();
+    for (const auto& p : pool) ids.push_back(p.id);
+    if (ids.empty()) P.fail(n, what + ": 'all' but no instances are defined");
+    return ids;
+  }
+  for (const auto& id : ids) {
+    if (!find_instance(pool, id)) {
+      std::vector<std::string> avail;
+      for (const auto& p : pool) avail.push_back(p.id);
+      std::string msg = what + ": no instance named '" + id + "'";
+      auto close = closest_names(id, avail);
+      if (!close.empty()) msg += "; did you mean '" + close.front() + "'?";
+      msg += avail.empty() ? " (none defined)" : " (defined: " + join_alternatives(avail, ", ") + ")";
+      P.fail(n, msg);
+    }
+  }
+  return ids;
+}
+
+void add_descriptor(std::vector<Descriptor>& out, Descriptor d) {
+  for (const auto& e : out)
+    if (e.mapping == d.mapping && e.measuring == d.measuring && e.distance == d.distance) return;
+  out.push_back(std::move(d));
+}
+
+}  // namespace
+
+const PluginInstance* Experiment::mapping(const std::string& id) const { return find_instance(mappings, id); }
+const PluginInstance* Experiment::measuring(const std::string& id) const { return find_instance(measurings, id); }
+const PluginInstance* Experiment::distance(const std::string& id) const { return find_instance(distances, id); }
+
+Experiment parse_experiment(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot open the experiment file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_experiment_text(ss.str(), path);
+}
+
+Experiment parse_experiment_text(const std::string& text, const std::string& path) {
+  Parser P(path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                      ": YAML syntax error: " + e.msg);
+  }
+  if (root.IsNull()) throw ConfigError(path + ": the experiment file is empty");
+  const fs::path base = fs::absolute(fs::path(path)).parent_path();
+
+  Experiment ex;
+  ex.path = path;
+  ex.source_text = text;
+  P.check_keys(root,
+               {"sfx", "name", "plugin_paths", "dataset", "skeleton", "mappings", "measurings", "distances",
+                "descriptors", "sweep", "evaluation", "output", "limits"},
+               "the experiment file");
+  if (!root["sfx"]) P.fail(root, "missing 'sfx: 1' (the schema version) at the top of the file");
+  P.integer(root["sfx"], "sfx (schema version)", 1, 1);
+  ex.name = root["name"] ? P.name(root["name"], "name") : fs::path(path).stem().string();
+
+  if (const auto pp = root["plugin_paths"]) {
+    if (!pp.IsSequence()) P.fail(pp, "plugin_paths must be a list of folders");
+    for (const auto& p : pp) ex.plugin_paths.push_back(P.path(p, "plugin_paths entry", base));
+  }
+
+  // dataset
+  if (!root["dataset"]) P.fail(root, "missing 'dataset:' section");
+  {
+    const auto d = root["dataset"];
+    P.check_keys(d, {"root", "classes", "include_classes", "exclude_classes", "max_per_class", "max_faces", "generate"},
+                 "dataset");
+    ex.dataset.where = P.at(d);
+    if (!d["root"]) P.fail(d, "dataset needs 'root: <folder>'");
+    ex.dataset.root = P.path(d["root"], "dataset.root", base);
+    if (!d["classes"]) P.fail(d, "dataset needs 'classes: <file>' (CSV file,class or a PSB .cla file)");
+    ex.dataset.classes = P.path(d["classes"], "dataset.classes", fs::path(ex.dataset.root));
+    if (d["include_classes"]) ex.dataset.include_classes = P.names(d["include_classes"], "dataset.include_classes");
+    if (d["exclude_classes"]) ex.dataset.exclude_classes = P.names(d["exclude_classes"], "dataset.exclude_classes");
+    if (d["max_per_class"]) ex.dataset.max_per_class = P.integer(d["max_per_class"], "dataset.max_per_class", 0, 1 << 30);
+    if (d["max_faces"]) ex.dataset.max_faces = P.integer(d["max_faces"], "dataset.max_faces", 4, 1LL << 40);
+    if (const auto g = d["generate"]) {
+      P.check_keys(g, {"kind", "per_class", "seed"}, "dataset.generate");
+      ex.dataset.generate = g["kind"] ? P.name(g["kind"], "dataset.generate.kind") : "synth";
+      if (ex.dataset.generate != "synth") P.fail(g["kind"], "dataset.generate.kind must be 'synth'");
+      if (g["per_class"]) ex.dataset.generate_per_class = P.integer(g["per_class"], "dataset.generate.per_class", 1, 1000);
+      if (g["seed"]) ex.dataset.generate_seed = P.integer(g["seed"], "dataset.generate.seed", 0, 1LL << 62);
+    }
+  }
+
+  if (const auto s = root["skeleton"]) {
+    P.check_keys(s, {"levels", "refine", "max_refinement_rounds"}, "skeleton");
+    if (const auto l = s["levels"]) {
+      if (l.IsSequence()) {
+        double prev = -INFINITY;
+        for (const auto& v : l) {
+          double x = P.real(v, "skeleton.levels entry");
+          if (!(x > prev)) P.fail(v, "skeleton.levels must be strictly increasing");
+          prev = x;
+          ex.skeleton.explicit_levels.push_back(x);
+        }
+        if (ex.skeleton.explicit_levels.empty()) P.fail(l, "skeleton.levels list is empty");
+      } else {
+        ex.skeleton.levels = P.integer(l, "skeleton.levels", 1, 10000);
+      }
+    }
+    if (s["refine"]) ex.skeleton.refine = P.boolean(s["refine"], "skeleton.refine");
+    if (s["max_refinement_rounds"])
+      ex.skeleton.max_refinement_rounds = P.integer(s["max_refinement_rounds"], "skeleton.max_refinement_rounds", 0, 30);
+  }
+
+  if (root["mappings"]) parse_instances(P, root["mappings"], PluginKind::mapping, "mappings", ex.mappings);
+  if (root["measurings"]) parse_instances(P, root["measurings"], PluginKind::measuring, "measurings", ex.measurings);
+  if (root["distances"]) parse_instances(P, root["distances"], PluginKind::distance, "distances", ex.distances);
+
+  if (const auto ds = root["descriptors"]) {
+    if (!ds.IsSequence()) P.fail(ds, "descriptors must be a list of {mapping, measuring, distance}");
+    for (const auto& d : ds) {
+      P.check_keys(d, {"mapping", "measuring", "distance"}, "a descriptor");
+      for (const char* k : {"mapping", "measuring", "distance"})
+        if (!d[k]) P.fail(d, std::string("descriptor needs '") + k + ":'");
+      auto maps = expand_ids(P, d["mapping"], ex.mappings, "descriptor mapping");
+      auto meas = expand_ids(P, d["measuring"], ex.measurings, "descriptor measuring");
+      auto dists = expand_ids(P, d["distance"], ex.distances, "descriptor distance");
+      for (const auto& a : maps)
+        for (const auto& b : meas)
+          for (const auto& c : dists) add_descriptor(ex.descriptors, {a, b, c});
+    }
+  }
+
+  if (const auto s = root["sweep"]) {
+    P.check_keys(s, {"mappings", "measurings", "distance", "training", "criterion", "top_k", "combine"}, "sweep");
+    auto& sw = ex.sweep;
+    sw.enabled = true;
+    sw.where = P.at(s);
+    sw.mappings = expand_ids(P, s["mappings"] ? s["mappings"] : YAML::Node("all"), ex.mappings, "sweep.mappings");
+    sw.measurings = expand_ids(P, s["measurings"] ? s["measurings"] : YAML::Node("all"), ex.measurings, "sweep.measurings");
+    if (!s["distance"]) {
+      if (ex.distances.size() != 1) P.fail(s, "sweep needs 'distance: <instance>'");
+      sw.distance = ex.distances.front().id;
+    } else {
+      sw.distance = expand_ids(P, s["distance"], ex.distances, "sweep.distance").at(0);
+    }
+    if (const auto t = s["training"]) {
+      P.check_keys(t, {"models", "per_class", "seed"}, "sweep.training");
+      if (t["models"] && t["per_class"]) P.fail(t, "sweep.training takes either 'models' or 'per_class', not both");
+      if (t["models"]) {
+        sw.training.mode = TrainingConfig::Mode::models;
+        sw.training.models = P.names(t["models"], "sweep.training.models");
+      } else if (t["per_class"]) {
+        sw.training.mode = TrainingConfig::Mode::per_class;
+        sw.training.per_class = P.integer(t["per_class"], "sweep.training.per_class", 1, 1 << 20);
+      } else {
+        P.fail(t, "sweep.training needs 'models: [...]' or 'per_class: k'");
+      }
+      if (t["seed"]) sw.training.seed = P.integer(t["seed"], "sweep.training.seed", 0, 1LL << 62);
+    }
+    if (s["criterion"]) {
+      static const std::vector<std::string> criteria = {"pr_area", "nn", "ft", "st", "e", "dcg", "average_rank",
+                                                        "last_place"};
+      sw.criterion = P.name(s["criterion"], "sweep.criterion");
+      if (std::find(criteria.begin(), criteria.end(), sw.criterion) == criteria.end()) {
+        auto close = closest_names(sw.criterion, criteria);
+        P.fail(s["criterion"], "unknown sweep.criterion '" + sw.criterion + "'" +
+                                   (close.empty() ? "" : "; did you mean '" + close.front() + "'?") +
+                                   " (valid: " + join_alternatives(criteria, ", ") + ")");
+      }
+    }
+    if (s["top_k"]) sw.top_k = P.integer(s["top_k"], "sweep.top_k", 1, 10000);
+    if (const auto c = s["combine"]) {
+      P.check_keys(c, {"top_k"}, "sweep.combine");
+      sw.combine_top_k = c["top_k"] ? P.integer(c["top_k"], "sweep.combine.top_k", 2, 1000) : 3;
+    }
+    for (const auto& a : sw.mappings)
+      for (const auto& b : sw.measurings) add_descriptor(ex.descriptors, {a, b, sw.distance});
+  }
+
+  if (const auto e = root["evaluation"]) {
+    P.check_keys(e, {"recall_at"}, "evaluation");
+    if (const auto r = e["recall_at"]) {
+      if (!r.IsSequence()) P.fail(r, "evaluation.recall_at must be a list of ranks");
+      for (const auto& v : r) ex.evaluation.recall_at.push_back(P.integer(v, "evaluation.recall_at entry", 1, 1LL << 30));
+    }
+  }
+
+  {
+    ex.output.dir = (base / "results" / ex.name).lexically_normal().string();
+    if (const auto o = root["output"]) {
+      P.check_keys(o, {"dir", "report", "matrices", "diagrams"}, "output");
+      if (o["dir"]) ex.output.dir = P.path(o["dir"], "output.dir", base);
+      if (o["report"]) ex.output.report = P.boolean(o["report"], "output.report");
+      if (o["matrices"]) ex.output.matrices = P.boolean(o["matrices"], "output.matrices");
+      if (o["diagrams"]) ex.output.diagrams = P.boolean(o["diagrams"], "output.diagrams");
+    }
+  }
+
+  if (const auto l = root["limits"]) {
+    P.check_keys(l, {"max_models", "max_descriptors", "max_matrix_entries"}, "limits");
+    if (l["max_models"]) ex.limits.max_models = P.integer(l["max_models"], "limits.max_models", 1, 1LL << 40);
+    if (l["max_descriptors"]) ex.limits.max_descriptors = P.integer(l["max_descriptors"], "limits.max_descriptors", 1, 1LL << 30);
+    if (l["max_matrix_entries"])
+      ex.limits.max_matrix_entries = P.integer(l["max_matrix_entries"], "limits.max_matrix_entries", 1, 1LL << 50);
+  }
+
+  if (ex.descriptors.empty())
+    P.fail(root, "nothing to compute: add a 'descriptors:' list or a 'sweep:' section");
+  if (ex.descriptors.size() > ex.limits.max_descriptors)
+    P.fail(root, "the experiment builds " + std::to_string(ex.descriptors.size()) + " descriptors, more than limits.max_descriptors = " +
+                     std::to_string(ex.limits.max_descriptors) + "; narrow the sweep or raise the limit");
+  return ex;
+}
+
+Params resolve_params(const std::vector<ParamSpec>& schema, const std::vector<RawParam>& raw,
+                      const std::string& plugin_name, const SourceLocation& where) {
+  Params params = default_params(schema);
+  std::vector<std::string> declared;
+  for (const auto& s : schema) declared.push_back(s.name);
+  for (const auto& rp : raw) {
+    auto it = std::find_if(schema.begin(), schema.end(), [&](const ParamSpec& s) { return s.name == rp.name; });
+    const std::string here = (rp.where.line ? rp.where : where).str() + ": plugin '" + plugin_name + "'";
+    if (it == schema.end()) {
+      std::string msg = (rp.key_where.line ? rp.key_where : where).str() + ": plugin '" + plugin_name +
+                        "' has no parameter '" + rp.name + "'";
+      auto close = closest_names(rp.name, declared);
+      if (!close.empty()) msg += "; did you mean '" + close.front() + "'?";
+      msg += declared.empty() ? " (it takes no parameters)" : " (parameters: " + join_alternatives(declared, ", ") + ")";
+      throw ConfigError(msg);
+    }
+    const ParamSpec& spec = *it;
+    const std::string what = here + ", parameter '" + spec.name + "': expected " + to_string(spec.type);
+    if (!rp.is_scalar) throw ConfigError(what + ", found a list or mapping");
+    const std::string& s = rp.text;
+    auto range_check = [&](double v) {
+      if ((spec.min && v < *spec.min) || (spec.max && v > *spec.max)) {
+        std::string range = "[" + (spec.min ? format_param_value(*spec.min) : std::string("-inf")) + ", " +
+                            (spec.max ? format_param_value(*spec.max) : std::string("inf")) + "]";
+        throw ConfigError(here + ", parameter '" + spec.name + "': expected a value in " + range + ", found " + s);
+      }
+    };
+    switch (spec.type) {
+      case ParamType::integer: {
+        std::int64_t v = 0;
+        auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+        if (rp.quoted || res.ec != std::errc() || res.ptr != s.data() + s.size())
+          throw ConfigError(what + ", found '" + s + "'");
+        range_check(static_cast<double>(v));
+        params.set(spec.name, v);
+        break;
+      }
+      case ParamType::real: {
+        double v = 0;
+        auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+        if (rp.quoted || res.ec != std::errc() || res.ptr != s.data() + s.size() || !std::isfinite(v))
+          throw ConfigError(what + " (a finite number), found '" + s + "'");
+        range_check(v);
+        params.set(spec.name, v);
+        break;
+      }
+      case ParamType::boolean: {
+        if (!rp.quoted && (s == "true" || s == "yes" || s == "on")) params.set(spec.name, true);
+        else if (!rp.quoted && (s == "false" || s == "no" || s == "off")) params.set(spec.name, false);
+        else throw ConfigError(what + " (true or false), found '" + s + "'");
+        break;
+      }
+      case ParamType::string: params.set(spec.name, s); break;
+      case ParamType::choice: {
+        if (std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end()) {
+          std::string msg = here + ", parameter '" + spec.name + "': expected one of " +
+                            join_alternatives(spec.choices) + ", found '" + s + "'";
+          auto close = closest_names(s, spec.choices);
+          if (!close.empty()) msg += "; did you mean '" + close.front() + "'?";
+          throw ConfigError(msg);
+        }
+        params.set(spec.name, s);
+        break;
+      }
+    }
+  }
+  return params;
+}
+
+void resolve_experiment(Experiment& ex, PluginRegistry& registry) {
+  for (const auto& dir : ex.plugin_paths) {
+    if (!fs::is_directory(dir)) throw ConfigError(ex.path + ": plugin_paths entry '" + dir + "' is not a folder");
+    registry.load_directory(dir);
+  }
+  for (auto* pool : {&ex.mappings, &ex.measurings, &ex.distances}) {
+    for (auto& inst : *pool) {
+      try {
+        inst.resolved = &registry.get(inst.kind, inst.plugin);
+      } catch (const ConfigError& e) {
+        throw ConfigError(inst.where.str() + ": " + e.what());
+      }
+      inst.params = resolve_params(inst.resolved->descriptor.params, inst.raw_params, inst.plugin, inst.where);
+    }
+  }
+}
+
+}  // namespace sfx

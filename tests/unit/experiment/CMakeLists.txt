@@ -1,0 +1,1 @@
+sfx_add_test(test_experiment_config SOURCES test_config.cpp)

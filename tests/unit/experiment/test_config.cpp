@@ -1,0 +1,193 @@
+// Experiment-file validation: every error names file:line:column and what was expected.
+#include <catch2/catch.hpp>
+
+#include <sfx/experiment.hpp>
+#include <sfx/registry.hpp>
+
+namespace {
+
+class Echo final : public sfx::MappingFunction {
+ public:
+  explicit Echo(const sfx::Params&) {}
+  sfx::ScalarField evaluate(const sfx::TriangleMesh& m) const override { return {std::vector<double>(m.vertex_count())}; }
+};
+class Flat final : public sfx::MeasuringFunction {
+ public:
+  explicit Flat(const sfx::Params&) {}
+  std::vector<double> evaluate(const sfx::SizeGraphInput& in) const override {
+    return std::vector<double>(in.graph.node_count());
+  }
+};
+class Nil final : public sfx::Distance {
+ public:
+  explicit Nil(const sfx::Params&) {}
+  double evaluate(const sfx::SizeFunction&, const sfx::SizeFunction&) const override { return 0; }
+};
+
+void register_test_plugins(sfx::Registrar& r) {
+  r.add(sfx::make_mapping_plugin<Echo>(
+      {"geo-test", "1.0.0", "test mapping", "",
+       {sfx::ParamSpec::integer("samples", 32, 1, 1000, "sample count"),
+        sfx::ParamSpec::real("scale", 0.5, 0.0, 1.0, "scale"),
+        sfx::ParamSpec::boolean("exact", false, "exactness"),
+        sfx::ParamSpec::string("label", "x", "free text"),
+        sfx::ParamSpec::choice("geodesic", "heat", {"heat", "exact", "dijkstra"}, "method")}}));
+  r.add(sfx::make_measuring_plugin<Flat>({"area-test", "1.0.0", "test measuring", "", {}}));
+  r.add(sfx::make_distance_plugin<Nil>({"match-test", "1.0.0", "test distance", "", {}}));
+}
+
+const char* const kGood = R"(sfx: 1
+name: t
+dataset:
+  root: data
+  classes: classes.csv
+skeleton:
+  levels: 15
+mappings:
+  f3: {plugin: geo-test, params: {samples: 64, scale: 0.25, exact: true, label: hi, geodesic: exact}}
+  f1: geo-test
+measurings:
+  area: area-test
+distances:
+  match: match-test
+descriptors:
+  - {mapping: [f3, f1], measuring: all, distance: match}
+)";
+
+std::string error_of(const std::string& text, bool resolve = true) {
+  try {
+    auto ex = sfx::parse_experiment_text(text, "/tmp/exp.yaml");
+    if (resolve) {
+      sfx::PluginRegistry registry;
+      registry.add_static(&register_test_plugins);
+      sfx::resolve_experiment(ex, registry);
+    }
+  } catch (const sfx::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  auto pos = s.find(from);
+  REQUIRE(pos != std::string::npos);
+  return s.replace(pos, from.size(), to);
+}
+
+}  // namespace
+
+using Catch::Matchers::Contains;
+
+TEST_CASE("a valid experiment parses, expands products and resolves typed parameters", "[config]") {
+  auto ex = sfx::parse_experiment_text(kGood, "/tmp/exp.yaml");
+  sfx::PluginRegistry registry;
+  registry.add_static(&register_test_plugins);
+  sfx::resolve_experiment(ex, registry);
+  CHECK(ex.name == "t");
+  CHECK(ex.dataset.root == "/tmp/data");
+  CHECK(ex.dataset.classes == "/tmp/data/classes.csv");
+  REQUIRE(ex.descriptors.size() == 2);
+  CHECK(ex.descriptors[0].id() == "f3/area/match");
+  CHECK(ex.descriptors[1].id() == "f1/area/match");
+  const auto* f3 = ex.mapping("f3");
+  REQUIRE(f3);
+  CHECK(f3->params.get_int("samples") == 64);
+  CHECK(f3->params.get_real("scale") == 0.25);
+  CHECK(f3->params.get_bool("exact"));
+  CHECK(f3->params.get_string("label") == "hi");
+  CHECK(f3->params.get_string("geodesic") == "exact");
+  CHECK(ex.mapping("f1")->params.get_int("samples") == 32);  // default
+  CHECK(ex.mapping("f1")->params.canonical() == "exact=false;geodesic=heat;label=x;samples=32;scale=0.5");
+}
+
+TEST_CASE("a misspelt key is reported at its line and column with the closest key", "[config]") {
+  const auto msg = error_of(replace(kGood, "  levels: 15", "  levles: 15"), false);
+  CHECK_THAT(msg, Contains("/tmp/exp.yaml:7:3: unknown key 'levles' in skeleton"));
+  CHECK_THAT(msg, Contains("did you mean 'levels'?"));
+}
+
+TEST_CASE("an unknown top-level section is refused", "[config]") {
+  const auto msg = error_of(std::string(kGood) + "evaluaton: {}\n", false);
+  CHECK_THAT(msg, Contains("/tmp/exp.yaml:17:1: unknown key 'evaluaton'"));
+  CHECK_THAT(msg, Contains("did you mean 'evaluation'?"));
+}
+
+TEST_CASE("YAML syntax errors give line and column", "[config]") {
+  const auto msg = error_of("sfx: 1\ndataset: {root: [a, b\n", false);
+  CHECK_THAT(msg, Contains("/tmp/exp.yaml:"));
+  CHECK_THAT(msg, Contains("YAML syntax error"));
+}
+
+TEST_CASE("unknown plugin names point at the plugin and suggest", "[config]") {
+  const auto msg = error_of(replace(kGood, "f1: geo-test", "f1: geo-tset"));
+  CHECK_THAT(msg, Contains("/tmp/exp.yaml:10:7: unknown mapping plugin 'geo-tset'"));
+  CHECK_THAT(msg, Contains("did you mean geo-test?"));
+}
+
+TEST_CASE("unknown parameter: plugin, parameter, closest and line:column", "[config]") {
+  const auto msg = error_of(replace(kGood, "samples: 64", "sample: 64"));
+  CHECK_THAT(msg, Contains("/tmp/exp.yaml:9:35: plugin 'geo-test' has no parameter 'sample'"));
+  CHECK_THAT(msg, Contains("did you mean 'samples'?"));
+}
+
+TEST_CASE("wrong parameter types are reported with expected and found", "[config]") {
+  CHECK_THAT(error_of(replace(kGood, "samples: 64", "samples: 6.4")),
+             Contains("parameter 'samples': expected int, found '6.4'"));
+  CHECK_THAT(error_of(replace(kGood, "samples: 64", "samples: \"64\"")),
+             Contains("parameter 'samples': expected int, found '64'"));
+  CHECK_THAT(error_of(replace(kGood, "exact: true", "exact: maybe")),
+             Contains("parameter 'exact': expected bool (true or false), found 'maybe'"));
+  CHECK_THAT(error_of(replace(kGood, "scale: 0.25", "scale: [1]")),
+             Contains("parameter 'scale': expected double, found a list or mapping"));
+  CHECK_THAT(error_of(replace(kGood, "scale: 0.25", "scale: .nan")), Contains("expected double (a finite number)"));
+}
+
+TEST_CASE("out-of-range parameters name the range", "[config]") {
+  const auto msg = error_of(replace(kGood, "samples: 64", "samples: 5000"));
+  CHECK_THAT(msg, Contains("/tmp/exp.yaml:9:"));
+  CHECK_THAT(msg, Contains("parameter 'samples': expected a value in [1, 1000], found 5000"));
+}
+
+TEST_CASE("enum parameters list their choices and suggest", "[config]") {
+  const auto msg = error_of(replace(kGood, "geodesic: exact", "geodesic: dijkstr"));
+  CHECK_THAT(msg, Contains("expected one of heat, exact or dijkstra, found 'dijkstr'"));
+  CHECK_THAT(msg, Contains("did you mean 'dijkstra'?"));
+}
+
+TEST_CASE("descriptors must reference defined instances", "[config]") {
+  const auto msg = error_of(replace(kGood, "measuring: all", "measuring: aera"), false);
+  CHECK_THAT(msg, Contains("/tmp/exp.yaml:16:"));
+  CHECK_THAT(msg, Contains("no instance named 'aera'; did you mean 'area'?"));
+}
+
+TEST_CASE("schema version, missing sections and empty files are clear errors", "[config]") {
+  CHECK_THAT(error_of("", false), Contains("the experiment file is empty"));
+  CHECK_THAT(error_of(replace(kGood, "sfx: 1", "sfx: 2"), false), Contains("must be in [1, 1]"));
+  CHECK_THAT(error_of(replace(kGood, "sfx: 1\n", ""), false), Contains("missing 'sfx: 1'"));
+  CHECK_THAT(error_of(replace(kGood, "  root: data\n", ""), false), Contains("dataset needs 'root: <folder>'"));
+  CHECK_THAT(error_of(replace(kGood, "descriptors:\n  - {mapping: [f3, f1], measuring: all, distance: match}\n", ""), false),
+             Contains("nothing to compute"));
+}
+
+TEST_CASE("duplicate keys are refused", "[config]") {
+  CHECK_THAT(error_of(replace(kGood, "  levels: 15", "  levels: 15\n  levels: 16"), false),
+             Contains("duplicate key 'levels' in skeleton"));
+}
+
+TEST_CASE("explicit levels must increase; an absurd sweep is refused before any work", "[config]") {
+  CHECK_THAT(error_of(replace(kGood, "levels: 15", "levels: [0.2, 0.1]"), false),
+             Contains("skeleton.levels must be strictly increasing"));
+  CHECK_THAT(error_of(std::string(kGood) + "limits: {max_descriptors: 1}\n", false),
+             Contains("the experiment builds 2 descriptors, more than limits.max_descriptors = 1"));
+}
+
+TEST_CASE("a sweep expands every mapping x measuring pair", "[config]") {
+  auto text = std::string(kGood) + "sweep: {mappings: all, measurings: [area], distance: match, training: {per_class: 2, seed: 7}}\n";
+  auto ex = sfx::parse_experiment_text(text, "/tmp/exp.yaml");
+  CHECK(ex.sweep.enabled);
+  CHECK(ex.sweep.mappings == std::vector<std::string>{"f3", "f1"});
+  CHECK(ex.sweep.training.mode == sfx::TrainingConfig::Mode::per_class);
+  CHECK(ex.sweep.training.per_class == 2);
+  CHECK(ex.sweep.training.seed == 7);
+  CHECK(ex.descriptors.size() == 2);  // same pairs as the explicit list: not duplicated
+}

@@ -1,0 +1,198 @@
+// The plugin loader against real plugin files built for the purpose (see CMakeLists.txt).
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <string>
+
+#include <boost/filesystem.hpp>
+
+#include <sfx/registry.hpp>
+
+namespace sfx::testing {
+void register_builtin_plugins(sfx::Registrar& registrar);
+}
+
+namespace {
+
+std::string fixture(const std::string& name) {
+  return std::string(SFX_FIXTURE_DIR) + "/" + name + "/" + name + ".so";
+}
+
+bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
+std::string load_error(sfx::PluginRegistry& registry, const std::string& path) {
+  try {
+    registry.load_library(path);
+  } catch (const sfx::PluginError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A folder holding copies of the given fixtures.
+std::string folder_with(const std::vector<std::string>& names, const std::string& tag) {
+  namespace fs = boost::filesystem;
+  fs::path dir = fs::temp_directory_path() / ("sfx-registry-" + tag + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const auto& n : names) fs::copy_file(fixture(n), dir / (n + ".so"));
+  return dir.string();
+}
+
+}  // namespace
+
+TEST_CASE("a good library registers all its plugins with their metadata", "[registry]") {
+  sfx::PluginRegistry registry;
+  registry.load_library(fixture("good"));
+  const auto* m = registry.find(sfx::PluginKind::measuring, "fixture-constant");
+  const auto* d = registry.find(sfx::PluginKind::distance, "fixture-zero");
+  REQUIRE(m != nullptr);
+  REQUIRE(d != nullptr);
+  CHECK(m->library_path == fixture("good"));
+  CHECK(m->library_name == "good");
+  CHECK(m->library_version == "2.1.0");
+  CHECK(m->descriptor.version == "1.0.0");
+  REQUIRE(m->descriptor.params.size() == 1);
+  CHECK(m->descriptor.params[0].name == "value");
+
+  // The factory from the library builds a working object.
+  sfx::Params p = sfx::default_params(m->descriptor.params);
+  p.set("value", 4.0);
+  auto fn = sfx::make_measuring(*m, p);
+  sfx::TriangleMesh mesh;
+  sfx::ScalarField f;
+  sfx::SkeletalGraph g;
+  g.nodes.resize(3);
+  auto values = fn->evaluate({mesh, f, g});
+  CHECK(values == std::vector<double>{4.0, 4.0, 4.0});
+  // Kind mismatch is caught, not a crash.
+  CHECK_THROWS_AS(sfx::make_mapping(*m, p), sfx::PluginError);
+}
+
+TEST_CASE("a library built for another plugin API version is refused, naming file and both versions", "[registry]") {
+  sfx::PluginRegistry registry;
+  const std::string msg = load_error(registry, fixture("wrong_api"));
+  CHECK(contains(msg, fixture("wrong_api")));
+  CHECK(contains(msg, "API version " + std::to_string(SFX_PLUGIN_API_VERSION + 41)));
+  CHECK(contains(msg, "API version " + std::to_string(SFX_PLUGIN_API_VERSION)));
+  CHECK(registry.plugins().empty());
+}
+
+TEST_CASE("a library built with another ABI is refused, naming both ABI tags", "[registry]") {
+  sfx::PluginRegistry registry;
+  const std::string msg = load_error(registry, fixture("wrong_abi"));
+  CHECK(contains(msg, fixture("wrong_abi")));
+  CHECK(contains(msg, "msvc-19;msvcprt;boost-1_60"));
+  CHECK(contains(msg, SFX_ABI_TAG));
+}
+
+TEST_CASE("a duplicate plugin name is refused, naming both files", "[registry]") {
+  sfx::PluginRegistry registry;
+  registry.load_library(fixture("good"));
+  const std::string msg = load_error(registry, fixture("duplicate"));
+  CHECK(contains(msg, fixture("duplicate")));
+  CHECK(contains(msg, fixture("good")));
+  CHECK(contains(msg, "fixture-constant"));
+  // The first registration stays.
+  CHECK(registry.find(sfx::PluginKind::measuring, "fixture-constant")->descriptor.version == "1.0.0");
+}
+
+TEST_CASE("a library the dynamic loader rejects is reported with the loader's text", "[registry]") {
+  sfx::PluginRegistry registry;
+  const std::string msg = load_error(registry, fixture("unloadable"));
+  CHECK(contains(msg, fixture("unloadable")));
+  CHECK(contains(msg, "sfx_fixture_symbol_that_does_not_exist"));
+  CHECK(contains(msg, "undefined symbol"));
+}
+
+TEST_CASE("a shared library without the sfx entry is reported", "[registry]") {
+  sfx::PluginRegistry registry;
+  const std::string msg = load_error(registry, fixture("no_entry"));
+  CHECK(contains(msg, "not an sfx plugin library"));
+  CHECK(contains(msg, "sfx_plugin_info"));
+}
+
+TEST_CASE("a plugin whose schema contradicts itself is refused", "[registry]") {
+  sfx::PluginRegistry registry;
+  const std::string msg = load_error(registry, fixture("bad_descriptor"));
+  CHECK(contains(msg, "fixture-bad"));
+  CHECK(contains(msg, "parameter 'k'"));
+}
+
+TEST_CASE("a missing file is reported, not a crash", "[registry]") {
+  sfx::PluginRegistry registry;
+  const std::string msg = load_error(registry, "/nonexistent/plugin.so");
+  CHECK(contains(msg, "/nonexistent/plugin.so"));
+  CHECK(contains(msg, "cannot be loaded"));
+}
+
+TEST_CASE("directory discovery loads the good libraries and reports each bad one", "[registry]") {
+  const auto dir = folder_with({"bad_descriptor", "duplicate", "good", "no_entry", "unloadable", "wrong_abi", "wrong_api"},
+                               "mixed");
+  sfx::PluginRegistry registry;
+  registry.load_directory(dir);
+  // duplicate.so sorts before good.so, so it wins the name and good.so is the one refused.
+  CHECK(registry.find(sfx::PluginKind::measuring, "fixture-constant") != nullptr);
+  CHECK(registry.find(sfx::PluginKind::measuring, "fixture-constant")->descriptor.version == "9.0.0");
+  // good.so's registration is all-or-nothing: its distance is not half-registered.
+  CHECK(registry.find(sfx::PluginKind::distance, "fixture-zero") == nullptr);
+  REQUIRE(registry.problems().size() == 6);
+  for (const auto& p : registry.problems()) CHECK(contains(p.message, p.path));
+  boost::filesystem::remove_all(dir);
+}
+
+TEST_CASE("SFX_PLUGIN_PATH is searched, colon-separated", "[registry]") {
+  const auto a = folder_with({"good"}, "env-a");
+  const auto b = folder_with({"wrong_api"}, "env-b");
+  ::setenv("SFX_PLUGIN_PATH", (a + "::" + b).c_str(), 1);
+  auto paths = sfx::PluginRegistry::default_search_paths();
+  ::unsetenv("SFX_PLUGIN_PATH");
+  REQUIRE(paths.size() == 3);  // built-in folder, a, b
+  CHECK(paths[1] == a);
+  CHECK(paths[2] == b);
+  sfx::PluginRegistry registry;
+  for (const auto& p : paths) registry.load_directory(p);
+  CHECK(registry.find(sfx::PluginKind::distance, "fixture-zero") != nullptr);
+  CHECK(registry.problems().size() == 1);
+  boost::filesystem::remove_all(a);
+  boost::filesystem::remove_all(b);
+}
+
+TEST_CASE("unknown plugin names get close suggestions and the kind mix-up is named", "[registry]") {
+  sfx::PluginRegistry registry;
+  registry.load_library(fixture("good"));
+  try {
+    registry.get(sfx::PluginKind::measuring, "fixture-constnt");
+    FAIL("expected ConfigError");
+  } catch (const sfx::ConfigError& e) {
+    CHECK(contains(e.what(), "unknown measuring plugin 'fixture-constnt'"));
+    CHECK(contains(e.what(), "did you mean fixture-constant?"));
+  }
+  try {
+    registry.get(sfx::PluginKind::mapping, "fixture-zero");
+    FAIL("expected ConfigError");
+  } catch (const sfx::ConfigError& e) {
+    CHECK(contains(e.what(), "'fixture-zero' is a distance plugin"));
+  }
+}
+
+TEST_CASE("the built-in plugin files load and match the statically linked plugins", "[registry]") {
+  sfx::PluginRegistry shared;
+  shared.load_directory(SFX_PLUGIN_BUILD_DIR);
+  for (const auto& p : shared.problems()) FAIL_CHECK(p.message);
+  sfx::PluginRegistry linked;
+  linked.add_static(&sfx::testing::register_builtin_plugins);
+  REQUIRE(shared.plugins().size() == linked.plugins().size());
+  for (std::size_t i = 0; i < shared.plugins().size(); ++i) {
+    const auto& a = shared.plugins()[i]->descriptor;
+    const auto& b = linked.plugins()[i]->descriptor;
+    CHECK(a.name == b.name);
+    CHECK(a.kind() == b.kind());
+    CHECK(a.version == b.version);
+    CHECK(a.params.size() == b.params.size());
+    // Each plugin's file is named after it, in the plugin folder.
+    CHECK(shared.plugins()[i]->library_path == std::string(SFX_PLUGIN_BUILD_DIR) + "/" + a.name + ".so");
+  }
+}
