@@ -1,0 +1,2 @@
+target_sources(sfx PRIVATE
+  retrieval.cpp)
