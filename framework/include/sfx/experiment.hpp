@@ -54,6 +54,10 @@ struct DatasetConfig {
   std::string classes;      // absolute; CSV (file,class) or PSB .cla
   std::vector<std::string> include_classes, exclude_classes;
   std::size_t max_per_class = 0;   // 0 = all
+  // Models of these classes enter as distractors (ranked, never queries), at most
+  // distractors_per_class of each (0 = all): the paper's 20 unclassified manufactured models.
+  std::vector<std::string> distractor_classes;
+  std::size_t distractors_per_class = 0;
   std::size_t max_faces = 5'000'000;  // a larger mesh is refused before any work starts
   std::string generate;     // "synth": build the project's own dataset into root if missing
   std::size_t generate_per_class = 6;

@@ -1,2 +1,6 @@
 target_sources(sfx PRIVATE
-  config.cpp)
+  config.cpp
+  dataset.cpp
+  outputs.cpp
+  progress.cpp
+  run.cpp)

@@ -264,7 +264,7 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
   if (!root["dataset"]) P.fail(root, "missing 'dataset:' section");
   {
     const auto d = root["dataset"];
-    P.check_keys(d, {"root", "classes", "include_classes", "exclude_classes", "max_per_class", "max_faces", "generate"},
+    P.check_keys(d, {"root", "classes", "include_classes", "exclude_classes", "max_per_class", "distractors", "max_faces", "generate"},
                  "dataset");
     ex.dataset.where = P.at(d);
     if (!d["root"]) P.fail(d, "dataset needs 'root: <folder>'");
@@ -274,6 +274,12 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
     if (d["include_classes"]) ex.dataset.include_classes = P.names(d["include_classes"], "dataset.include_classes");
     if (d["exclude_classes"]) ex.dataset.exclude_classes = P.names(d["exclude_classes"], "dataset.exclude_classes");
     if (d["max_per_class"]) ex.dataset.max_per_class = P.integer(d["max_per_class"], "dataset.max_per_class", 0, 1 << 30);
+    if (const auto dd = d["distractors"]) {
+      P.check_keys(dd, {"classes", "per_class"}, "dataset.distractors");
+      if (!dd["classes"]) P.fail(dd, "dataset.distractors needs 'classes: [...]'");
+      ex.dataset.distractor_classes = P.names(dd["classes"], "dataset.distractors.classes");
+      if (dd["per_class"]) ex.dataset.distractors_per_class = P.integer(dd["per_class"], "dataset.distractors.per_class", 0, 1 << 30);
+    }
     if (d["max_faces"]) ex.dataset.max_faces = P.integer(d["max_faces"], "dataset.max_faces", 4, 1LL << 40);
     if (const auto g = d["generate"]) {
       P.check_keys(g, {"kind", "per_class", "seed"}, "dataset.generate");

@@ -1,0 +1,21 @@
+// The peers of bench_distances, kept in their own translation unit (CGAL/GUDHI/Hera templates).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace bench {
+
+using Diagram = std::vector<std::pair<double, double>>;
+
+double hera_bottleneck_exact(Diagram& a, Diagram& b);
+double gudhi_bottleneck_exact(const Diagram& a, const Diagram& b);
+
+// Dimension-0 persistence of the lower-star filtration with GUDHI (Simplex_tree + Z/2Z
+// cohomology), returned as (birth, death) pairs, death = +inf for essential classes.
+Diagram gudhi_size_function(std::size_t n, const std::vector<std::array<std::uint32_t, 2>>& edges,
+                            const std::vector<double>& phi);
+
+}  // namespace bench

@@ -1,0 +1,39 @@
+# The full SHREC 2007 Watertight benchmark: 400 models, 20 classes, every mapping × measuring
+# pair, trained on 2 models per class (40), evaluated on the other 360.
+sfx: 1
+name: shrec07-full-sweep
+dataset:
+  root: ../../../shared/datasets/shrec07-watertight
+  classes: classes.csv
+skeleton:
+  levels: 15
+mappings:
+  f1: barycenter-distance
+  f2: bounding-sphere-distance
+  f3: integral-geodesic
+  f4: curvature-geodesic
+measurings:
+  area: area
+  radius-min: radius-min
+  radius-max: radius-max
+  radius-avg: radius-avg
+  boundary-up-length: boundary-up-length
+  boundary-down-length: boundary-down-length
+  cone-up-area: cone-up-area
+  cone-down-area: cone-down-area
+  bbox-pair-1: bbox-pair-1
+  bbox-pair-2: bbox-pair-2
+  bbox-pair-3: bbox-pair-3
+  mapping-value: mapping-value
+distances:
+  match: matching
+sweep:
+  mappings: all
+  measurings: all
+  distance: match
+  training: {per_class: 2, seed: 2007}
+  criterion: pr_area
+  top_k: 5
+  combine: {top_k: 3}
+output:
+  dir: ../../results/shrec07-full-sweep

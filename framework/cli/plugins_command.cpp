@@ -1,0 +1,104 @@
+// `sfx plugins`: every loaded plugin with its summary, version, library and parameter schema.
+#include <iostream>
+#include <optional>
+
+#include <boost/program_options.hpp>
+#include <nlohmann/json.hpp>
+
+#include <sfx/registry.hpp>
+
+#include "commands.hpp"
+
+namespace po = boost::program_options;
+
+namespace sfx::cli {
+
+namespace {
+
+nlohmann::json to_json(const ParamValue& v) {
+  return std::visit([](const auto& x) { return nlohmann::json(x); }, v);
+}
+
+nlohmann::json to_json(const RegisteredPlugin& p) {
+  const auto& d = p.descriptor;
+  nlohmann::json params = nlohmann::json::array();
+  for (const auto& s : d.params) {
+    nlohmann::json j = {{"name", s.name}, {"type", to_string(s.type)}, {"default", to_json(s.default_value)},
+                        {"doc", s.doc}};
+    if (s.min) j["min"] = *s.min;
+    if (s.max) j["max"] = *s.max;
+    if (!s.choices.empty()) j["choices"] = s.choices;
+    params.push_back(j);
+  }
+  return {{"kind", to_string(d.kind())}, {"name", d.name},       {"version", d.version},
+          {"summary", d.summary},        {"doc", d.doc},         {"library", p.library_path},
+          {"library_name", p.library_name}, {"library_version", p.library_version}, {"params", params}};
+}
+
+void print_text(const RegisteredPlugin& p) {
+  const auto& d = p.descriptor;
+  std::cout << to_string(d.kind()) << "  " << d.name << " " << d.version << "\n"
+            << "    " << d.summary << "\n"
+            << "    library: " << p.library_path << "\n";
+  for (const auto& s : d.params) {
+    std::cout << "    - " << s.name << " (" << to_string(s.type) << ", default " << format_param_value(s.default_value);
+    if (s.min || s.max)
+      std::cout << ", range [" << (s.min ? format_param_value(*s.min) : "-inf") << ", "
+                << (s.max ? format_param_value(*s.max) : "inf") << "]";
+    if (!s.choices.empty()) {
+      std::cout << ", one of";
+      for (const auto& c : s.choices) std::cout << " " << c;
+    }
+    std::cout << "): " << s.doc << "\n";
+  }
+}
+
+}  // namespace
+
+int plugins_command(const std::vector<std::string>& args) {
+  po::options_description opts("sfx plugins options");
+  std::string kind;
+  opts.add_options()("kind", po::value(&kind), "only this kind: mapping, measuring or distance")(
+      "json", "print JSON")("doc", "include each plugin's long documentation");
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(opts).run(), vm);
+  po::notify(vm);
+
+  std::optional<PluginKind> only;
+  if (!kind.empty()) {
+    if (kind == "mapping") only = PluginKind::mapping;
+    else if (kind == "measuring") only = PluginKind::measuring;
+    else if (kind == "distance") only = PluginKind::distance;
+    else {
+      std::cerr << "sfx plugins: --kind must be mapping, measuring or distance, not '" << kind << "'\n";
+      return 2;
+    }
+  }
+
+  PluginRegistry registry;
+  registry.load_default_paths();
+  for (const auto& problem : registry.problems()) std::cerr << "sfx: warning: " << problem.message << "\n";
+
+  if (vm.count("json")) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto* p : registry.plugins())
+      if (!only || p->descriptor.kind() == *only) out.push_back(to_json(*p));
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::size_t shown = 0;
+  for (const auto* p : registry.plugins()) {
+    if (only && p->descriptor.kind() != *only) continue;
+    print_text(*p);
+    if (vm.count("doc")) std::cout << "    " << p->descriptor.doc << "\n";
+    ++shown;
+  }
+  if (shown == 0) {
+    std::cerr << "sfx: no plugins found; searched:";
+    for (const auto& d : PluginRegistry::default_search_paths()) std::cerr << " " << d;
+    std::cerr << "\n";
+  }
+  return 0;
+}
+
+}  // namespace sfx::cli

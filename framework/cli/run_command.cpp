@@ -1,0 +1,100 @@
+// `sfx run EXPERIMENT.yaml`.
+#include <iostream>
+
+#include <boost/program_options.hpp>
+
+#include <sfx/experiment.hpp>
+#include <sfx/pipeline.hpp>
+#include <sfx/registry.hpp>
+
+#include "commands.hpp"
+
+namespace po = boost::program_options;
+
+namespace sfx::cli {
+
+std::string command_help(const std::string& command) {
+  if (command == "run")
+    return "usage: sfx run EXPERIMENT.yaml [-j N] [--out DIR] [--quiet] [--strict] [--no-cache]\n"
+           "  Runs the experiment: per model the mapping functions, skeletal graphs, measuring functions and\n"
+           "  size functions (cached in OUT/cache.sqlite), the distance matrices, the retrieval evaluation,\n"
+           "  the sweep, and writes results.json, CSV tables, matrices, diagrams and report.html into OUT.\n"
+           "  -j N        worker threads (default: all cores)\n"
+           "  --out DIR   output folder (default: output.dir of the file, else results/<name> beside it)\n"
+           "  --quiet     no progress output\n"
+           "  --strict    stop at the first model that fails (exit 1) instead of reporting it (exit 3)\n"
+           "  --no-cache  neither read nor write the descriptor cache\n"
+           "exit status: 0 success, 1 failure, 2 configuration error, 3 finished with failed models\n";
+  if (command == "plugins")
+    return "usage: sfx plugins [--kind mapping|measuring|distance] [--json] [--doc]\n"
+           "  Lists the plugins found in the built-in plugin folder and in $SFX_PLUGIN_PATH (colon-separated),\n"
+           "  with version, library file and every parameter (type, default, range or choices, doc).\n";
+  if (command == "skeleton")
+    return "usage: sfx skeleton MESH --mapping NAME [--levels N] [--param name=value]... --out PREFIX\n"
+           "  Writes PREFIX.graph.obj (nodes at region barycenters, one line per arc, plus the contours) and\n"
+           "  PREFIX.regions.ply (the mesh coloured by region), to open in any mesh viewer.\n";
+  if (command == "help") return "usage: sfx help [COMMAND]\n";
+  return "";
+}
+
+int run_command(const std::vector<std::string>& args) {
+  po::options_description opts("sfx run options");
+  std::string file, out;
+  int threads = 0;
+  opts.add_options()("experiment", po::value(&file), "experiment file")("jobs,j", po::value(&threads), "threads")(
+      "out", po::value(&out), "output folder")("quiet", "no progress")("strict", "fail fast")("no-cache", "no cache");
+  po::positional_options_description pos;
+  pos.add("experiment", 1);
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(opts).positional(pos).run(), vm);
+  po::notify(vm);
+  if (file.empty()) {
+    std::cerr << "sfx run: missing EXPERIMENT.yaml (try `sfx help run`)\n";
+    return 2;
+  }
+  if (threads < 0) {
+    std::cerr << "sfx run: -j must be ≥ 1 (or 0 for all cores)\n";
+    return 2;
+  }
+
+  PluginRegistry registry;
+  registry.load_default_paths();
+  Experiment ex = parse_experiment(file);
+  resolve_experiment(ex, registry);
+  for (const auto& p : registry.problems()) std::cerr << "sfx: warning: " << p.message << "\n";
+
+  RunOptions options;
+  options.threads = threads;
+  options.out_dir = out;
+  options.quiet = vm.count("quiet") > 0;
+  options.strict = vm.count("strict") > 0;
+  options.use_cache = vm.count("no-cache") == 0;
+  RunResult result = run_experiment(ex, registry, options);
+  if (!result.failures.empty()) {
+    std::cerr << "sfx: " << result.failures.size() << " model failure(s):\n";
+    for (const auto& f : result.failures)
+      std::cerr << "  " << f.model << " [" << f.stage << (f.what.empty() ? "" : ", " + f.what) << "]: " << f.message << "\n";
+  }
+  if (!options.quiet && result.exit_code != 1) {
+    std::cout << "descriptor                          models  PR-area     NN     FT     ST      E    DCG\n";
+    for (const auto& d : result.descriptors) {
+      char line[256];
+      std::snprintf(line, sizeof line, "%-34s %7zu  %7.4f %6.3f %6.3f %6.3f %6.3f %6.3f\n", d.descriptor.id().c_str(),
+                    d.models.size(), d.metrics.pr_area, d.metrics.nn, d.metrics.first_tier, d.metrics.second_tier,
+                    d.metrics.e_measure, d.metrics.dcg);
+      std::cout << line;
+    }
+    if (result.sweep.enabled && !result.sweep.ranking.empty()) {
+      const auto& best = result.sweep.ranking.front();
+      std::cout << "sweep: selected " << best.descriptor << " (training " << result.sweep.criterion << " "
+                << best.training_score << "; test PR area " << best.test.pr_area << ")\n";
+      if (!result.sweep.combined_of.empty())
+        std::cout << "sweep: combined top " << result.sweep.combined_of.size() << ": test PR area "
+                  << result.sweep.combined_test.pr_area << "\n";
+    }
+    std::cout << "results: " << result.out_dir << "/results.json, report: " << result.out_dir << "/report.html\n";
+  }
+  return result.exit_code;
+}
+
+}  // namespace sfx::cli

@@ -1,0 +1,76 @@
+// Geodesic distances on a triangle mesh (heat method, exact polyhedral, or edge-graph Dijkstra),
+// farthest-point sampling and the normalized integral geodesic distance (paper §4.2, f3).
+// CGAL stays in framework/src/geodesic/*.cpp.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <sfx/mesh.hpp>
+#include <sfx/scalar_field.hpp>
+
+namespace sfx {
+
+// heat:     CGAL Heat_method_3 on the intrinsic Delaunay triangulation (fast; a few % error).
+// exact:    CGAL Surface_mesh_shortest_path (Mitchell-Mount-Papadimitriou; exact polyhedral
+//           distances, slow on large meshes).
+// dijkstra: shortest paths along mesh edges (an upper bound; error depends on the triangulation).
+enum class GeodesicMethod { heat, exact, dijkstra };
+
+const char* to_string(GeodesicMethod method);
+// "heat" | "exact" | "dijkstra"; anything else throws ConfigError listing the alternatives.
+GeodesicMethod parse_geodesic_method(const std::string& name);
+// The names accepted by parse_geodesic_method, in enum order (for plugin schemas).
+std::vector<std::string> geodesic_method_names();
+
+// Built once per mesh (the expensive part: for heat the two sparse factorizations), then answers
+// many single- or multi-source queries. The mesh must outlive the solver and must be a connected,
+// oriented 2-manifold triangle mesh without unused vertices (the constructor checks and throws
+// MeshError naming the mesh and the offending element).
+// Queries on one solver are serialized internally, so a const solver may be shared by threads.
+class GeodesicSolver {
+ public:
+  explicit GeodesicSolver(const TriangleMesh& mesh, GeodesicMethod method = GeodesicMethod::heat);
+  ~GeodesicSolver();
+  GeodesicSolver(GeodesicSolver&&) noexcept;
+  GeodesicSolver& operator=(GeodesicSolver&&) noexcept;
+  GeodesicSolver(const GeodesicSolver&) = delete;
+  GeodesicSolver& operator=(const GeodesicSolver&) = delete;
+
+  // g(v, source) for every vertex v (0 at the source).
+  std::vector<double> distances_from(VertexId source) const;
+  // min over the sources of g(v, s), computed in one solve. Throws sfx::Error on an empty list or
+  // a vertex id out of range.
+  std::vector<double> distances_from(const std::vector<VertexId>& sources) const;
+
+  const TriangleMesh& mesh() const { return *mesh_; }
+  GeodesicMethod method() const { return method_; }
+
+  class Backend;  // one per method, defined in framework/src/geodesic/
+
+ private:
+  const TriangleMesh* mesh_;
+  GeodesicMethod method_;
+  std::unique_ptr<Backend> backend_;
+};
+
+// Farthest-point sampling: b_0 = the vertex farthest (Euclidean) from the surface's area-weighted
+// barycenter (a rule independent of vertex order and pose; ties go to the lowest index), then
+// b_{i+1} = argmax_v min_{j<=i} g(v, b_j) (ties: lowest index). Returns min(k, vertex count)
+// samples (fewer if every vertex is already a sample). If distances_out is given it receives
+// g(., b_i) for each sample, in sample order. Costs one geodesic query per sample.
+std::vector<VertexId> farthest_point_samples(const GeodesicSolver& solver, std::size_t k,
+                                             std::vector<std::vector<double>>* distances_out = nullptr);
+
+// Hilaga et al.'s normalized integral geodesic distance (paper §4.2, f3):
+//   f(v) = sum_i g(v, b_i) * area(b_i),
+// {b_i} = farthest_point_samples(samples), area(b_i) = area of b_i's geodesic Voronoi cell (sum of
+// the barycentric areas of the vertices whose nearest sample is b_i), then f <- (f - min)/(max - min)
+// so that f lies in [0, 1] (all zeros if f is constant). Invariant under rotation, translation and
+// uniform scaling (up to the discretization of g).
+ScalarField integral_geodesic_distance(const TriangleMesh& mesh, std::size_t samples,
+                                       GeodesicMethod method = GeodesicMethod::heat);
+
+}  // namespace sfx

@@ -1,0 +1,3 @@
+target_sources(sfx PRIVATE
+  cache_key.cpp
+  descriptor_cache.cpp)

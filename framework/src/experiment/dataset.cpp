@@ -1,0 +1,171 @@
+#include <sfx/dataset.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <boost/filesystem.hpp>
+
+#include <sfx/error.hpp>
+
+namespace sfx {
+
+namespace fs = boost::filesystem;
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return s.substr(b, e - b + 1);
+}
+
+struct Entry {
+  std::string name, path, klass;
+};
+
+std::vector<Entry> read_csv(const std::string& file, const std::string& root) {
+  std::ifstream in(file);
+  std::vector<Entry> out;
+  std::string line;
+  int lineno = 0;
+  bool header_seen = false;
+  while (std::getline(in, line)) {
+    ++lineno;
+    const std::string t = trim(line);
+    if (t.empty() || t[0] == '#') continue;
+    const auto comma = t.find(',');
+    if (comma == std::string::npos)
+      throw DataError(file + ":" + std::to_string(lineno) + ": expected 'file,class', found '" + t + "'");
+    std::string name = trim(t.substr(0, comma)), klass = trim(t.substr(comma + 1));
+    if (!header_seen) {
+      header_seen = true;
+      if (name == "file" && klass == "class") continue;
+    }
+    if (klass.find(',') != std::string::npos)
+      throw DataError(file + ":" + std::to_string(lineno) + ": expected two columns 'file,class', found '" + t + "'");
+    if (name.empty()) throw DataError(file + ":" + std::to_string(lineno) + ": empty file name");
+    fs::path p(name);
+    if (p.is_relative()) p = fs::path(root) / p;
+    out.push_back({name, p.lexically_normal().string(), klass});
+  }
+  return out;
+}
+
+// PSB .cla: "PSB 1", "numClasses numModels", then per class "name parent count" and count ids.
+std::vector<Entry> read_cla(const std::string& file, const std::string& root) {
+  std::ifstream in(file);
+  std::vector<std::string> tokens;
+  std::vector<int> token_line;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    std::istringstream ls(line);
+    std::string tok;
+    while (ls >> tok) {
+      tokens.push_back(tok);
+      token_line.push_back(lineno);
+    }
+  }
+  std::size_t i = 0;
+  auto next = [&](const char* what) -> std::string {
+    if (i >= tokens.size()) throw DataError(file + ": truncated .cla file: expected " + what + " after line " + std::to_string(lineno));
+    return tokens[i++];
+  };
+  auto number = [&](const char* what) -> long {
+    const std::string t = next(what);
+    char* end = nullptr;
+    long v = std::strtol(t.c_str(), &end, 10);
+    if (*end || v < 0) throw DataError(file + ":" + std::to_string(token_line[i - 1]) + ": expected " + what + ", found '" + t + "'");
+    return v;
+  };
+  if (next("'PSB'") != "PSB") throw DataError(file + ":1: not a PSB .cla file (it must start with 'PSB 1')");
+  number("the format version");
+  const long classes = number("the number of classes");
+  number("the number of models");
+  // Index files under root by stem, so that id 123 finds m123.off, 123.off.gz, ...
+  std::map<std::string, std::string> by_stem;
+  boost::system::error_code ec;
+  for (fs::recursive_directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) {
+    if (!fs::is_regular_file(it->path())) continue;
+    std::string stem = it->path().filename().string();
+    stem = stem.substr(0, stem.find('.'));
+    by_stem.emplace(stem, it->path().string());
+  }
+  std::vector<Entry> out;
+  for (long c = 0; c < classes; ++c) {
+    const std::string name = next("a class name");
+    next("a parent class name");
+    const long count = number("the class's model count");
+    for (long k = 0; k < count; ++k) {
+      const std::string id = next("a model id");
+      std::string path;
+      for (const auto& stem : {"m" + id, id})
+        if (auto it = by_stem.find(stem); it != by_stem.end()) {
+          path = it->second;
+          break;
+        }
+      if (path.empty()) path = (fs::path(root) / ("m" + id + ".off")).string();  // reported missing later
+      out.push_back({id, path, name});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+Dataset load_dataset(const DatasetConfig& config) {
+  if (!fs::is_regular_file(config.classes))
+    throw DataError(config.classes + ": class file not found (dataset.classes" +
+                    (config.where.line ? " at " + config.where.str() : std::string()) + ")");
+  const bool cla = fs::path(config.classes).extension() == ".cla";
+  std::vector<Entry> entries = cla ? read_cla(config.classes, config.root) : read_csv(config.classes, config.root);
+  if (entries.empty()) throw DataError(config.classes + ": lists no models");
+
+  auto listed = [](const std::vector<std::string>& v, const std::string& s) {
+    return std::find(v.begin(), v.end(), s) != v.end();
+  };
+  std::map<std::string, int> known;
+  for (const auto& e : entries) known.emplace(e.klass, 0);
+  for (const auto* filter : {&config.include_classes, &config.exclude_classes, &config.distractor_classes})
+    for (const auto& c : *filter)
+      if (!known.count(c))
+        throw DataError(config.classes + ": class filter names '" + c + "', which no model of the class file has");
+
+  Dataset ds;
+  ds.root = config.root;
+  std::map<std::string, std::size_t> per_class;
+  std::map<std::string, int> seen_names;
+  for (const auto& e : entries) {
+    if (!seen_names.emplace(e.name, 0).second)
+      throw DataError(config.classes + ": model '" + e.name + "' is listed twice");
+    bool distractor = e.klass.empty();
+    if (!distractor && listed(config.distractor_classes, e.klass)) {
+      if (config.distractors_per_class && per_class["\x01" + e.klass] >= config.distractors_per_class) continue;
+      ++per_class["\x01" + e.klass];
+      distractor = true;
+    } else if (!distractor) {
+      if (!config.include_classes.empty() && !listed(config.include_classes, e.klass)) continue;
+      if (listed(config.exclude_classes, e.klass)) continue;
+      if (config.max_per_class && per_class[e.klass] >= config.max_per_class) continue;
+      ++per_class[e.klass];
+    }
+    Model m{e.name, e.path, -1};
+    if (!distractor) {
+      auto it = std::find(ds.class_names.begin(), ds.class_names.end(), e.klass);
+      if (it == ds.class_names.end()) {
+        ds.class_names.push_back(e.klass);
+        it = ds.class_names.end() - 1;
+      }
+      m.label = static_cast<int>(it - ds.class_names.begin());
+    }
+    ds.models.push_back(std::move(m));
+  }
+  if (ds.models.empty()) throw DataError(config.classes + ": no model is left after the class filters");
+  return ds;
+}
+
+}  // namespace sfx

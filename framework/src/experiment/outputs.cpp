@@ -1,0 +1,286 @@
+#include "outputs.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <boost/filesystem.hpp>
+
+#include <sfx/diagram_io.hpp>
+#include <sfx/registry.hpp>
+#include <sfx/report.hpp>
+
+namespace sfx::detail {
+
+namespace fs = boost::filesystem;
+using ojson = nlohmann::ordered_json;
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  fs::create_directories(fs::path(path).parent_path());
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(tmp + ": cannot write");
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) throw Error(tmp + ": write failed (disk full?)");
+  }
+  boost::system::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw Error(path + ": cannot move the finished file into place: " + ec.message());
+}
+
+std::string descriptor_file_stem(const std::string& id) {
+  std::string s;
+  for (char c : id) s += (c == '/') ? std::string("__") : std::string(1, c);
+  return s;
+}
+
+namespace {
+
+// JSON has no infinity: +inf distances are written as null with a note in the schema.
+ojson number(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
+
+ojson scores_json(const RetrievalScores& s) {
+  ojson j;
+  j["queries"] = s.queries;
+  j["skipped"] = s.skipped;
+  j["pr_area"] = number(s.pr_area);
+  j["nn"] = number(s.nn);
+  j["ft"] = number(s.first_tier);
+  j["st"] = number(s.second_tier);
+  j["e"] = number(s.e_measure);
+  j["dcg"] = number(s.dcg);
+  j["average_rank"] = number(s.average_rank);
+  j["last_place"] = number(s.last_place);
+  j["precision_11"] = s.precision_11;
+  ojson curve = ojson::array();
+  for (const auto& [rec, prec] : s.pr_curve) curve.push_back({rec, prec});
+  j["pr_curve"] = curve;
+  ojson rec = ojson::array();
+  for (std::size_t k = 0; k < s.recall_at_ranks.size(); ++k) rec.push_back({s.recall_at_ranks[k], s.recall_at[k]});
+  j["recall_at"] = rec;
+  return j;
+}
+
+ojson metrics_json(const RetrievalMetrics& m, const Dataset& ds) {
+  ojson j = scores_json(m);
+  ojson per = ojson::object();
+  for (std::size_t c = 0; c < m.per_class.size() && c < ds.class_names.size(); ++c)
+    if (m.per_class[c].queries) per[ds.class_names[c]] = scores_json(m.per_class[c]);
+  j["per_class"] = per;
+  return j;
+}
+
+ojson instance_json(const PluginInstance& inst) {
+  ojson params = ojson::object();
+  for (const auto& [k, v] : inst.params.values()) params[k] = std::visit([](const auto& x) { return ojson(x); }, v);
+  return {{"id", inst.id},
+          {"kind", to_string(inst.kind)},
+          {"plugin", inst.plugin},
+          {"version", inst.resolved->descriptor.version},
+          {"library", fs::path(inst.resolved->library_path).filename().string()},
+          {"params", params}};
+}
+
+std::string csv_escape(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += (c == '"') ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string fmt(double v) {
+  if (!std::isfinite(v)) return v > 0 ? "inf" : (v < 0 ? "-inf" : "nan");
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+void metrics_row(std::ostringstream& out, const RetrievalScores& s) {
+  out << s.queries << "," << fmt(s.pr_area) << "," << fmt(s.nn) << "," << fmt(s.first_tier) << ","
+      << fmt(s.second_tier) << "," << fmt(s.e_measure) << "," << fmt(s.dcg) << "," << fmt(s.average_rank) << ","
+      << fmt(s.last_place);
+}
+const char* const kMetricsHeader = "queries,pr_area,nn,ft,st,e,dcg,average_rank,last_place";
+
+std::string matrix_text(const DistanceMatrix& m, const std::vector<std::string>& names) {
+  std::ostringstream out;
+  out << "# sfx distance matrix, " << m.count << " x " << m.count << "; row/column order as in the name line\n";
+  out << "#";
+  for (const auto& nm : names) out << " " << nm;
+  out << "\n";
+  char buf[32];
+  for (std::size_t i = 0; i < m.count; ++i) {
+    for (std::size_t j = 0; j < m.count; ++j) {
+      const double v = m(i, j);
+      if (std::isfinite(v)) std::snprintf(buf, sizeof buf, "%.17g", v);
+      else std::snprintf(buf, sizeof buf, "inf");
+      out << (j ? " " : "") << buf;
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+// Binary: "SFXDM001", u64 n, n*n little-endian doubles.
+std::string matrix_binary(const DistanceMatrix& m) {
+  std::string out = "SFXDM001";
+  const std::uint64_t n = m.count;
+  out.append(reinterpret_cast<const char*>(&n), sizeof n);
+  out.append(reinterpret_cast<const char*>(m.values.data()), m.values.size() * sizeof(double));
+  return out;
+}
+
+}  // namespace
+
+ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<std::vector<nlohmann::json>>& graph_info) {
+  const Dataset& ds = r.dataset;
+  ojson j;
+  j["sfx_version"] = SFX_VERSION_STRING;
+  j["schema"] = "sfx-results/1";
+  j["experiment"] = {{"name", ex.name}, {"file", ex.path}, {"skeleton", ex.skeleton.canonical()}};
+  ojson plugins = ojson::array();
+  for (const auto* pool : {&ex.mappings, &ex.measurings, &ex.distances})
+    for (const auto& inst : *pool) plugins.push_back(instance_json(inst));
+  j["plugins"] = plugins;
+
+  ojson models = ojson::array();
+  for (std::size_t i = 0; i < ds.models.size(); ++i) {
+    const auto& m = ds.models[i];
+    ojson mj = {{"name", m.name}, {"class", m.label >= 0 ? ojson(ds.class_names[m.label]) : ojson(nullptr)}};
+    ojson graphs = ojson::object();
+    for (std::size_t g = 0; g < ex.mappings.size(); ++g)
+      if (i < graph_info.size() && !graph_info[i][g].is_null()) graphs[ex.mappings[g].id] = graph_info[i][g];
+    mj["graphs"] = graphs;
+    models.push_back(mj);
+  }
+  j["dataset"] = {{"root", ds.root}, {"classes", ds.class_names}, {"models", models}};
+
+  ojson failures = ojson::array();
+  for (const auto& f : r.failures)
+    failures.push_back({{"model", f.model}, {"stage", f.stage}, {"plugin", f.what}, {"message", f.message}});
+  j["failures"] = failures;
+
+  ojson descriptors = ojson::array();
+  for (const auto& d : r.descriptors) {
+    std::size_t points = 0, lines = 0, bytes = 0;
+    for (const auto& sf : d.size_functions) {
+      for (const auto& p : sf.cornerpoints) points += p.multiplicity;
+      for (const auto& l : sf.cornerlines) lines += l.multiplicity;
+      bytes += encode_size_function(sf).size();
+    }
+    const double nm = d.size_functions.empty() ? 1.0 : static_cast<double>(d.size_functions.size());
+    descriptors.push_back({{"id", d.descriptor.id()},
+                           {"mapping", d.descriptor.mapping},
+                           {"measuring", d.descriptor.measuring},
+                           {"distance", d.descriptor.distance},
+                           {"models", d.models.size()},
+                           {"mean_cornerpoints", points / nm},
+                           {"mean_cornerlines", lines / nm},
+                           {"mean_descriptor_bytes", bytes / nm},
+                           {"metrics", metrics_json(d.metrics, ds)}});
+  }
+  j["descriptors"] = descriptors;
+
+  if (r.sweep.enabled) {
+    const auto& sw = r.sweep;
+    ojson sj;
+    sj["criterion"] = sw.criterion;
+    auto names = [&](const std::vector<std::size_t>& idx) {
+      std::vector<std::string> out;
+      for (auto i : idx) out.push_back(ds.models[i].name);
+      return out;
+    };
+    sj["training_models"] = names(sw.training_models);
+    sj["test_models"] = sw.test_models.size();
+    ojson ranking = ojson::array();
+    for (std::size_t k = 0; k < sw.ranking.size(); ++k)
+      ranking.push_back({{"rank", k + 1},
+                         {"descriptor", sw.ranking[k].descriptor},
+                         {"training_score", number(sw.ranking[k].training_score)},
+                         {"training", scores_json(sw.ranking[k].training)},
+                         {"test", scores_json(sw.ranking[k].test)}});
+    sj["ranking"] = ranking;
+    if (!sw.ranking.empty()) sj["selected"] = sw.ranking.front().descriptor;
+    if (!sw.combined_of.empty())
+      sj["combined"] = {{"of", sw.combined_of}, {"weights", sw.combined_weights}, {"test", scores_json(sw.combined_test)}};
+    j["sweep"] = sj;
+  }
+  j["cache"] = {{"cached", r.cached}, {"computed", r.computed}};
+  ojson timings = ojson::object();
+  for (const auto& [k, v] : r.stage_seconds) timings[k] = v;
+  j["timings"] = timings;  // the only part that differs between identical runs
+  return j;
+}
+
+void write_outputs(const Experiment& ex, const RunResult& r, const std::vector<std::vector<nlohmann::json>>& graph_info) {
+  const fs::path out(r.out_dir);
+  const Dataset& ds = r.dataset;
+  const ojson results = results_json(ex, r, graph_info);
+  write_file_atomic((out / "results.json").string(), results.dump(2) + "\n");
+
+  std::ostringstream metrics, per_class;
+  metrics << "descriptor,mapping,measuring,distance,models," << kMetricsHeader << "\n";
+  per_class << "descriptor,class," << kMetricsHeader << "\n";
+  for (const auto& d : r.descriptors) {
+    metrics << csv_escape(d.descriptor.id()) << "," << csv_escape(d.descriptor.mapping) << ","
+            << csv_escape(d.descriptor.measuring) << "," << csv_escape(d.descriptor.distance) << "," << d.models.size()
+            << ",";
+    metrics_row(metrics, d.metrics);
+    metrics << "\n";
+    for (std::size_t c = 0; c < d.metrics.per_class.size() && c < ds.class_names.size(); ++c) {
+      if (!d.metrics.per_class[c].queries) continue;
+      per_class << csv_escape(d.descriptor.id()) << "," << csv_escape(ds.class_names[c]) << ",";
+      metrics_row(per_class, d.metrics.per_class[c]);
+      per_class << "\n";
+    }
+  }
+  write_file_atomic((out / "metrics.csv").string(), metrics.str());
+  write_file_atomic((out / "per_class.csv").string(), per_class.str());
+
+  if (r.sweep.enabled) {
+    std::ostringstream sweep;
+    sweep << "rank,descriptor,training_score,training_" << "pr_area,test_queries,test_pr_area,test_nn,test_ft,test_st,test_e,test_dcg\n";
+    for (std::size_t k = 0; k < r.sweep.ranking.size(); ++k) {
+      const auto& e = r.sweep.ranking[k];
+      sweep << k + 1 << "," << csv_escape(e.descriptor) << "," << fmt(e.training_score) << ","
+            << fmt(e.training.pr_area) << "," << e.test.queries << "," << fmt(e.test.pr_area) << ","
+            << fmt(e.test.nn) << "," << fmt(e.test.first_tier) << "," << fmt(e.test.second_tier) << ","
+            << fmt(e.test.e_measure) << "," << fmt(e.test.dcg) << "\n";
+    }
+    if (!r.sweep.combined_of.empty()) {
+      const auto& c = r.sweep.combined_test;
+      sweep << "combined,\"" << "combined(" << r.sweep.combined_of.size() << ")\",,," << c.queries << ","
+            << fmt(c.pr_area) << "," << fmt(c.nn) << "," << fmt(c.first_tier) << "," << fmt(c.second_tier) << ","
+            << fmt(c.e_measure) << "," << fmt(c.dcg) << "\n";
+    }
+    write_file_atomic((out / "sweep.csv").string(), sweep.str());
+  }
+
+  if (ex.output.matrices) {
+    for (const auto& d : r.descriptors) {
+      std::vector<std::string> names;
+      for (auto i : d.models) names.push_back(ds.models[i].name);
+      const std::string stem = descriptor_file_stem(d.descriptor.id());
+      write_file_atomic((out / "matrices" / (stem + ".txt")).string(), matrix_text(d.matrix, names));
+      write_file_atomic((out / "matrices" / (stem + ".bin")).string(), matrix_binary(d.matrix));
+    }
+  }
+  if (ex.output.diagrams) {
+    for (const auto& d : r.descriptors) {
+      const std::string stem = descriptor_file_stem(d.descriptor.id());
+      for (std::size_t k = 0; k < d.models.size(); ++k) {
+        std::string name = fs::path(ds.models[d.models[k]].name).filename().string();
+        name = name.substr(0, name.find('.'));
+        write_file_atomic((out / "diagrams" / stem / (name + ".txt")).string(), to_diagram_text(d.size_functions[k]));
+      }
+    }
+  }
+  if (ex.output.report) write_file_atomic((out / "report.html").string(), render_report(results, r));
+}
+
+}  // namespace sfx::detail

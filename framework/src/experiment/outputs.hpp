@@ -1,0 +1,24 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <sfx/pipeline.hpp>
+
+namespace sfx::detail {
+
+// Writes every output of a run into r.out_dir, each file atomically (temporary + rename).
+void write_outputs(const Experiment& ex, const RunResult& r, const std::vector<std::vector<nlohmann::json>>& graph_info);
+
+// The results document (also the input of the HTML report).
+nlohmann::ordered_json results_json(const Experiment& ex, const RunResult& r,
+                                    const std::vector<std::vector<nlohmann::json>>& graph_info);
+
+void write_file_atomic(const std::string& path, const std::string& content);
+
+// "f3/rmin/match" -> "f3__rmin__match": one file name per descriptor.
+std::string descriptor_file_stem(const std::string& id);
+
+}  // namespace sfx::detail

@@ -1,0 +1,521 @@
+// The experiment executor. Every stage is a pure function of its inputs and parameters; the
+// cache key of a size function is the mesh content hash plus every plugin name, version and
+// parameter plus the skeleton settings it depends on, so a changed parameter recomputes exactly
+// what depends on it.
+#include <sfx/pipeline.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <mutex>
+#include <numeric>
+#include <optional>
+#include <random>
+#include <set>
+
+#include <cstring>
+
+#include <boost/filesystem.hpp>
+#include <nlohmann/json.hpp>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <sfx/cache.hpp>
+#include <sfx/diagram_io.hpp>
+#include <sfx/mesh_io.hpp>
+#include <sfx/persistence.hpp>
+#include <sfx/registry.hpp>
+#include <sfx/skeleton.hpp>
+
+#include "outputs.hpp"
+#include "progress.hpp"
+
+namespace sfx {
+
+namespace fs = boost::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+struct StrictStop : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::string plugin_key(const PluginInstance& inst) {
+  return inst.plugin + "@" + inst.resolved->descriptor.version + "{" + inst.params.canonical() + "}";
+}
+
+std::string encode_field(const ScalarField& f) {
+  std::string out(f.values.size() * sizeof(double), '\0');
+  if (!f.values.empty()) std::memcpy(out.data(), f.values.data(), out.size());
+  return out;
+}
+
+std::optional<ScalarField> decode_field(const std::string& bytes, std::size_t vertices) {
+  if (bytes.size() != vertices * sizeof(double)) return std::nullopt;
+  ScalarField f;
+  f.values.resize(vertices);
+  if (vertices) std::memcpy(f.values.data(), bytes.data(), bytes.size());
+  return f;
+}
+
+// A plugin's output is checked before anything downstream trusts it.
+void check_values(const std::vector<double>& v, std::size_t expected, const std::string& what,
+                  const std::string& unit) {
+  if (v.size() != expected)
+    throw PluginError(what + " returned " + std::to_string(v.size()) + " values for " + std::to_string(expected) + " " +
+                      unit);
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw PluginError(what + " returned a non-finite value (" + std::to_string(v[i]) + ") at " +
+                        unit.substr(0, unit.size() - 1) + " " + std::to_string(i));
+}
+
+struct Pair {
+  std::size_t mapping, measuring;  // indices into the experiment's instance lists
+};
+
+}  // namespace
+
+double criterion_value(const RetrievalScores& s, const std::string& c) {
+  if (c == "pr_area") return s.pr_area;
+  if (c == "nn") return s.nn;
+  if (c == "ft") return s.first_tier;
+  if (c == "st") return s.second_tier;
+  if (c == "e") return s.e_measure;
+  if (c == "dcg") return s.dcg;
+  if (c == "average_rank") return -s.average_rank;
+  if (c == "last_place") return s.last_place;
+  throw ConfigError("unknown criterion '" + c + "'");
+}
+
+namespace {
+
+RetrievalMetrics evaluate_subset(const DistanceMatrix& full, const std::vector<int>& labels_full,
+                                 const std::vector<std::size_t>& subset, const std::vector<std::size_t>& recall_at) {
+  const std::size_t n = subset.size();
+  std::vector<double> d(n * n);
+  std::vector<int> labels(n);
+  for (std::size_t a = 0; a < n; ++a) {
+    labels[a] = labels_full[subset[a]];
+    for (std::size_t b = 0; b < n; ++b) d[a * n + b] = full(subset[a], subset[b]);
+  }
+  RetrievalInput in;
+  in.n = n;
+  in.distances = d.data();
+  in.labels = std::move(labels);
+  return evaluate_retrieval(in, recall_at);
+}
+
+std::vector<std::size_t> pick_training(const SweepConfig& sweep, const Dataset& ds,
+                                       const std::vector<std::size_t>& candidates) {
+  std::vector<std::size_t> out;
+  if (sweep.training.mode == TrainingConfig::Mode::models) {
+    for (const auto& name : sweep.training.models) {
+      auto it = std::find_if(candidates.begin(), candidates.end(), [&](std::size_t i) { return ds.models[i].name == name; });
+      if (it == candidates.end())
+        throw DataError("sweep.training.models: '" + name + "' is not a model of the dataset (or it failed)");
+      out.push_back(*it);
+    }
+  } else if (sweep.training.mode == TrainingConfig::Mode::per_class) {
+    std::mt19937_64 rng(sweep.training.seed);
+    for (std::size_t c = 0; c < ds.class_names.size(); ++c) {
+      std::vector<std::size_t> members;
+      for (std::size_t i : candidates)
+        if (ds.models[i].label == static_cast<int>(c)) members.push_back(i);
+      // Fisher-Yates with our own draws: std::shuffle's sequence is not specified across libraries.
+      for (std::size_t k = members.size(); k > 1; --k) std::swap(members[k - 1], members[rng() % k]);
+      for (std::size_t k = 0; k < std::min(sweep.training.per_class, members.size()); ++k) out.push_back(members[k]);
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, const RunOptions& options) {
+  (void)registry;  // instances were resolved against it; kept for symmetry with later stages
+  const auto t_start = Clock::now();
+  RunResult r;
+  r.out_dir = options.out_dir.empty() ? ex.output.dir : options.out_dir;
+  auto log = options.log ? options.log : [](const std::string& s) { std::cerr << s << "\n"; };
+  auto info = [&](const std::string& s) {
+    if (!options.quiet) log(s);
+  };
+
+  // ---- dataset
+  auto t = Clock::now();
+  r.dataset = load_dataset(ex.dataset);
+  const Dataset& ds = r.dataset;
+  const std::size_t n = ds.models.size();
+  if (n > ex.limits.max_models)
+    throw ConfigError(ex.path + ": the dataset has " + std::to_string(n) + " models, more than limits.max_models = " +
+                      std::to_string(ex.limits.max_models));
+  if (static_cast<double>(n) * n * ex.descriptors.size() > static_cast<double>(ex.limits.max_matrix_entries))
+    throw ConfigError(ex.path + ": " + std::to_string(ex.descriptors.size()) + " descriptors over " + std::to_string(n) +
+                      " models need " + std::to_string(static_cast<double>(n) * n * ex.descriptors.size()) +
+                      " distance entries, more than limits.max_matrix_entries; narrow the experiment or raise the limit");
+  r.stage_seconds["dataset"] = seconds_since(t);
+  info("sfx: " + std::to_string(n) + " models in " + std::to_string(ds.class_names.size()) + " classes, " +
+       std::to_string(ex.descriptors.size()) + " descriptors");
+
+  // ---- plugin objects (one per instance; stateless, shared by all threads)
+  std::vector<std::unique_ptr<MappingFunction>> mappings;
+  std::vector<std::unique_ptr<MeasuringFunction>> measurings;
+  std::vector<std::unique_ptr<Distance>> distances;
+  for (const auto& m : ex.mappings) mappings.push_back(make_mapping(*m.resolved, m.params));
+  for (const auto& m : ex.measurings) measurings.push_back(make_measuring(*m.resolved, m.params));
+  for (const auto& m : ex.distances) distances.push_back(make_distance(*m.resolved, m.params));
+  auto index_of = [](const std::vector<PluginInstance>& v, const std::string& id) {
+    return static_cast<std::size_t>(std::find_if(v.begin(), v.end(), [&](const auto& p) { return p.id == id; }) - v.begin());
+  };
+
+  // The distinct (mapping, measuring) pairs behind the descriptors: size functions do not
+  // depend on the distance.
+  std::vector<Pair> pairs;
+  std::vector<std::size_t> pair_of_descriptor;
+  for (const auto& d : ex.descriptors) {
+    Pair p{index_of(ex.mappings, d.mapping), index_of(ex.measurings, d.measuring)};
+    auto it = std::find_if(pairs.begin(), pairs.end(), [&](const Pair& q) { return q.mapping == p.mapping && q.measuring == p.measuring; });
+    if (it == pairs.end()) {
+      pairs.push_back(p);
+      it = pairs.end() - 1;
+    }
+    pair_of_descriptor.push_back(static_cast<std::size_t>(it - pairs.begin()));
+  }
+  const std::string skeleton_key = ex.skeleton.canonical();
+  SkeletonSettings settings;
+  settings.levels = ex.skeleton.levels;
+  settings.explicit_levels = ex.skeleton.explicit_levels;
+  settings.refine = ex.skeleton.refine;
+  settings.max_refinement_rounds = ex.skeleton.max_refinement_rounds;
+
+  fs::create_directories(r.out_dir);
+  std::unique_ptr<DescriptorCache> cache;
+  if (options.use_cache) cache = std::make_unique<DescriptorCache>((fs::path(r.out_dir) / "cache.sqlite").string(), log);
+
+  // ---- per model: load, f per mapping, G^f once per mapping, φ and size function per pair
+  std::vector<std::vector<std::optional<SizeFunction>>> sf(n, std::vector<std::optional<SizeFunction>>(pairs.size()));
+  std::vector<std::vector<nlohmann::json>> graph_info(n, std::vector<nlohmann::json>(ex.mappings.size()));
+  std::mutex failures_mutex;
+  std::atomic<std::size_t> cached{0}, computed{0};
+  std::atomic<bool> stop{false};
+  auto fail = [&](std::size_t model, const std::string& stage, const std::string& what, const std::string& message) {
+    std::lock_guard<std::mutex> lock(failures_mutex);
+    r.failures.push_back({ds.models[model].name, stage, what, message});
+    log("sfx: model " + ds.models[model].name + " failed (" + stage + (what.empty() ? "" : ", " + what) + "): " + message);
+    if (options.strict) stop = true;
+  };
+
+  t = Clock::now();
+  {
+    detail::Progress progress("descriptors", n, !options.quiet, log);
+    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+          if (stop) return;
+          const Model& model = ds.models[i];
+          std::string hash;
+          try {
+            if (!fs::exists(model.path)) throw MeshError(model.path + ": file not found");
+            hash = file_content_hash(model.path);
+          } catch (const std::exception& e) {
+            fail(i, "load", "", e.what());
+            progress.tick();
+            continue;
+          }
+          std::vector<std::string> keys(pairs.size());
+          std::vector<std::string> graph_keys(ex.mappings.size());
+          bool all_cached = cache != nullptr;
+          std::vector<char> hit(pairs.size(), 0);
+          for (std::size_t p = 0; p < pairs.size(); ++p) {
+            const auto& mi = ex.mappings[pairs[p].mapping];
+            const auto& si = ex.measurings[pairs[p].measuring];
+            keys[p] = cache_key({"size-function/1", hash, plugin_key(mi), skeleton_key, plugin_key(si)});
+            graph_keys[pairs[p].mapping] = cache_key({"graph/1", hash, plugin_key(mi), skeleton_key});
+            if (cache) {
+              if (auto bytes = cache->get("size-function", keys[p])) {
+                try {
+                  sf[i][p] = decode_size_function(*bytes);
+                  hit[p] = 1;
+                } catch (const Error&) {
+                  sf[i][p].reset();  // unreadable entry: recompute it
+                }
+              }
+              if (!sf[i][p]) all_cached = false;
+            }
+          }
+          if (all_cached) {
+            for (std::size_t m = 0; m < ex.mappings.size(); ++m)
+              if (!graph_keys[m].empty())
+                if (auto g = cache->get("graph", graph_keys[m])) graph_info[i][m] = nlohmann::json::parse(*g, nullptr, false);
+            cached += pairs.size();
+            progress.tick();
+            continue;
+          }
+          TriangleMesh mesh;
+          try {
+            MeshLoadOptions lo;
+            lo.max_faces = ex.dataset.max_faces;
+            mesh = load_mesh(model.path, lo);
+          } catch (const std::exception& e) {
+            fail(i, "load", "", e.what());
+            progress.tick();
+            continue;
+          }
+          std::vector<std::pair<std::string, std::string>> new_entries, new_fields, new_graphs;
+          for (std::size_t m = 0; m < ex.mappings.size(); ++m) {
+            std::vector<std::size_t> todo;
+            for (std::size_t p = 0; p < pairs.size(); ++p)
+              if (pairs[p].mapping == m && !sf[i][p]) todo.push_back(p);
+            if (todo.empty()) continue;
+            const auto& mi = ex.mappings[m];
+            const std::string what = "mapping '" + mi.id + "' (" + mi.plugin + ")";
+            ScalarField f;
+            try {
+              const std::string fkey = cache_key({"field/1", hash, plugin_key(mi)});
+              std::optional<ScalarField> hit;
+              if (cache)
+                if (auto bytes = cache->get("field", fkey)) hit = decode_field(*bytes, mesh.vertex_count());
+              if (hit) {
+                f = std::move(*hit);
+              } else {
+                f = mappings[m]->evaluate(mesh);
+                check_values(f.values, mesh.vertex_count(), "mapping plugin '" + mi.plugin + "'", "vertices");
+                if (cache) new_fields.emplace_back(fkey, encode_field(f));
+              }
+            } catch (const std::exception& e) {
+              fail(i, "mapping", mi.id, e.what());
+              continue;
+            }
+            SkeletalGraph graph;
+            try {
+              graph = build_skeletal_graph(mesh, f, settings);
+            } catch (const std::exception& e) {
+              fail(i, "skeleton", mi.id, e.what());
+              continue;
+            }
+            nlohmann::json gi = {{"nodes", graph.node_count()},
+                                 {"arcs", graph.arc_count()},
+                                 {"cycles", independent_cycles(graph)},
+                                 {"refinement_rounds", graph.refinement_rounds},
+                                 {"warnings", graph.warnings}};
+            graph_info[i][m] = gi;
+            if (cache) new_graphs.emplace_back(graph_keys[m], gi.dump());
+            for (std::size_t p : todo) {
+              const auto& si = ex.measurings[pairs[p].measuring];
+              try {
+                auto phi = measurings[pairs[p].measuring]->evaluate({mesh, f, graph});
+                check_values(phi, graph.node_count(), "measuring plugin '" + si.plugin + "'", "nodes");
+                sf[i][p] = size_function(graph, phi);
+                if (cache) new_entries.emplace_back(keys[p], encode_size_function(*sf[i][p]));
+                ++computed;
+              } catch (const std::exception& e) {
+                fail(i, "measuring", si.id + " on " + mi.id, e.what());
+              }
+            }
+          }
+          if (cache) {
+            // Size functions last: an entry present implies its graph summary was written too.
+            if (!new_fields.empty()) cache->put_many("field", new_fields);
+            if (!new_graphs.empty()) cache->put_many("graph", new_graphs);
+            if (!new_entries.empty()) cache->put_many("size-function", new_entries);
+          }
+          cached += static_cast<std::size_t>(std::count(hit.begin(), hit.end(), 1));
+          progress.tick();
+        }
+      });
+    });
+  }
+  r.stage_seconds["descriptors"] = seconds_since(t);
+  r.cached = cached;
+  r.computed = computed;
+  // Failures in a deterministic order, whatever the thread schedule.
+  std::sort(r.failures.begin(), r.failures.end(), [&](const ModelFailure& a, const ModelFailure& b) {
+    return std::tie(a.model, a.stage, a.what) < std::tie(b.model, b.stage, b.what);
+  });
+  if (options.strict && !r.failures.empty()) {
+    r.exit_code = 1;
+    return r;
+  }
+  info("sfx: size functions: " + std::to_string(r.cached) + " cached, " + std::to_string(r.computed) + " computed");
+
+  // ---- distance matrices and evaluation, per descriptor
+  std::vector<int> all_labels(n);
+  for (std::size_t i = 0; i < n; ++i) all_labels[i] = ds.models[i].label;
+  t = Clock::now();
+  double eval_seconds = 0;
+  for (std::size_t d = 0; d < ex.descriptors.size(); ++d) {
+    DescriptorResult res;
+    res.descriptor = ex.descriptors[d];
+    const std::size_t p = pair_of_descriptor[d];
+    for (std::size_t i = 0; i < n; ++i)
+      if (sf[i][p]) {
+        res.models.push_back(i);
+        res.size_functions.push_back(*sf[i][p]);
+      }
+    const Distance& dist = *distances[index_of(ex.distances, res.descriptor.distance)];
+    res.matrix = distance_matrix(res.size_functions, [&](const SizeFunction& a, const SizeFunction& b) {
+      return dist.evaluate(a, b);
+    }, options.threads);
+    const auto te = Clock::now();
+    std::vector<std::size_t> local(res.models.size());
+    std::iota(local.begin(), local.end(), 0);
+    std::vector<int> labels(res.models.size());
+    for (std::size_t k = 0; k < res.models.size(); ++k) labels[k] = all_labels[res.models[k]];
+    res.metrics = evaluate_subset(res.matrix, labels, local, ex.evaluation.recall_at);
+    eval_seconds += seconds_since(te);
+    r.descriptors.push_back(std::move(res));
+  }
+  r.stage_seconds["distances"] = seconds_since(t) - eval_seconds;
+  r.stage_seconds["evaluation"] = eval_seconds;
+
+  // ---- sweep (paper §7.4): rank pairs on the training set, evaluate on the test set
+  t = Clock::now();
+  if (ex.sweep.enabled) {
+    SweepResult& sw = r.sweep;
+    sw.enabled = true;
+    sw.criterion = ex.sweep.criterion;
+    std::vector<std::size_t> sweep_descriptors;
+    for (std::size_t d = 0; d < ex.descriptors.size(); ++d) {
+      const auto& de = ex.descriptors[d];
+      if (de.distance == ex.sweep.distance &&
+          std::count(ex.sweep.mappings.begin(), ex.sweep.mappings.end(), de.mapping) &&
+          std::count(ex.sweep.measurings.begin(), ex.sweep.measurings.end(), de.measuring))
+        sweep_descriptors.push_back(d);
+    }
+    // Models every sweep descriptor has (a model that failed anywhere drops out of the sweep).
+    std::vector<std::size_t> common;
+    for (std::size_t i = 0; i < n; ++i) {
+      bool everywhere = true;
+      for (std::size_t d : sweep_descriptors) everywhere &= static_cast<bool>(sf[i][pair_of_descriptor[d]]);
+      if (everywhere) common.push_back(i);
+    }
+    sw.training_models = pick_training(ex.sweep, ds, common);
+    if (sw.training_models.empty()) {
+      sw.training_models = common;  // no training set given: rank on everything (stated in the report)
+      sw.test_models = common;
+    } else {
+      std::set_difference(common.begin(), common.end(), sw.training_models.begin(), sw.training_models.end(),
+                          std::back_inserter(sw.test_models));
+    }
+    // Sub-matrices are indexed in each descriptor's own model list; `common` ⊆ each list.
+    auto positions = [&](const DescriptorResult& res, const std::vector<std::size_t>& models) {
+      std::vector<std::size_t> pos;
+      for (std::size_t m : models)
+        pos.push_back(static_cast<std::size_t>(std::lower_bound(res.models.begin(), res.models.end(), m) - res.models.begin()));
+      return pos;
+    };
+    for (std::size_t d : sweep_descriptors) {
+      const auto& res = r.descriptors[d];
+      std::vector<int> labels(res.models.size());
+      for (std::size_t k = 0; k < res.models.size(); ++k) labels[k] = all_labels[res.models[k]];
+      SweepEntry e;
+      e.descriptor = res.descriptor.id();
+      try {
+        e.training = evaluate_subset(res.matrix, labels, positions(res, sw.training_models), ex.evaluation.recall_at);
+      } catch (const DataError& err) {
+        throw ConfigError(ex.path + ": sweep: the training set (" + std::to_string(sw.training_models.size()) +
+                          " models) cannot be scored: " + err.what() + "; choose at least 2 training models per class");
+      }
+      try {
+        e.test = evaluate_subset(res.matrix, labels, positions(res, sw.test_models), ex.evaluation.recall_at);
+      } catch (const DataError& err) {
+        throw ConfigError(ex.path + ": sweep: the test set (" + std::to_string(sw.test_models.size()) +
+                          " models left after training) cannot be scored: " + err.what() +
+                          "; leave at least 2 models per class outside the training set");
+      }
+      e.training_score = criterion_value(e.training, sw.criterion);
+      sw.ranking.push_back(std::move(e));
+    }
+    std::stable_sort(sw.ranking.begin(), sw.ranking.end(),
+                     [](const SweepEntry& a, const SweepEntry& b) { return a.training_score > b.training_score; });
+
+    // combine (beyond the paper, its §8.2): the top-k descriptors' distances, each divided by its
+    // mean finite training distance, mixed with weights chosen on the training set.
+    const std::size_t k = std::min(ex.sweep.combine_top_k, sw.ranking.size());
+    if (k >= 2) {
+      std::vector<const DescriptorResult*> parts;
+      for (std::size_t j = 0; j < k; ++j) {
+        sw.combined_of.push_back(sw.ranking[j].descriptor);
+        for (const auto& res : r.descriptors)
+          if (res.descriptor.id() == sw.ranking[j].descriptor) parts.push_back(&res);
+      }
+      const std::size_t c = common.size();
+      std::vector<std::vector<double>> normalized(k, std::vector<double>(c * c));
+      for (std::size_t j = 0; j < k; ++j) {
+        const auto pos = positions(*parts[j], common);
+        const auto tpos = positions(*parts[j], sw.training_models);
+        double sum = 0;
+        std::size_t cnt = 0;
+        for (std::size_t a : tpos)
+          for (std::size_t b : tpos)
+            if (a != b && std::isfinite(parts[j]->matrix(a, b))) sum += parts[j]->matrix(a, b), ++cnt;
+        const double scale = (cnt && sum > 0) ? sum / cnt : 1.0;
+        for (std::size_t a = 0; a < c; ++a)
+          for (std::size_t b = 0; b < c; ++b) normalized[j][a * c + b] = parts[j]->matrix(pos[a], pos[b]) / scale;
+      }
+      std::vector<int> common_labels(c);
+      for (std::size_t a = 0; a < c; ++a) common_labels[a] = all_labels[common[a]];
+      std::vector<std::size_t> train_pos, test_pos;
+      for (std::size_t a = 0; a < c; ++a) {
+        if (std::binary_search(sw.training_models.begin(), sw.training_models.end(), common[a])) train_pos.push_back(a);
+        if (std::binary_search(sw.test_models.begin(), sw.test_models.end(), common[a])) test_pos.push_back(a);
+      }
+      auto mix = [&](const std::vector<double>& w) {
+        DistanceMatrix m;
+        m.count = c;
+        m.values.assign(c * c, 0.0);
+        for (std::size_t j = 0; j < k; ++j)
+          if (w[j] > 0)
+            for (std::size_t e = 0; e < c * c; ++e) m.values[e] += w[j] * normalized[j][e];
+        return m;
+      };
+      // Weights on the simplex in steps of 1/10 (k ≤ 4), else proportional to the training score.
+      std::vector<double> best_w(k, 1.0 / k);
+      if (k <= 4) {
+        double best = -INFINITY;
+        std::vector<int> q(k, 0);
+        std::function<void(std::size_t, int)> search = [&](std::size_t j, int left) {
+          if (j + 1 == k) {
+            q[j] = left;
+            std::vector<double> w(k);
+            for (std::size_t x = 0; x < k; ++x) w[x] = q[x] / 10.0;
+            const double s = criterion_value(evaluate_subset(mix(w), common_labels, train_pos, ex.evaluation.recall_at), sw.criterion);
+            if (s > best + 1e-12) best = s, best_w = w;
+            return;
+          }
+          for (int v = left; v >= 0; --v) {
+            q[j] = v;
+            search(j + 1, left - v);
+          }
+        };
+        search(0, 10);
+      } else {
+        double total = 0;
+        for (std::size_t j = 0; j < k; ++j) total += std::max(1e-9, sw.ranking[j].training_score);
+        for (std::size_t j = 0; j < k; ++j) best_w[j] = std::max(1e-9, sw.ranking[j].training_score) / total;
+      }
+      sw.combined_weights = best_w;
+      sw.combined_matrix = mix(best_w);
+      sw.combined_test = evaluate_subset(sw.combined_matrix, common_labels, test_pos, ex.evaluation.recall_at);
+    }
+  }
+  r.stage_seconds["sweep"] = seconds_since(t);
+
+  // ---- outputs
+  t = Clock::now();
+  r.exit_code = r.failures.empty() ? 0 : 3;
+  r.stage_seconds["total"] = seconds_since(t_start);
+  detail::write_outputs(ex, r, graph_info);
+  r.stage_seconds["outputs"] = seconds_since(t);
+  info("sfx: results in " + r.out_dir);
+  return r;
+}
+
+}  // namespace sfx

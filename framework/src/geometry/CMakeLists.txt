@@ -1,0 +1,4 @@
+target_sources(sfx PRIVATE
+  bounding.cpp
+  bounding_obb.cpp
+  mesh_geometry.cpp)

@@ -1,0 +1,3 @@
+target_sources(sfx PRIVATE
+  measures.cpp
+  measures_bbox.cpp)

@@ -1,0 +1,14 @@
+// The bounding-box measuring functions: kept apart from measures.cpp because they depend on the
+// oriented bounding box of the geometry concern.
+#include <sfx/bounding.hpp>
+#include <sfx/measures.hpp>
+
+namespace sfx {
+
+std::vector<double> bounding_box_pair_distances(const TriangleMesh& mesh, const SkeletalGraph& graph,
+                                                int pair) {
+  if (graph.nodes.empty()) return {};
+  return face_pair_distances(graph, oriented_bounding_box(mesh.vertices).face_centers_by_area(), pair);
+}
+
+}  // namespace sfx

@@ -1,0 +1,158 @@
+// Strict ASCII OFF parser ([ST][C][N]OFF). Line based: a vertex or face must sit on one line, so
+// a missing value, a stray token or a wrong header count is reported with its line instead of
+// shifting every following number (which is what stream-based readers do).
+#include <cstdint>
+#include <string>
+
+#include "readers.hpp"
+#include "text_scanner.hpp"
+
+namespace sfx::detail {
+
+void check_declared_count(std::size_t declared, std::size_t min_bytes, std::size_t available,
+                          const char* what, const std::string& where) {
+  if (min_bytes != 0 && declared > available / min_bytes)
+    throw MeshError(where + ": the header declares " + std::to_string(declared) + " " + what + " but only " +
+                    std::to_string(available) + " bytes follow, which cannot hold them; the file is "
+                    "truncated or the header count is wrong");
+}
+
+namespace {
+
+// Optional per-element colour: nothing, a colour-map index, RGB or RGBA. Anything else is garbage.
+template <class Name>
+void skip_optional_colour(TextScanner& in, const Name& element) {
+  std::size_t n = 0;
+  while (in.line_has_more()) {
+    const std::string_view t = in.token_on_line();
+    double ignored;
+    if (!parse_double(t, ignored))
+      in.fail(element() + ": unexpected token " + quote(t) + " (expected only numbers on this line)");
+    ++n;
+  }
+  if (n > 4)
+    in.fail(element() + " has " + std::to_string(n) + " values after the expected ones; at most a colour "
+            "(1, 3 or 4 values) may follow; the line is garbled or holds two elements");
+}
+
+}  // namespace
+
+PolygonSoup parse_off(std::string_view content, const std::string& source) {
+  TextScanner in(content, source);
+  PolygonSoup soup;
+  soup.source = source;
+  if (!in.advance_to_content())
+    throw MeshError(source + ": the file is empty (expected an OFF header)");
+
+  const std::size_t header_line = in.line();
+  const std::string_view keyword = in.token_on_line();
+  // [ST][C][N][4][n]OFF; the 4/n (homogeneous / n-dimensional) variants are not meshes in 3D.
+  std::string_view k = keyword;
+  bool st = false, colour = false, normals = false;
+  if (k.substr(0, 2) == "ST") { st = true; k.remove_prefix(2); }
+  if (!k.empty() && k.front() == 'C') { colour = true; k.remove_prefix(1); }
+  if (!k.empty() && k.front() == 'N') { normals = true; k.remove_prefix(1); }
+  if (k != "OFF") {
+    if (k == "4OFF" || k == "nOFF")
+      in.fail_at(header_line, "the " + std::string(keyword) + " variant (homogeneous or n-dimensional "
+                 "coordinates) is not supported; convert to plain 3D OFF");
+    in.fail_at(header_line, "not an OFF file: the first token is " + quote(keyword) + ", expected 'OFF'");
+  }
+  if (in.line_has_more()) {
+    const std::string_view t = in.token_on_line();
+    if (t == "BINARY")
+      in.fail_at(header_line, "binary OFF is not supported; convert the file to ASCII OFF");
+    in.fail_at(header_line, "unexpected token " + quote(t) + " after " + std::string(keyword) +
+               "; the counts belong on the next line");
+  }
+
+  if (!in.advance_to_content())
+    in.fail("the file ends after the header; expected the counts 'vertices faces edges'");
+  const std::size_t counts_line = in.line();
+  std::uint64_t counts[3] = {0, 0, 0};
+  int n_counts = 0;
+  while (in.line_has_more()) {
+    const std::string_view t = in.token_on_line();
+    if (n_counts == 3 || !parse_unsigned(t, counts[n_counts]))
+      in.fail_at(counts_line, "bad counts line: " + quote(t) + " is not a non-negative integer; "
+                 "expected 'vertices faces edges'");
+    ++n_counts;
+  }
+  if (n_counts < 2)
+    in.fail_at(counts_line, "the counts line must give the number of vertices and faces (and edges)");
+  if (counts[0] > UINT32_MAX || counts[1] > UINT32_MAX)
+    in.fail_at(counts_line, "the header counts exceed 2^32 - 1 elements");
+  const std::size_t n_vertices = static_cast<std::size_t>(counts[0]);
+  const std::size_t n_faces = static_cast<std::size_t>(counts[1]);
+  const std::string where = source + ":" + std::to_string(counts_line);
+  // "0 0 0\n" is the shortest vertex, "3 0 1 2\n" the shortest triangle.
+  const std::size_t available = in.rest().size();
+  check_declared_count(n_vertices, 6, available, "vertices", where);
+  check_declared_count(n_faces, 4, available, "faces", where);
+  check_declared_count(n_vertices * 6 + n_faces * 4, 1, available, "bytes of vertices and faces", where);
+
+  const int values = 3 + (normals ? 3 : 0) + (st ? 2 : 0);
+  soup.vertices.reserve(n_vertices);
+  soup.vertex_lines.reserve(n_vertices);
+  for (std::size_t i = 0; i < n_vertices; ++i) {
+    if (!in.advance_to_content())
+      in.fail("the file ends after " + std::to_string(i) + " of the " + std::to_string(n_vertices) +
+              " vertices declared on line " + std::to_string(counts_line) +
+              "; the file is truncated or the header count is wrong");
+    auto element = [i] { return "vertex " + std::to_string(i); };
+    double v[8];
+    for (int c = 0; c < values; ++c) {
+      const std::string_view t = in.token_on_line();
+      if (t.empty())
+        in.fail(element() + " has only " + std::to_string(c) + " of its " + std::to_string(values) +
+                " values on this line");
+      if (!parse_double(t, v[c])) in.fail(element() + ": " + quote(t) + " is not a number");
+    }
+    soup.vertex_lines.push_back(in.line());
+    soup.vertices.push_back({v[0], v[1], v[2]});
+    if (colour || in.line_has_more()) skip_optional_colour(in, element);
+  }
+
+  soup.faces.reserve(n_faces);
+  soup.face_lines.reserve(n_faces);
+  for (std::size_t i = 0; i < n_faces; ++i) {
+    if (!in.advance_to_content())
+      in.fail("the file ends after " + std::to_string(i) + " of the " + std::to_string(n_faces) +
+              " faces declared on line " + std::to_string(counts_line) +
+              "; the file is truncated or the header count is wrong");
+    auto element = [i] { return "face " + std::to_string(i); };
+    const std::string_view t = in.token_on_line();
+    std::uint64_t k = 0;
+    if (!parse_unsigned(t, k))
+      in.fail(element() + ": the vertex count " + quote(t) + " is not a non-negative integer" +
+              (i == 0 ? " (is the vertex count in the header too small?)" : ""));
+    std::vector<VertexId> face;
+    face.reserve(k < 16 ? static_cast<std::size_t>(k) : 16);
+    for (std::uint64_t c = 0; c < k; ++c) {
+      const std::string_view it = in.token_on_line();
+      if (it.empty())
+        in.fail(element() + " declares " + std::to_string(k) + " vertices but only " + std::to_string(c) +
+                " indices follow on this line");
+      std::uint64_t idx = 0;
+      if (!parse_unsigned(it, idx)) {
+        std::int64_t negative = 0;
+        if (parse_signed(it, negative))
+          in.fail(element() + ": vertex index " + std::to_string(negative) +
+                  " is negative; OFF indices are 0-based and refer to the vertex list");
+        in.fail(element() + ": vertex index " + quote(it) + " is not an integer");
+      }
+      if (idx > UINT32_MAX) in.fail(element() + ": vertex index " + std::to_string(idx) + " exceeds 2^32 - 1");
+      face.push_back(static_cast<VertexId>(idx));
+    }
+    soup.face_lines.push_back(in.line());
+    soup.faces.push_back(std::move(face));
+    if (in.line_has_more()) skip_optional_colour(in, element);
+  }
+
+  if (in.advance_to_content())
+    in.fail("unexpected data " + quote(in.token_on_line()) + " after the last of the " + std::to_string(n_faces) +
+            " faces declared on line " + std::to_string(counts_line) + "; the header counts do not match the body");
+  return soup;
+}
+
+}  // namespace sfx::detail

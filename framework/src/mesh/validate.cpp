@@ -1,0 +1,427 @@
+// Mesh validation: every problem with a count, the first offending elements and a remedy.
+// Edge-based checks sort the half-edges once (O(n log n)); vertex fans and components use
+// union-find.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <sstream>
+#include <string>
+
+#include <sfx/mesh_io.hpp>
+
+namespace sfx {
+namespace {
+
+constexpr std::size_t kShown = 3;  // offending elements quoted per problem
+// A face is degenerate when twice its area is below this fraction of its longest edge squared,
+// i.e. its height is a rounding error relative to its size.
+constexpr double kDegenerateRatio = 1e-12;
+
+enum class ZeroAreaHint { repaired_on_load, repair_off, mesh };
+
+// Faces in CSR form, whichever container they came from.
+struct FaceTable {
+  std::vector<std::size_t> offsets;  // size faces + 1
+  std::vector<VertexId> indices;
+  std::size_t size() const { return offsets.size() - 1; }
+  std::size_t arity(std::size_t f) const { return offsets[f + 1] - offsets[f]; }
+  const VertexId* begin(std::size_t f) const { return indices.data() + offsets[f]; }
+};
+
+struct Input {
+  const std::vector<Vec3>& vertices;
+  FaceTable faces;
+  const std::vector<std::size_t>* vertex_lines;
+  const std::vector<std::size_t>* face_lines;
+  bool triangulate;
+  ZeroAreaHint zero_area_hint;
+};
+
+class UnionFind {
+ public:
+  explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), std::size_t(0)); }
+  std::size_t find(std::size_t x) {
+    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
+    return x;
+  }
+  void unite(std::size_t a, std::size_t b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+
+ private:
+  std::vector<std::size_t> parent_;
+};
+
+std::string plural(std::size_t n, const std::string& one, const std::string& many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+std::string face_name(const Input& in, std::size_t f) {
+  std::string s = "face " + std::to_string(f);
+  if (in.face_lines && f < in.face_lines->size()) s += " (line " + std::to_string((*in.face_lines)[f]) + ")";
+  return s;
+}
+
+std::string vertex_name(const Input& in, std::size_t v) {
+  std::string s = "vertex " + std::to_string(v);
+  if (in.vertex_lines && v < in.vertex_lines->size()) s += " (line " + std::to_string((*in.vertex_lines)[v]) + ")";
+  return s;
+}
+
+std::string join(const std::vector<std::string>& items, std::size_t total) {
+  std::string s;
+  for (std::size_t i = 0; i < items.size(); ++i) s += (i ? ", " : "") + items[i];
+  if (total > items.size()) s += ", ...";
+  return s;
+}
+
+// Collects the first few offending elements of one kind.
+struct Tally {
+  std::size_t count = 0;
+  std::vector<std::string> first;
+  void add(const std::string& what) {
+    if (count++ < kShown) first.push_back(what);
+  }
+  template <class Describe>
+  void add_lazy(Describe&& describe) {
+    if (count++ < kShown) first.push_back(describe());
+  }
+  std::string firsts() const { return join(first, count); }
+};
+
+std::string format_vec(const Vec3& p) {
+  std::ostringstream os;
+  os.precision(9);
+  os << "(" << p.x << ", " << p.y << ", " << p.z << ")";
+  return os.str();
+}
+
+// Twice the area vector of a polygon (Newell), and its longest edge.
+Vec3 newell(const std::vector<Vec3>& v, const VertexId* idx, std::size_t k, double& longest) {
+  Vec3 n;
+  longest = 0;
+  for (std::size_t i = 0; i < k; ++i) {
+    const Vec3& a = v[idx[i]];
+    const Vec3& b = v[idx[(i + 1) % k]];
+    n += cross(a, b);
+    longest = std::max(longest, distance(a, b));
+  }
+  return n;
+}
+
+struct HalfEdge {
+  std::uint64_t key;   // (min vertex << 32) | max vertex
+  std::uint32_t face;
+  std::uint32_t corner;  // CSR position of the start vertex
+  bool forward;          // start vertex is the smaller one
+};
+
+MeshValidation run(const Input& in) {
+  MeshValidation result;
+  auto report = [&](const char* kind, std::size_t count, std::string detail) {
+    result.problems.push_back({kind, count, std::move(detail)});
+  };
+  const std::size_t n = in.vertices.size();
+  const std::size_t n_faces = in.faces.size();
+  if (n == 0 || n_faces == 0) {
+    report("empty", 1, "the mesh is empty (" + plural(n, "vertex", "vertices") + ", " +
+                           plural(n_faces, "face", "faces") + "); the file holds no surface");
+    return result;
+  }
+
+  // Coordinates.
+  Tally non_finite;
+  std::vector<char> finite(n, 1);
+  for (std::size_t v = 0; v < n; ++v) {
+    const Vec3& p = in.vertices[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      finite[v] = 0;
+      non_finite.add_lazy([&] { return vertex_name(in, v) + " = " + format_vec(p); });
+    }
+  }
+  if (non_finite.count)
+    report("non-finite-coordinates", non_finite.count,
+           plural(non_finite.count, "vertex has", "vertices have") + " non-finite coordinates (first: " +
+               non_finite.firsts() + "); fix or remove them");
+
+  // Per-face checks. Faces with bad indices or repeated vertices take no part in the topology.
+  Tally out_of_range, degenerate, zero_area, polygons;
+  std::vector<char> usable(n_faces, 1);
+  std::vector<char> referenced(n, 0);
+  std::size_t max_arity = 0;
+  std::vector<VertexId> scratch;
+  for (std::size_t f = 0; f < n_faces; ++f) {
+    const VertexId* idx = in.faces.begin(f);
+    const std::size_t k = in.faces.arity(f);
+    max_arity = std::max(max_arity, k);
+    bool in_range = true;
+    for (std::size_t i = 0; i < k; ++i) {
+      if (idx[i] >= n) {
+        if (in_range)
+          out_of_range.add_lazy([&] {
+            return face_name(in, f) + " uses vertex " + std::to_string(idx[i]);
+          });
+        in_range = false;
+      } else {
+        referenced[idx[i]] = 1;
+      }
+    }
+    if (!in_range) {
+      usable[f] = 0;
+      continue;
+    }
+    if (k < 3) {
+      degenerate.add_lazy([&] { return face_name(in, f) + " has only " + plural(k, "vertex", "vertices"); });
+      usable[f] = 0;
+      continue;
+    }
+    VertexId repeated = 0;
+    bool has_repeat = false;
+    if (k == 3) {
+      has_repeat = idx[0] == idx[1] || idx[0] == idx[2] || idx[1] == idx[2];
+      repeated = idx[0] == idx[1] || idx[0] == idx[2] ? idx[0] : idx[1];
+    } else {
+      scratch.assign(idx, idx + k);
+      std::sort(scratch.begin(), scratch.end());
+      const auto dup = std::adjacent_find(scratch.begin(), scratch.end());
+      has_repeat = dup != scratch.end();
+      if (has_repeat) repeated = *dup;
+    }
+    if (has_repeat) {
+      degenerate.add_lazy([&] { return face_name(in, f) + " repeats vertex " + std::to_string(repeated); });
+      usable[f] = 0;
+      continue;
+    }
+    if (k > 3)
+      polygons.add_lazy([&] { return face_name(in, f) + " has " + std::to_string(k) + " vertices"; });
+    bool all_finite = true;
+    for (std::size_t i = 0; i < k; ++i) all_finite = all_finite && finite[idx[i]];
+    if (all_finite) {
+      double longest = 0;
+      const double twice_area = norm(newell(in.vertices, idx, k, longest));
+      if (!(twice_area > kDegenerateRatio * longest * longest))
+        zero_area.add_lazy([&] { return face_name(in, f); });
+    }
+  }
+  if (out_of_range.count)
+    report("out-of-range-indices", out_of_range.count,
+           plural(out_of_range.count, "face refers", "faces refer") + " to vertices that do not exist (first: " +
+               out_of_range.firsts() + "; the mesh has " + plural(n, "vertex", "vertices") + ", indices 0-" +
+               std::to_string(n - 1) + "); the face list does not match the vertex list");
+  if (degenerate.count)
+    report("degenerate-faces", degenerate.count,
+           plural(degenerate.count, "degenerate face", "degenerate faces") + " (first: " + degenerate.firsts() +
+               "); remove them or repair the mesh");
+  if (zero_area.count)
+    report("zero-area-faces", zero_area.count,
+           plural(zero_area.count, "face has", "faces have") + " zero area (first: " + zero_area.firsts() + "); " +
+               (in.zero_area_hint == ZeroAreaHint::repaired_on_load
+                    ? "load_mesh repairs caps (a vertex lying on the opposite edge) by an edge flip; others must be "
+                      "removed"
+                : in.zero_area_hint == ZeroAreaHint::repair_off
+                    ? "remove them, or set MeshLoadOptions::repair_zero_area to flip away caps (a vertex lying on "
+                      "the opposite edge)"
+                    : "remove them; flip_zero_area_caps() repairs caps (a vertex lying on the opposite edge)"));
+  if (polygons.count && !in.triangulate)
+    report("non-triangle-faces", polygons.count,
+           plural(polygons.count, "face is not a triangle", "faces are not triangles") + " (first: " +
+               polygons.firsts() + "); refused because triangulation is off (MeshLoadOptions::triangulate = "
+               "false); enable it or triangulate the file");
+
+  // Half-edges of the usable faces, grouped by undirected edge: a counting sort by the smaller
+  // vertex, then a sort of each (tiny) bucket.
+  std::vector<std::size_t> bucket(n + 1, 0);
+  std::size_t n_half_edges = 0;
+  for (std::size_t f = 0; f < n_faces; ++f) {
+    if (!usable[f]) continue;
+    const std::size_t k = in.faces.arity(f);
+    const VertexId* idx = in.faces.begin(f);
+    for (std::size_t i = 0; i < k; ++i) ++bucket[std::min(idx[i], idx[(i + 1) % k]) + 1];
+    n_half_edges += k;
+  }
+  for (std::size_t v = 0; v < n; ++v) bucket[v + 1] += bucket[v];
+  std::vector<HalfEdge> half_edges(n_half_edges);
+  {
+    std::vector<std::size_t> fill(bucket.begin(), bucket.end() - 1);
+    for (std::size_t f = 0; f < n_faces; ++f) {
+      if (!usable[f]) continue;
+      const std::size_t k = in.faces.arity(f);
+      const VertexId* idx = in.faces.begin(f);
+      for (std::size_t i = 0; i < k; ++i) {
+        const VertexId a = idx[i], b = idx[(i + 1) % k];
+        const std::uint64_t lo = std::min(a, b), hi = std::max(a, b);
+        half_edges[fill[lo]++] = {lo << 32 | hi, static_cast<std::uint32_t>(f),
+                                  static_cast<std::uint32_t>(in.faces.offsets[f] + i), a < b};
+      }
+    }
+  }
+  for (std::size_t v = 0; v < n; ++v)
+    std::sort(half_edges.begin() + static_cast<std::ptrdiff_t>(bucket[v]),
+              half_edges.begin() + static_cast<std::ptrdiff_t>(bucket[v + 1]), [](const HalfEdge& x, const HalfEdge& y) {
+                return x.key != y.key ? x.key < y.key : x.face < y.face;
+              });
+
+  auto edge_name = [](std::uint64_t key) {
+    return std::to_string(key >> 32) + "-" + std::to_string(key & 0xffffffffu);
+  };
+  // The CSR position of the corner that follows `corner` in its face.
+  auto next_corner = [&](std::uint32_t face, std::uint32_t corner) -> std::uint32_t {
+    const std::size_t start = in.faces.offsets[face], k = in.faces.arity(face);
+    return static_cast<std::uint32_t>(start + (corner - start + 1) % k);
+  };
+  Tally boundary, non_manifold_edges, flipped;
+  UnionFind corners(in.faces.indices.size());
+  std::vector<char> on_non_manifold_edge(n, 0);
+  for (std::size_t i = 0; i < half_edges.size();) {
+    std::size_t j = i + 1;
+    while (j < half_edges.size() && half_edges[j].key == half_edges[i].key) ++j;
+    const std::size_t m = j - i;
+    const std::uint64_t key = half_edges[i].key;
+    if (m == 1) {
+      boundary.add_lazy([&] { return "vertices " + edge_name(key); });
+    } else if (m > 2) {
+      non_manifold_edges.add_lazy([&] {
+        std::vector<std::string> fs;
+        for (std::size_t r = i; r < j && fs.size() < 4; ++r) fs.push_back(std::to_string(half_edges[r].face));
+        return "vertices " + edge_name(key) + " in " + std::to_string(m) + " faces: " + join(fs, m);
+      });
+      on_non_manifold_edge[key >> 32] = on_non_manifold_edge[key & 0xffffffffu] = 1;
+    } else {
+      const HalfEdge& x = half_edges[i];
+      const HalfEdge& y = half_edges[j - 1];
+      if (x.forward == y.forward)
+        flipped.add_lazy([&] {
+          return "vertices " + edge_name(key) + " in faces " + std::to_string(x.face) + " and " + std::to_string(y.face);
+        });
+      // Join the two faces' corners at each end of the shared edge (the fan around a vertex).
+      const std::uint32_t x_next = next_corner(x.face, x.corner), y_next = next_corner(y.face, y.corner);
+      const VertexId lo = static_cast<VertexId>(key >> 32);
+      const std::uint32_t x_lo = in.faces.indices[x.corner] == lo ? x.corner : x_next;
+      const std::uint32_t x_hi = x_lo == x.corner ? x_next : x.corner;
+      const std::uint32_t y_lo = in.faces.indices[y.corner] == lo ? y.corner : y_next;
+      const std::uint32_t y_hi = y_lo == y.corner ? y_next : y.corner;
+      corners.unite(x_lo, y_lo);
+      corners.unite(x_hi, y_hi);
+    }
+    i = j;
+  }
+  if (boundary.count)
+    report("boundary-edges", boundary.count,
+           "not a closed 2-manifold: " + plural(boundary.count, "boundary edge", "boundary edges") + " (first: " +
+               boundary.firsts() + "); fill the holes so that every edge has exactly two faces");
+  if (non_manifold_edges.count)
+    report("non-manifold-edges", non_manifold_edges.count,
+           "not a 2-manifold: " +
+               plural(non_manifold_edges.count, "edge is", "edges are") + " shared by more than two faces (first: " +
+               non_manifold_edges.firsts() + "); remove the extra faces or split the edges");
+
+  // A vertex is manifold when its corners form one fan (one connected set through shared edges).
+  {
+    std::vector<std::size_t> start(n + 1, 0);
+    for (std::size_t f = 0; f < n_faces; ++f)
+      if (usable[f])
+        for (std::size_t c = in.faces.offsets[f]; c < in.faces.offsets[f + 1]; ++c) ++start[in.faces.indices[c] + 1];
+    for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+    std::vector<std::size_t> roots(start[n]);
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t f = 0; f < n_faces; ++f)
+      if (usable[f])
+        for (std::size_t c = in.faces.offsets[f]; c < in.faces.offsets[f + 1]; ++c)
+          roots[fill[in.faces.indices[c]]++] = corners.find(c);
+    Tally pinched;
+    for (std::size_t v = 0; v < n; ++v) {
+      auto first = roots.begin() + static_cast<std::ptrdiff_t>(start[v]);
+      auto last = roots.begin() + static_cast<std::ptrdiff_t>(start[v + 1]);
+      if (last - first < 2 || on_non_manifold_edge[v]) continue;
+      std::sort(first, last);
+      const auto fans = static_cast<std::size_t>(std::unique(first, last) - first);
+      if (fans > 1)
+        pinched.add_lazy([&] { return vertex_name(in, v) + " with " + std::to_string(fans) + " separate fans"; });
+    }
+    if (pinched.count)
+      report("non-manifold-vertices", pinched.count,
+             "not a 2-manifold: " + plural(pinched.count, "vertex joins", "vertices join") +
+                 " separate sheets of faces (first: " + pinched.firsts() +
+                 "); the surface touches itself there: duplicate the vertex per sheet or remove a sheet");
+  }
+  if (flipped.count)
+    report("inconsistent-orientation", flipped.count,
+           "inconsistent orientation: " + plural(flipped.count, "edge is", "edges are") +
+               " traversed in the same direction by both of its faces (first: " + flipped.firsts() +
+               "); reorient the faces consistently");
+
+  // Connected components (through shared vertices) of the usable faces.
+  {
+    UnionFind parts(n);
+    for (std::size_t f = 0; f < n_faces; ++f) {
+      if (!usable[f]) continue;
+      const VertexId* idx = in.faces.begin(f);
+      for (std::size_t i = 1; i < in.faces.arity(f); ++i) parts.unite(idx[0], idx[i]);
+    }
+    std::vector<std::size_t> faces_in(n, 0);
+    for (std::size_t f = 0; f < n_faces; ++f)
+      if (usable[f]) ++faces_in[parts.find(in.faces.begin(f)[0])];
+    std::vector<std::size_t> sizes;
+    for (std::size_t v = 0; v < n; ++v)
+      if (faces_in[v]) sizes.push_back(faces_in[v]);
+    if (sizes.size() > 1) {
+      std::sort(sizes.rbegin(), sizes.rend());
+      std::vector<std::string> shown;
+      for (std::size_t i = 0; i < std::min(sizes.size(), kShown); ++i) shown.push_back(std::to_string(sizes[i]));
+      report("components", sizes.size(),
+             std::to_string(sizes.size()) + " connected components (faces per component: " +
+                 join(shown, sizes.size()) + "); a single connected surface is required: keep the largest "
+                 "component or load the parts as separate meshes");
+    }
+  }
+
+  Tally unused;
+  for (std::size_t v = 0; v < n; ++v)
+    if (!referenced[v]) unused.add_lazy([&] { return vertex_name(in, v); });
+  if (unused.count)
+    report("unreferenced-vertices", unused.count,
+           plural(unused.count, "vertex is", "vertices are") + " not used by any face (first: " + unused.firsts() +
+               "); remove the unused vertices");
+  return result;
+}
+
+}  // namespace
+
+bool MeshValidation::has(const std::string& kind) const {
+  return std::any_of(problems.begin(), problems.end(), [&](const MeshProblem& p) { return p.kind == kind; });
+}
+
+std::string MeshValidation::message(const std::string& source) const {
+  const std::string name = source.empty() ? std::string("mesh") : source;
+  if (problems.empty()) return name + ": valid closed 2-manifold";
+  if (problems.size() == 1) return name + ": " + problems.front().detail;
+  std::string s = name + ": " + std::to_string(problems.size()) + " problems:";
+  for (std::size_t i = 0; i < problems.size(); ++i) s += "\n  " + std::to_string(i + 1) + ". " + problems[i].detail;
+  return s;
+}
+
+MeshValidation validate_mesh(const PolygonSoup& soup, const MeshLoadOptions& options) {
+  Input in{soup.vertices, {}, &soup.vertex_lines, &soup.face_lines, options.triangulate,
+           options.repair_zero_area ? ZeroAreaHint::repaired_on_load : ZeroAreaHint::repair_off};
+  in.faces.offsets.reserve(soup.faces.size() + 1);
+  in.faces.offsets.push_back(0);
+  for (const auto& f : soup.faces) {
+    in.faces.indices.insert(in.faces.indices.end(), f.begin(), f.end());
+    in.faces.offsets.push_back(in.faces.indices.size());
+  }
+  return run(in);
+}
+
+MeshValidation validate_mesh(const TriangleMesh& mesh) {
+  Input in{mesh.vertices, {}, nullptr, nullptr, true, ZeroAreaHint::mesh};
+  in.faces.offsets.resize(mesh.triangles.size() + 1);
+  for (std::size_t f = 0; f <= mesh.triangles.size(); ++f) in.faces.offsets[f] = 3 * f;
+  in.faces.indices.reserve(3 * mesh.triangles.size());
+  for (const Triangle& t : mesh.triangles) in.faces.indices.insert(in.faces.indices.end(), t.begin(), t.end());
+  return run(in);
+}
+
+}  // namespace sfx

@@ -1,0 +1,268 @@
+#include <sfx/diagram_io.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include <zlib.h>
+
+#include <sfx/error.hpp>
+#include <sfx/persistence.hpp>
+
+namespace sfx {
+
+namespace {
+
+void append_double(std::string& out, double v) {
+  if (std::isinf(v)) {
+    out += v > 0 ? "inf" : "-inf";
+    return;
+  }
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
+  out.append(buf, res.ptr);
+}
+
+std::string show(double v) {
+  std::string s;
+  append_double(s, v);
+  return s;
+}
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+bool iequals(const std::string& a, const char* b) {
+  if (a.size() != std::strlen(b)) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(a[i])) != b[i]) return false;
+  return true;
+}
+
+// One number of a diagram line; infinities spelled inf/infinity with an optional sign.
+bool parse_number(const std::string& token, double& value) {
+  std::string body = token;
+  bool negative = false;
+  if (!body.empty() && (body[0] == '+' || body[0] == '-')) {
+    negative = body[0] == '-';
+    body.erase(0, 1);
+  }
+  if (iequals(body, "inf") || iequals(body, "infinity")) {
+    value = negative ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+    return true;
+  }
+  if (body.empty() || body[0] == '+' || body[0] == '-') return false;
+  if (iequals(body, "nan")) {
+    value = std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
+  double v = 0;
+  auto res = std::from_chars(body.data(), body.data() + body.size(), v);
+  if (res.ec == std::errc::result_out_of_range) {
+    // from_chars leaves v untouched on overflow/underflow: decide from the exponent's sign.
+    const auto e = body.find_first_of("eE");
+    const bool tiny = e != std::string::npos && e + 1 < body.size() && body[e + 1] == '-';
+    v = tiny ? 0.0 : std::numeric_limits<double>::infinity();
+  } else if (res.ec != std::errc() || res.ptr != body.data() + body.size()) {
+    return false;
+  }
+  value = negative ? -v : v;
+  return true;
+}
+
+// Little-endian writer/reader of fixed-width fields.
+void put_u16(std::string& out, std::uint16_t v) {
+  for (int i = 0; i < 2; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
+}
+void put_u32(std::string& out, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
+}
+void put_f64(std::string& out, double d) {
+  std::uint64_t v;
+  std::memcpy(&v, &d, sizeof v);
+  for (int i = 0; i < 8; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
+}
+std::uint64_t get_le(const std::string& in, std::size_t at, int bytes) {
+  std::uint64_t v = 0;
+  for (int i = 0; i < bytes; ++i) v |= std::uint64_t(static_cast<unsigned char>(in[at + i])) << (8 * i);
+  return v;
+}
+double get_f64(const std::string& in, std::size_t at) {
+  const std::uint64_t v = get_le(in, at, 8);
+  double d;
+  std::memcpy(&d, &v, sizeof d);
+  return d;
+}
+
+std::uint32_t crc32_of(const std::string& bytes, std::size_t length) {
+  uLong crc = crc32(0L, Z_NULL, 0);
+  const auto* data = reinterpret_cast<const Bytef*>(bytes.data());
+  std::size_t done = 0;
+  while (done < length) {  // zlib takes uInt lengths
+    const uInt chunk = static_cast<uInt>(std::min<std::size_t>(length - done, 1u << 30));
+    crc = crc32(crc, data + done, chunk);
+    done += chunk;
+  }
+  return static_cast<std::uint32_t>(crc);
+}
+
+constexpr char kMagic[4] = {'S', 'F', 'X', 'D'};
+constexpr std::uint16_t kVersion = 1;
+constexpr std::size_t kHeader = 16, kPoint = 20, kLine = 12, kTrailer = 4;
+
+[[noreturn]] void corrupt(const std::string& what) {
+  throw DataError("size function descriptor: " + what);
+}
+
+}  // namespace
+
+std::string to_diagram_text(const SizeFunction& sf) {
+  std::string out;
+  for (const auto& p : sf.cornerpoints) {
+    std::string line;
+    append_double(line, p.x);
+    line += ' ';
+    append_double(line, p.y);
+    line += '\n';
+    for (std::uint32_t k = 0; k < p.multiplicity; ++k) out += line;
+  }
+  for (const auto& l : sf.cornerlines) {
+    std::string line;
+    append_double(line, l.x);
+    line += " inf\n";
+    for (std::uint32_t k = 0; k < l.multiplicity; ++k) out += line;
+  }
+  return out;
+}
+
+SizeFunction parse_diagram_text(const std::string& text, const std::string& source_name) {
+  SizeFunction sf;
+  std::size_t line_no = 0, pos = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    const std::size_t hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+
+    std::vector<std::string> tokens;
+    for (std::size_t i = 0; i < line.size();) {
+      while (i < line.size() && is_space(line[i])) ++i;
+      std::size_t j = i;
+      while (j < line.size() && !is_space(line[j])) ++j;
+      if (j > i) tokens.push_back(line.substr(i, j - i));
+      i = j;
+    }
+    if (tokens.empty()) continue;
+
+    const std::string where = source_name + ":" + std::to_string(line_no) + ": ";
+    if (tokens.size() != 2)
+      throw DataError(where + "expected two numbers 'birth death' per line, found " +
+                      std::to_string(tokens.size()) + " fields" +
+                      (tokens.size() == 3 ? " (files with a dimension column must be reduced to "
+                                            "dimension 0 and the column removed)"
+                                          : ""));
+    double birth = 0, death = 0;
+    for (int k = 0; k < 2; ++k)
+      if (!parse_number(tokens[k], k == 0 ? birth : death))
+        throw DataError(where + "'" + tokens[k] + "' is not a number (" + (k == 0 ? "birth" : "death") +
+                        " column; use digits, or inf for a cornerline's death)");
+    if (std::isnan(birth) || std::isnan(death))
+      throw DataError(where + "NaN is not a valid birth or death value");
+    if (std::isinf(birth))
+      throw DataError(where + "birth is " + show(birth) + "; a size function's births are finite");
+    if (death < birth)
+      throw DataError(where + "death " + show(death) + " is below birth " + show(birth) +
+                      "; a cornerpoint (x, y) needs x <= y");
+    if (std::isinf(death))
+      sf.cornerlines.push_back({birth, 1});
+    else if (death > birth)
+      sf.cornerpoints.push_back({birth, death, 1});
+  }
+  canonicalize(sf);
+  return sf;
+}
+
+std::string encode_size_function(const SizeFunction& input) {
+  SizeFunction sf = input;
+  canonicalize(sf);  // the format stores the canonical form only
+  if (sf.cornerpoints.size() > std::numeric_limits<std::uint32_t>::max() ||
+      sf.cornerlines.size() > std::numeric_limits<std::uint32_t>::max())
+    throw DataError("size function descriptor: too many entries to encode");
+  std::string out;
+  out.reserve(kHeader + kPoint * sf.cornerpoints.size() + kLine * sf.cornerlines.size() + kTrailer);
+  out.append(kMagic, 4);
+  put_u16(out, kVersion);
+  put_u16(out, 0);
+  put_u32(out, static_cast<std::uint32_t>(sf.cornerpoints.size()));
+  put_u32(out, static_cast<std::uint32_t>(sf.cornerlines.size()));
+  for (const auto& p : sf.cornerpoints) {
+    put_f64(out, p.x);
+    put_f64(out, p.y);
+    put_u32(out, p.multiplicity);
+  }
+  for (const auto& l : sf.cornerlines) {
+    put_f64(out, l.x);
+    put_u32(out, l.multiplicity);
+  }
+  put_u32(out, crc32_of(out, out.size()));
+  return out;
+}
+
+SizeFunction decode_size_function(const std::string& bytes) {
+  if (bytes.size() < kHeader + kTrailer)
+    corrupt("truncated: " + std::to_string(bytes.size()) + " bytes, the smallest valid one has " +
+            std::to_string(kHeader + kTrailer));
+  if (std::memcmp(bytes.data(), kMagic, 4) != 0)
+    corrupt("wrong magic (expected \"SFXD\"): not an sfx size function descriptor");
+  const auto version = static_cast<std::uint16_t>(get_le(bytes, 4, 2));
+  if (version != kVersion)
+    corrupt("format version " + std::to_string(version) + ", this build reads version " +
+            std::to_string(kVersion) + (version > kVersion ? " (written by a newer sfx; upgrade)" : ""));
+  const auto flags = static_cast<std::uint16_t>(get_le(bytes, 6, 2));
+  if (flags != 0) corrupt("unknown flags " + std::to_string(flags) + " (expected 0)");
+  const std::uint64_t points = get_le(bytes, 8, 4), lines = get_le(bytes, 12, 4);
+  const std::uint64_t expected = kHeader + kPoint * points + kLine * lines + kTrailer;
+  if (bytes.size() != expected)
+    corrupt(std::string(bytes.size() < expected ? "truncated" : "trailing bytes") + ": header announces " +
+            std::to_string(points) + " cornerpoints and " + std::to_string(lines) + " cornerlines (" +
+            std::to_string(expected) + " bytes), found " + std::to_string(bytes.size()) + " bytes");
+  const std::size_t crc_at = bytes.size() - kTrailer;
+  const auto stored_crc = static_cast<std::uint32_t>(get_le(bytes, crc_at, 4));
+  if (stored_crc != crc32_of(bytes, crc_at)) corrupt("checksum mismatch: the data is corrupt");
+
+  SizeFunction sf;
+  sf.cornerpoints.resize(points);
+  sf.cornerlines.resize(lines);
+  std::size_t at = kHeader;
+  for (std::size_t i = 0; i < points; ++i, at += kPoint) {
+    Cornerpoint p{get_f64(bytes, at), get_f64(bytes, at + 8), static_cast<std::uint32_t>(get_le(bytes, at + 16, 4))};
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !(p.x < p.y))
+      corrupt("cornerpoint " + std::to_string(i) + " is (" + show(p.x) + ", " + show(p.y) +
+              "), expected finite x < y");
+    if (p.multiplicity == 0) corrupt("cornerpoint " + std::to_string(i) + " has multiplicity 0");
+    if (i > 0) {
+      const auto& q = sf.cornerpoints[i - 1];
+      if (!(q.x < p.x || (q.x == p.x && q.y < p.y)))
+        corrupt("cornerpoint " + std::to_string(i) + " is out of canonical order");
+    }
+    sf.cornerpoints[i] = p;
+  }
+  for (std::size_t i = 0; i < lines; ++i, at += kLine) {
+    Cornerline l{get_f64(bytes, at), static_cast<std::uint32_t>(get_le(bytes, at + 8, 4))};
+    if (!std::isfinite(l.x)) corrupt("cornerline " + std::to_string(i) + " is at x = " + show(l.x));
+    if (l.multiplicity == 0) corrupt("cornerline " + std::to_string(i) + " has multiplicity 0");
+    if (i > 0 && !(sf.cornerlines[i - 1].x < l.x))
+      corrupt("cornerline " + std::to_string(i) + " is out of canonical order");
+    sf.cornerlines[i] = l;
+  }
+  return sf;
+}
+
+}  // namespace sfx

@@ -1,0 +1,40 @@
+// Internal helpers shared by the distance implementations: flat point arrays, input checks and
+// the cornerline part of the distances.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <sfx/size_function.hpp>
+
+namespace sfx::detail {
+
+// The cornerpoints that count (x < y, multiplicity > 0) as flat arrays; half = (y − x)/2 is the
+// max-norm cost of sending the point to the diagonal.
+struct PointSet {
+  std::vector<double> x, y, half;
+  std::vector<std::uint32_t> mult;
+
+  std::size_t size() const { return x.size(); }
+  void clear() {
+    x.clear();
+    y.clear();
+    half.clear();
+    mult.clear();
+  }
+};
+
+// Validates `sf` (throws sfx::Error naming `context`) and fills `out`.
+void collect_points(const SizeFunction& sf, const char* context, PointSet& out);
+
+// Validates the cornerlines of `sf` (finite x).
+void check_lines(const SizeFunction& sf, const char* context);
+
+// Cornerlines as a sorted sequence of (x, multiplicity) without zero multiplicities.
+void sorted_lines(const SizeFunction& sf, std::vector<Cornerline>& out);
+
+// Matching of two sorted cornerline sequences in order: max |a_i − b_i| (power < 0) or
+// Σ |a_i − b_i|^power. +inf if the counts (with multiplicity) differ.
+double line_matching_cost(const std::vector<Cornerline>& a, const std::vector<Cornerline>& b, double power);
+
+}  // namespace sfx::detail

@@ -1,0 +1,169 @@
+// p-Wasserstein distance: exact Hungarian algorithm on the augmented cost matrix for small
+// diagrams, Hera's auction for large ones.
+#include <sfx/distances.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <sfx/error.hpp>
+
+#include "persistence/auction.hpp"
+#include "persistence/diagram_points.hpp"
+
+namespace sfx {
+
+namespace {
+
+struct Scratch {
+  detail::PointSet a, b;
+  std::vector<Cornerline> la, lb;
+  std::vector<double> ax, ay, adiag, bx, by, bdiag, cost, u, v, minv;
+  std::vector<int> match, way;
+  std::vector<char> used;
+};
+
+double ground(double dx, double dy, double q) {
+  dx = std::fabs(dx);
+  dy = std::fabs(dy);
+  if (std::isinf(q)) return std::max(dx, dy);
+  if (q == 1) return dx + dy;
+  if (q == 2) return std::hypot(dx, dy);
+  return std::pow(std::pow(dx, q) + std::pow(dy, q), 1 / q);
+}
+
+double power(double d, double p) { return p == 1 ? d : (p == 2 ? d * d : std::pow(d, p)); }
+
+// Units (points expanded by multiplicity) with their diagonal cost^p.
+void expand(const detail::PointSet& s, double p, double diag_factor, std::vector<double>& x, std::vector<double>& y,
+            std::vector<double>& diag) {
+  x.clear();
+  y.clear();
+  diag.clear();
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::uint32_t k = 0; k < s.mult[i]; ++k) {
+      x.push_back(s.x[i]);
+      y.push_back(s.y[i]);
+      diag.push_back(power(s.half[i] * diag_factor, p));
+    }
+}
+
+// Minimum-cost perfect assignment on the square (n+m) × (n+m) matrix
+//   [ c(a_i, b_j)^p   diag(a_i)^p ]
+//   [ diag(b_j)^p     0           ]
+// (Hungarian algorithm with potentials, O(N^3)); returns the sum of the chosen costs.
+double hungarian(Scratch& s, double p, double q) {
+  const std::size_t n = s.ax.size(), m = s.bx.size(), N = n + m;
+  s.cost.resize(N * N);
+  for (std::size_t i = 0; i < N; ++i) {
+    double* row = s.cost.data() + i * N;
+    for (std::size_t j = 0; j < N; ++j) {
+      if (i < n && j < m)
+        row[j] = power(ground(s.ax[i] - s.bx[j], s.ay[i] - s.by[j], q), p);
+      else if (i < n)
+        row[j] = s.adiag[i];
+      else if (j < m)
+        row[j] = s.bdiag[j];
+      else
+        row[j] = 0;
+    }
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  // 1-based potentials; match[j] = row assigned to column j (0 = none).
+  s.u.assign(N + 1, 0);
+  s.v.assign(N + 1, 0);
+  s.match.assign(N + 1, 0);
+  s.way.assign(N + 1, 0);
+  for (std::size_t i = 1; i <= N; ++i) {
+    s.match[0] = static_cast<int>(i);
+    std::size_t j0 = 0;
+    s.minv.assign(N + 1, inf);
+    s.used.assign(N + 1, 0);
+    do {
+      s.used[j0] = 1;
+      const std::size_t i0 = static_cast<std::size_t>(s.match[j0]);
+      double delta = inf;
+      std::size_t j1 = 0;
+      const double* row = s.cost.data() + (i0 - 1) * N;
+      for (std::size_t j = 1; j <= N; ++j) {
+        if (s.used[j]) continue;
+        const double cur = row[j - 1] - s.u[i0] - s.v[j];
+        if (cur < s.minv[j]) {
+          s.minv[j] = cur;
+          s.way[j] = static_cast<int>(j0);
+        }
+        if (s.minv[j] < delta) {
+          delta = s.minv[j];
+          j1 = j;
+        }
+      }
+      for (std::size_t j = 0; j <= N; ++j) {
+        if (s.used[j]) {
+          s.u[static_cast<std::size_t>(s.match[j])] += delta;
+          s.v[j] -= delta;
+        } else {
+          s.minv[j] -= delta;
+        }
+      }
+      j0 = j1;
+    } while (s.match[j0] != 0);
+    do {
+      const std::size_t j1 = static_cast<std::size_t>(s.way[j0]);
+      s.match[j0] = s.match[j1];
+      j0 = j1;
+    } while (j0 != 0);
+  }
+  double total = 0;
+  for (std::size_t j = 1; j <= N; ++j)
+    total += s.cost[(static_cast<std::size_t>(s.match[j]) - 1) * N + (j - 1)];
+  return total;
+}
+
+std::string show(double v) { return std::to_string(v); }
+
+}  // namespace
+
+double wasserstein_distance(const SizeFunction& a, const SizeFunction& b, double p,
+                            const WassersteinOptions& options) {
+  if (!(p >= 1) || !std::isfinite(p))
+    throw Error("wasserstein_distance: p = " + show(p) + ", expected a finite p >= 1 (p = inf is the "
+                "matching distance)");
+  const double q = options.internal_p;
+  if (!(q >= 1))
+    throw Error("wasserstein_distance: internal_p = " + show(q) + ", expected q >= 1 or +inf (max-norm)");
+  if (!(options.auction_relative_error > 0))
+    throw Error("wasserstein_distance: auction_relative_error must be > 0");
+
+  thread_local Scratch s;
+  detail::collect_points(a, "wasserstein_distance (first size function)", s.a);
+  detail::collect_points(b, "wasserstein_distance (second size function)", s.b);
+  detail::check_lines(a, "wasserstein_distance (first size function)");
+  detail::check_lines(b, "wasserstein_distance (second size function)");
+  detail::sorted_lines(a, s.la);
+  detail::sorted_lines(b, s.lb);
+  const double lines = detail::line_matching_cost(s.la, s.lb, p);
+  if (std::isinf(lines)) return lines;
+
+  // The L_q distance from (x, y) to the diagonal is ((y − x)/2)·2^(1/q).
+  const double diag_factor = std::isinf(q) ? 1.0 : std::pow(2.0, 1 / q);
+  std::uint64_t units = 0;
+  for (auto mlt : s.a.mult) units += mlt;
+  for (auto mlt : s.b.mult) units += mlt;
+
+  double finite = 0;
+  if (s.a.size() == 0 || s.b.size() == 0) {
+    for (const auto* set : {&s.a, &s.b})
+      for (std::size_t i = 0; i < set->size(); ++i)
+        finite += static_cast<double>(set->mult[i]) * power(set->half[i] * diag_factor, p);
+  } else if (units <= options.exact_limit) {
+    expand(s.a, p, diag_factor, s.ax, s.ay, s.adiag);
+    expand(s.b, p, diag_factor, s.bx, s.by, s.bdiag);
+    finite = hungarian(s, p, q);
+  } else {
+    finite = detail::auction_wasserstein_cost(s.a, s.b, p, q, options.auction_relative_error);
+  }
+  return std::pow(finite + lines, 1 / p);
+}
+
+}  // namespace sfx

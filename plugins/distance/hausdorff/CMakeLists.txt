@@ -1,0 +1,1 @@
+sfx_add_plugin(hausdorff SOURCES hausdorff.cpp)

@@ -1,0 +1,1 @@
+sfx_add_plugin(wasserstein SOURCES wasserstein.cpp)

@@ -1,0 +1,1 @@
+sfx_add_plugin(barycenter-distance SOURCES barycenter_distance.cpp)

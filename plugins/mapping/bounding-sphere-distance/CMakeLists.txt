@@ -1,0 +1,1 @@
+sfx_add_plugin(bounding-sphere-distance SOURCES bounding_sphere_distance.cpp)

@@ -1,0 +1,1 @@
+sfx_add_plugin(curvature-geodesic SOURCES curvature_geodesic.cpp)

@@ -1,0 +1,1 @@
+sfx_add_plugin(integral-geodesic SOURCES integral_geodesic.cpp)

@@ -1,0 +1,1 @@
+sfx_add_plugin(area SOURCES area.cpp)

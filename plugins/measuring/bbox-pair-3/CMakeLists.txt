@@ -1,0 +1,1 @@
+sfx_add_plugin(bbox-pair-3 SOURCES bbox_pair_3.cpp)

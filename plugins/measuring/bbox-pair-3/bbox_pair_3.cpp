@@ -1,0 +1,34 @@
+// Measuring function `bbox-pair-3`: distance of the node from the nearer of the bounding-box
+// face centres P5, P6 (paper 4.3). The algorithm is in sfx/measures.hpp.
+#include <sfx/measures.hpp>
+#include <sfx/plugin.hpp>
+
+namespace {
+
+using namespace sfx;
+
+class BboxPair3 final : public MeasuringFunction {
+ public:
+  explicit BboxPair3(const Params&) {}
+  std::vector<double> evaluate(const SizeGraphInput& input) const override {
+    return bounding_box_pair_distances(input.mesh, input.graph, 3);
+  }
+};
+
+}  // namespace
+
+SFX_PLUGIN_LIBRARY(bbox_pair_3, "1.0.0") {
+  registrar.add(sfx::make_measuring_plugin<BboxPair3>({
+      "bbox-pair-3", "1.0.0",
+      "distance of the node from the nearer of the bounding-box face centres P5, P6 (paper 4.3)",
+      "phi(v_R) = phi_{P5,P6}(v_R) = min(|v_R - P5|, |v_R - P6|), where v_R is the node's "
+      "embedding (Region::barycenter) and P1..P6 are the centres of the faces of the minimal "
+      "oriented bounding box of the mesh (CGAL::oriented_bounding_box), ordered by increasing "
+      "face area, so that (P5, P6) is the largest pair of opposite faces. The box is computed "
+      "once per evaluation. Invariances: translation and uniform scaling (mesh normalization), "
+      "rotation (the box turns with the mesh) when the skeletal graph is invariant; taking the "
+      "nearer of the two opposite faces gives invariance under the axial symmetries of the box "
+      "(paper 4.3). Not stable when two face areas are nearly equal: their order, hence the pair,"
+      " may swap.",
+      {}}));
+}

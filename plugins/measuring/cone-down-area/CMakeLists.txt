@@ -1,0 +1,1 @@
+sfx_add_plugin(cone-down-area SOURCES cone_down_area.cpp)

@@ -1,0 +1,35 @@
+// Measuring function `cone-down-area`: pseudo-cone area over the descending boundary B-(R)
+// (paper 4.3). The algorithm is in sfx/measures.hpp.
+#include <sfx/measures.hpp>
+#include <sfx/plugin.hpp>
+
+namespace {
+
+using namespace sfx;
+
+class ConeDownArea final : public MeasuringFunction {
+ public:
+  explicit ConeDownArea(const Params&) {}
+  std::vector<double> evaluate(const SizeGraphInput& input) const override {
+    return boundary_cone_areas(input.graph, BoundarySide::descending);
+  }
+};
+
+}  // namespace
+
+SFX_PLUGIN_LIBRARY(cone_down_area, "1.0.0") {
+  registrar.add(sfx::make_measuring_plugin<ConeDownArea>({
+      "cone-down-area", "1.0.0",
+      "pseudo-cone area over the descending boundary B-(R) (paper 4.3)",
+      "phi(v_R) = sum over the components B_i of B-(R) (descending contours: R is the upper "
+      "region) of the lateral area of the pseudo-cone whose base is the closed polyline of B_i "
+      "and whose vertex is the barycenter of B_i (the length-weighted centroid of the polyline): "
+      "sum over consecutive polyline points p_k, p_k+1 of area(triangle(apex, p_k, p_k+1)). For a"
+      " planar contour the cone is flat and the value is the area the contour encloses (pi r^2 "
+      "for a circle). Zero on minima and maxima, as boundary-down-length. Invariances: the mesh "
+      "is normalized into the unit sphere before any plugin runs, so the value is invariant under"
+      " translation and uniform scaling of the input; it depends only on Euclidean distances and "
+      "areas, so it is invariant under rotations and reflections as well, whenever the skeletal "
+      "graph itself is (i.e. the mapping function f is invariant).",
+      {}}));
+}

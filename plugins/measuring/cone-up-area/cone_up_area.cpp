@@ -1,0 +1,35 @@
+// Measuring function `cone-up-area`: pseudo-cone area over the ascending boundary B+(R) (paper
+// 4.3). The algorithm is in sfx/measures.hpp.
+#include <sfx/measures.hpp>
+#include <sfx/plugin.hpp>
+
+namespace {
+
+using namespace sfx;
+
+class ConeUpArea final : public MeasuringFunction {
+ public:
+  explicit ConeUpArea(const Params&) {}
+  std::vector<double> evaluate(const SizeGraphInput& input) const override {
+    return boundary_cone_areas(input.graph, BoundarySide::ascending);
+  }
+};
+
+}  // namespace
+
+SFX_PLUGIN_LIBRARY(cone_up_area, "1.0.0") {
+  registrar.add(sfx::make_measuring_plugin<ConeUpArea>({
+      "cone-up-area", "1.0.0",
+      "pseudo-cone area over the ascending boundary B+(R) (paper 4.3)",
+      "phi(v_R) = sum over the components B_i of B+(R) (ascending contours: R is the lower "
+      "region) of the lateral area of the pseudo-cone whose base is the closed polyline of B_i "
+      "and whose vertex is the barycenter of B_i (the length-weighted centroid of the polyline): "
+      "sum over consecutive polyline points p_k, p_k+1 of area(triangle(apex, p_k, p_k+1)). For a"
+      " planar contour the cone is flat and the value is the area the contour encloses (pi r^2 "
+      "for a circle). Zero on minima and maxima, as boundary-up-length. Invariances: the mesh is "
+      "normalized into the unit sphere before any plugin runs, so the value is invariant under "
+      "translation and uniform scaling of the input; it depends only on Euclidean distances and "
+      "areas, so it is invariant under rotations and reflections as well, whenever the skeletal "
+      "graph itself is (i.e. the mapping function f is invariant).",
+      {}}));
+}

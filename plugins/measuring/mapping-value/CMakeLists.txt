@@ -1,0 +1,1 @@
+sfx_add_plugin(mapping-value SOURCES mapping_value.cpp)

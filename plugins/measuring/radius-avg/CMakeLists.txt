@@ -1,0 +1,1 @@
+sfx_add_plugin(radius-avg SOURCES radius_avg.cpp)

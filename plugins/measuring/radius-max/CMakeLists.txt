@@ -1,0 +1,1 @@
+sfx_add_plugin(radius-max SOURCES radius_max.cpp)

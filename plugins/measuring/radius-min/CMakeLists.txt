@@ -1,0 +1,1 @@
+sfx_add_plugin(radius-min SOURCES radius_min.cpp)

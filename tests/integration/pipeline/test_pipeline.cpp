@@ -1,0 +1,208 @@
+// End-to-end runs of the executor on small real datasets: outputs, cache reuse, exact
+// invalidation, dataset faults, determinism.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <boost/filesystem.hpp>
+#include <nlohmann/json.hpp>
+
+#include <sfx/experiment.hpp>
+#include <sfx/pipeline.hpp>
+#include <sfx/registry.hpp>
+
+namespace sfx::testing {
+void register_builtin_plugins(sfx::Registrar& registrar);
+}
+
+namespace fs = boost::filesystem;
+
+namespace {
+
+fs::path temp_dir(const std::string& tag) {
+  fs::path d = fs::temp_directory_path() / ("sfx-pipeline-" + tag + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string real_mesh(int id) { return std::string(SFX_DATASET_DIR) + "/meshes/" + std::to_string(id) + ".off.gz"; }
+
+// Four models of each of three SHREC classes, by absolute path.
+std::string small_classes(const fs::path& dir, const std::vector<std::pair<std::string, std::string>>& extra = {}) {
+  std::ostringstream csv;
+  csv << "file,class\n";
+  for (int base : {1, 21, 121})
+    for (int k = 0; k < 4; ++k)
+      csv << real_mesh(base + k) << "," << (base == 1 ? "human" : base == 21 ? "cup" : "octopus") << "\n";
+  for (const auto& [file, klass] : extra) csv << file << "," << klass << "\n";
+  std::ofstream((dir / "classes.csv").string()) << csv.str();
+  return (dir / "classes.csv").string();
+}
+
+std::string experiment_text(const fs::path& dir, const std::string& samples = "8") {
+  return "sfx: 1\nname: t\ndataset: {root: " + dir.string() + ", classes: classes.csv}\n"
+         "mappings:\n  f1: barycenter-distance\n  f3: {plugin: integral-geodesic, params: {samples: " + samples + "}}\n"
+         "measurings:\n  area: area\n  rmin: radius-min\n"
+         "distances:\n  match: matching\n"
+         "sweep: {mappings: all, measurings: all, distance: match, training: {per_class: 2, seed: 3}, combine: {top_k: 2}}\n"
+         "output: {dir: " + (dir / "out").string() + ", report: false}\n";
+}
+
+struct Run {
+  sfx::RunResult result;
+  nlohmann::json json;
+};
+
+Run run(const std::string& text, const fs::path& dir, int threads = 2, bool strict = false) {
+  sfx::PluginRegistry registry;
+  registry.add_static(&sfx::testing::register_builtin_plugins);
+  auto ex = sfx::parse_experiment_text(text, (dir / "exp.yaml").string());
+  sfx::resolve_experiment(ex, registry);
+  sfx::RunOptions opts;
+  opts.threads = threads;
+  opts.quiet = true;
+  opts.strict = strict;
+  opts.log = [](const std::string&) {};
+  Run r{sfx::run_experiment(ex, registry, opts), {}};
+  std::ifstream in((dir / "out" / "results.json").string());
+  if (in) r.json = nlohmann::json::parse(in);
+  return r;
+}
+
+const sfx::DescriptorResult& descriptor(const sfx::RunResult& r, const std::string& id) {
+  for (const auto& d : r.descriptors)
+    if (d.descriptor.id() == id) return d;
+  FAIL("no descriptor " << id);
+  throw;
+}
+
+}  // namespace
+
+TEST_CASE("a run writes every output, a rerun computes nothing, a changed parameter recomputes only its part",
+          "[pipeline]") {
+  const auto dir = temp_dir("cache");
+  small_classes(dir);
+  auto first = run(experiment_text(dir), dir);
+  REQUIRE(first.result.exit_code == 0);
+  CHECK(first.result.failures.empty());
+  CHECK(first.result.computed == 12 * 4);
+  CHECK(first.result.cached == 0);
+  for (const char* f : {"results.json", "metrics.csv", "per_class.csv", "sweep.csv", "cache.sqlite"})
+    CHECK(fs::exists(dir / "out" / f));
+  CHECK(fs::exists(dir / "out" / "matrices" / "f3__rmin__match.txt"));
+  CHECK(fs::exists(dir / "out" / "matrices" / "f3__rmin__match.bin"));
+  CHECK(fs::exists(dir / "out" / "diagrams" / "f3__rmin__match" / "1.txt"));
+  REQUIRE(first.json["descriptors"].size() == 4);
+  for (const auto& d : first.json["descriptors"]) {
+    const double pr = d["metrics"]["pr_area"];
+    CHECK(pr > 0.0);
+    CHECK(pr <= 1.0);
+    CHECK(d["mean_descriptor_bytes"].get<double>() <= 1024);
+  }
+  // Matrices are symmetric with a zero diagonal; a model is at distance 0 from itself only.
+  const auto& m = descriptor(first.result, "f1/area/match").matrix;
+  for (std::size_t i = 0; i < m.count; ++i) {
+    CHECK(m(i, i) == 0);
+    for (std::size_t j = 0; j < m.count; ++j) CHECK(m(i, j) == m(j, i));
+  }
+  // Sweep: two training models per class, ranked, best first.
+  REQUIRE(first.json["sweep"]["ranking"].size() == 4);
+  CHECK(first.json["sweep"]["training_models"].size() == 6);
+  CHECK(first.json["sweep"]["test_models"] == 6);
+  // The cycles of each graph equal the mesh's genus (stats.csv of the dataset).
+  std::map<std::string, int> genus;
+  {
+    std::ifstream stats(std::string(SFX_DATASET_DIR) + "/stats.csv");
+    std::string line;
+    std::getline(stats, line);
+    while (std::getline(stats, line)) {
+      std::vector<std::string> cols;
+      std::stringstream ls(line);
+      for (std::string c; std::getline(ls, c, ',');) cols.push_back(c);
+      genus[std::string(SFX_DATASET_DIR) + "/" + cols[0]] = std::stoi(cols[7]);
+    }
+  }
+  for (const auto& model : first.json["dataset"]["models"]) {
+    REQUIRE(genus.count(model["name"]));
+    for (const auto& [id, g] : model["graphs"].items()) CHECK(g["cycles"] == genus[model["name"]]);
+  }
+
+  auto second = run(experiment_text(dir), dir);
+  CHECK(second.result.computed == 0);
+  CHECK(second.result.cached == 12 * 4);
+  auto strip = [](nlohmann::json j) {
+    j.erase("timings");
+    j.erase("cache");
+    return j;
+  };
+  CHECK(strip(first.json) == strip(second.json));
+
+  // f3's parameter changes: exactly the f3 size functions (9 models × 2 measurings) are recomputed.
+  auto third = run(experiment_text(dir, "12"), dir);
+  CHECK(third.result.computed == 12 * 2);
+  CHECK(third.result.cached == 12 * 2);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a dataset with broken models completes for the good ones, lists each failure, and exits 3",
+          "[pipeline][faults]") {
+  const auto dir = temp_dir("faults");
+  std::ofstream((dir / "empty.off").string()) << "";
+  std::ofstream((dir / "truncated.off").string()) << "OFF\n4 4 0\n0 0 0\n1 0 0\n";
+  std::ofstream((dir / "nan.off").string()) << "OFF\n4 4 0\n0 0 0\n1 0 0\n0 nan 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  std::ofstream((dir / "open.off").string()) << "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n";
+  small_classes(dir, {{(dir / "missing.off").string(), "cup"},
+                      {(dir / "empty.off").string(), "cup"},
+                      {(dir / "truncated.off").string(), "human"},
+                      {(dir / "nan.off").string(), "human"},
+                      {(dir / "open.off").string(), "octopus"}});
+  auto bad = run(experiment_text(dir), dir);
+  CHECK(bad.result.exit_code == 3);
+  REQUIRE(bad.result.failures.size() == 5);
+  for (const auto& f : bad.result.failures) {
+    CHECK(f.stage == "load");
+    CHECK_FALSE(f.message.empty());
+  }
+  REQUIRE(bad.json["failures"].size() == 5);
+
+  // The good models' results equal those of a run without the bad ones.
+  const auto clean_dir = temp_dir("clean");
+  small_classes(clean_dir);
+  auto clean = run(experiment_text(clean_dir), clean_dir);
+  REQUIRE(clean.result.exit_code == 0);
+  for (const auto& id : {"f1/area/match", "f3/rmin/match"}) {
+    const auto& a = descriptor(bad.result, id);
+    const auto& b = descriptor(clean.result, id);
+    CHECK(a.models.size() == b.models.size());
+    CHECK(a.matrix.values == b.matrix.values);
+    CHECK(a.metrics.pr_area == b.metrics.pr_area);
+  }
+
+  // --strict stops at the first failure.
+  auto strict = run(experiment_text(dir), dir, 1, true);
+  CHECK(strict.result.exit_code == 1);
+  CHECK_FALSE(strict.result.failures.empty());
+  fs::remove_all(dir);
+  fs::remove_all(clean_dir);
+}
+
+TEST_CASE("results do not depend on the thread count", "[pipeline][determinism]") {
+  const auto dir1 = temp_dir("j1"), dir2 = temp_dir("j2");
+  small_classes(dir1);
+  small_classes(dir2);
+  auto a = run(experiment_text(dir1), dir1, 1);
+  auto b = run(experiment_text(dir2), dir2, 2);
+  for (auto* j : {&a.json, &b.json}) {
+    j->erase("timings");
+    (*j)["dataset"].erase("root");
+    (*j)["experiment"].erase("file");
+  }
+  CHECK(a.json.dump() == b.json.dump());
+  fs::remove_all(dir1);
+  fs::remove_all(dir2);
+}

@@ -1,0 +1,139 @@
+#include "sample_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <sfx/distances.hpp>
+#include <sfx/retrieval.hpp>
+
+#include "experiment/outputs.hpp"
+
+namespace sfx::testing {
+
+namespace {
+
+// Deterministic noise in [-1, 1].
+double wobble(std::size_t a, std::size_t b, std::size_t c) {
+  return std::sin(12.9898 * static_cast<double>(a) + 78.233 * static_cast<double>(b) + 37.719 * static_cast<double>(c));
+}
+
+// Class c's pattern: c + 2 cornerpoints on a staircase, one of them of multiplicity 2 for class 1.
+SizeFunction pattern(int label, std::size_t model, std::size_t descriptor, double noise) {
+  SizeFunction sf;
+  const std::size_t points = label < 0 ? 3 : static_cast<std::size_t>(label) + 2;
+  for (std::size_t p = 0; p < points; ++p) {
+    const double x = 0.1 * static_cast<double>(p) + 0.05 * label + noise * 0.04 * wobble(model, descriptor, p);
+    const double gap = (0.15 + 0.12 * static_cast<double>(label + 1)) * std::exp(0.1 * noise * wobble(descriptor, model, p + 7));
+    const double y = x + gap;
+    sf.cornerpoints.push_back({x, y, static_cast<std::uint32_t>(label == 1 && p == 0 ? 2 : 1)});
+  }
+  std::sort(sf.cornerpoints.begin(), sf.cornerpoints.end(),
+            [](const Cornerpoint& a, const Cornerpoint& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  sf.cornerlines.push_back({-0.05 + noise * 0.01 * wobble(model, model, descriptor), 1});
+  return sf;
+}
+
+RetrievalMetrics evaluate_on(const DistanceMatrix& m, const std::vector<int>& labels, const std::vector<std::size_t>& subset,
+                             const std::vector<std::size_t>& ranks) {
+  const std::size_t n = subset.size();
+  std::vector<double> d(n * n);
+  RetrievalInput in;
+  in.n = n;
+  for (std::size_t a = 0; a < n; ++a) {
+    in.labels.push_back(labels[subset[a]]);
+    for (std::size_t b = 0; b < n; ++b) d[a * n + b] = m(subset[a], subset[b]);
+  }
+  in.distances = d.data();
+  return evaluate_retrieval(in, ranks);
+}
+
+}  // namespace
+
+SampleRun make_sample_run(bool sweep, std::size_t per_class) {
+  SampleRun s;
+  Experiment& ex = s.experiment;
+  ex.name = "report sample <demo> & friends";
+  ex.path = "/configs/report-sample.yaml";
+  RunResult& r = s.run;
+  Dataset& ds = r.dataset;
+  ds.root = "/data/sample";
+  ds.class_names = {"sphere", "torus", "hand</script><b>", "chair & table"};
+  for (int c = 0; c < 4; ++c)
+    for (std::size_t k = 0; k < per_class; ++k)
+      ds.models.push_back({"c" + std::to_string(c) + "/m" + std::to_string(k) + ".off", "", c});
+  ds.models.push_back({"extra/distractor.off", "", -1});
+  ds.models.push_back({"extra/broken.off", "", 0});
+  const std::size_t broken = ds.models.size() - 1;
+  r.failures.push_back({ds.models[broken].name, "load", "", "extra/broken.off: face 12 refers to vertex 99 of 40"});
+
+  std::vector<std::size_t> ok;
+  for (std::size_t i = 0; i < ds.models.size(); ++i)
+    if (i != broken) ok.push_back(i);
+  const std::vector<std::size_t> ranks = {5, 10, 15, 20};
+  const char* ids[3][3] = {{"f1", "area", "match"}, {"f2", "rmin", "match"}, {"f3", "rmin", "match"}};
+  const double noise[3] = {1.0, 3.0, 8.0};
+  for (std::size_t d = 0; d < 3; ++d) {
+    DescriptorResult res;
+    res.descriptor = {ids[d][0], ids[d][1], ids[d][2]};
+    ex.descriptors.push_back(res.descriptor);
+    res.models = ok;
+    for (std::size_t i : ok) {
+      SizeFunction sf = pattern(ds.models[i].label, i, d, noise[d]);
+      if (i == 3 && d == 0) sf.cornerlines.push_back({0.5, 1});  // two components: +inf to every other model
+      res.size_functions.push_back(sf);
+    }
+    res.matrix = distance_matrix(res.size_functions, matching_distance, 1);
+    std::vector<int> labels;
+    for (std::size_t i : ok) labels.push_back(ds.models[i].label);
+    std::vector<std::size_t> all(ok.size());
+    std::iota(all.begin(), all.end(), 0);
+    res.metrics = evaluate_on(res.matrix, labels, all, ranks);
+    r.descriptors.push_back(std::move(res));
+  }
+  r.computed = 3 * ok.size() - 5;
+  r.cached = 5;
+  r.stage_seconds = {{"load", 0.42}, {"mapping", 3.5}, {"distances", 0.25}, {"evaluation", 0.05}, {"total", 4.6}};
+  r.exit_code = 3;
+
+  if (sweep) {
+    SweepResult& sw = r.sweep;
+    sw.enabled = true;
+    sw.criterion = "pr_area";
+    std::vector<int> labels;
+    for (std::size_t i : ok) labels.push_back(ds.models[i].label);
+    std::vector<std::size_t> train_pos, test_pos;  // positions in `ok`
+    for (std::size_t a = 0; a < ok.size(); ++a) {
+      const std::size_t i = ok[a];
+      const bool train = ds.models[i].label >= 0 && i % per_class < 2;
+      (train ? train_pos : test_pos).push_back(a);
+      (train ? sw.training_models : sw.test_models).push_back(i);
+    }
+    for (const auto& res : r.descriptors) {
+      SweepEntry e;
+      e.descriptor = res.descriptor.id();
+      e.training = evaluate_on(res.matrix, labels, train_pos, ranks);
+      e.test = evaluate_on(res.matrix, labels, test_pos, ranks);
+      e.training_score = criterion_value(e.training, sw.criterion);
+      sw.ranking.push_back(e);
+    }
+    std::stable_sort(sw.ranking.begin(), sw.ranking.end(),
+                     [](const SweepEntry& a, const SweepEntry& b) { return a.training_score > b.training_score; });
+    sw.combined_of = {sw.ranking[0].descriptor, sw.ranking[1].descriptor};
+    sw.combined_weights = {0.6, 0.4};
+    const auto find = [&](const std::string& id) {
+      return std::find_if(r.descriptors.begin(), r.descriptors.end(),
+                          [&](const DescriptorResult& d) { return d.descriptor.id() == id; });
+    };
+    const DistanceMatrix& m0 = find(sw.combined_of[0])->matrix;
+    const DistanceMatrix& m1 = find(sw.combined_of[1])->matrix;
+    sw.combined_matrix.count = m0.count;
+    for (std::size_t e = 0; e < m0.values.size(); ++e)
+      sw.combined_matrix.values.push_back(0.6 * m0.values[e] + 0.4 * m1.values[e]);
+    sw.combined_test = evaluate_on(sw.combined_matrix, labels, test_pos, ranks);
+  }
+  s.results = detail::results_json(ex, r, {});
+  return s;
+}
+
+}  // namespace sfx::testing

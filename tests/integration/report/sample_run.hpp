@@ -1,0 +1,26 @@
+// A small, complete run assembled by hand from real libsfx pieces (matching distance, distance
+// matrices, retrieval evaluation, results_json), to render reports without meshes or plugins.
+#pragma once
+
+#include <cstddef>
+
+#include <nlohmann/json.hpp>
+
+#include <sfx/experiment.hpp>
+#include <sfx/pipeline.hpp>
+
+namespace sfx::testing {
+
+struct SampleRun {
+  Experiment experiment;
+  RunResult run;
+  nlohmann::ordered_json results;  // exactly what `sfx run` hands to render_report
+};
+
+// 4 classes x `per_class` models plus one distractor; three descriptors whose size functions are
+// the class's pattern perturbed by more and more noise; one failed model; one model with two
+// cornerlines (so +inf distances); with `sweep`, a ranking on 2 training models per class and a
+// combination of the best two. Class names hold '<', '&' and "</script>" to test escaping.
+SampleRun make_sample_run(bool sweep = true, std::size_t per_class = 5);
+
+}  // namespace sfx::testing

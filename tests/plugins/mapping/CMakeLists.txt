@@ -1,0 +1,9 @@
+# Geodesics, feature points and the four mapping-function plugins (paper §4.2).
+sfx_add_test(test_mapping
+  SOURCES test_geodesic.cpp test_features.cpp test_mapping_plugins.cpp mapping_support.cpp
+  LIBRARIES sfx_builtin_plugins)
+# The same four functions on all 400 real meshes (one ctest per class).
+sfx_add_test(test_mapping_dataset
+  SOURCES test_mapping_dataset.cpp mapping_support.cpp
+  LIBRARIES sfx_builtin_plugins
+  LABELS dataset)

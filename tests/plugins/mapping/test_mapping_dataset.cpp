@@ -1,0 +1,94 @@
+// All four mapping functions on every mesh of the SHREC 2007 watertight dataset (label: dataset).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <sfx/bounding.hpp>
+#include <sfx/mesh_io.hpp>
+
+#include "mapping_support.hpp"
+
+using namespace sfx;
+
+namespace {
+
+std::vector<std::string> meshes_of_class(const std::string& cls) {
+  std::ifstream in(std::string(SFX_DATASET_DIR) + "/classes.csv");
+  REQUIRE(in.good());
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> files;
+  while (std::getline(in, line)) {
+    const auto comma = line.find(',');
+    if (comma != std::string::npos && line.substr(comma + 1) == cls) files.push_back(line.substr(0, comma));
+  }
+  return files;
+}
+
+void check_class(const std::string& cls) {
+  const std::vector<std::string> files = meshes_of_class(cls);
+  REQUIRE(files.size() == 20);
+  const char* names[] = {"barycenter-distance", "bounding-sphere-distance", "integral-geodesic",
+                         "curvature-geodesic"};
+  std::vector<std::unique_ptr<MappingFunction>> maps;
+  for (const char* n : names) maps.push_back(sfx::testing::make_builtin_mapping(n));
+  for (const std::string& file : files) {
+    const TriangleMesh mesh = load_mesh(std::string(SFX_DATASET_DIR) + "/" + file);
+    for (std::size_t m = 0; m < maps.size(); ++m) {
+      INFO(file << ", " << names[m]);
+      const ScalarField f = maps[m]->evaluate(mesh);
+      REQUIRE(f.size() == mesh.vertex_count());
+      REQUIRE(std::all_of(f.values.begin(), f.values.end(), [](double x) { return std::isfinite(x); }));
+      const auto [lo, hi] = std::minmax_element(f.values.begin(), f.values.end());
+      switch (m) {
+        case 0:  // distances inside the unit sphere, not all equal
+          CHECK(*lo >= 0);
+          CHECK(*hi <= 2 + 1e-9);
+          CHECK(*hi > *lo);
+          break;
+        case 1:  // the mesh was normalized into its minimal enclosing sphere: max f2 = 1
+          CHECK(*hi == Approx(1.0).margin(1e-9));
+          break;
+        case 2:
+          CHECK(*lo == 0.0);
+          CHECK(*hi == 1.0);
+          break;
+        case 3:  // 0 exactly at the feature points, negative elsewhere, within the geodesic diameter
+          CHECK(*hi == 0.0);
+          CHECK(*lo < 0);
+          CHECK(*lo > -10);
+          break;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+#define SFX_MAPPING_DATASET_CLASS(cls) \
+  TEST_CASE("mapping functions on every SHREC 2007 " #cls, "[dataset][mapping]") { check_class(#cls); }
+
+SFX_MAPPING_DATASET_CLASS(human)
+SFX_MAPPING_DATASET_CLASS(cup)
+SFX_MAPPING_DATASET_CLASS(glasses)
+SFX_MAPPING_DATASET_CLASS(airplane)
+SFX_MAPPING_DATASET_CLASS(ant)
+SFX_MAPPING_DATASET_CLASS(chair)
+SFX_MAPPING_DATASET_CLASS(octopus)
+SFX_MAPPING_DATASET_CLASS(table)
+SFX_MAPPING_DATASET_CLASS(teddy)
+SFX_MAPPING_DATASET_CLASS(hand)
+SFX_MAPPING_DATASET_CLASS(plier)
+SFX_MAPPING_DATASET_CLASS(fish)
+SFX_MAPPING_DATASET_CLASS(bird)
+SFX_MAPPING_DATASET_CLASS(spring)
+SFX_MAPPING_DATASET_CLASS(armadillo)
+SFX_MAPPING_DATASET_CLASS(bust)
+SFX_MAPPING_DATASET_CLASS(mech)
+SFX_MAPPING_DATASET_CLASS(bearing)
+SFX_MAPPING_DATASET_CLASS(vase)
+SFX_MAPPING_DATASET_CLASS(fourleg)

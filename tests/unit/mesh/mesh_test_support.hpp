@@ -1,0 +1,52 @@
+// Shared helpers for the mesh tests: scratch files, small analytic meshes, the dataset's stats.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <sfx/mesh.hpp>
+
+namespace sfx_test {
+
+// A fresh directory under the system temp dir, removed when the object dies.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::string path(const std::string& name) const;
+  std::string write(const std::string& name, const std::string& content) const;     // returns the path
+  std::string write_gz(const std::string& name, const std::string& content) const;  // gzip-compressed
+
+ private:
+  std::string dir_;
+};
+
+std::string read_text(const std::string& path);
+std::string gzip(const std::string& content);
+
+// Closed, outward-oriented analytic shapes.
+sfx::TriangleMesh tetrahedron();  // corner tetrahedron (0,0,0),(1,0,0),(0,1,0),(0,0,1)
+sfx::TriangleMesh cube();         // [0,1]^3, 12 triangles
+
+std::string to_off(const sfx::TriangleMesh& mesh);
+std::string to_obj(const sfx::TriangleMesh& mesh);
+std::string to_ascii_stl(const sfx::TriangleMesh& mesh);
+std::string to_binary_stl(const sfx::TriangleMesh& mesh);
+std::string to_ascii_ply(const sfx::TriangleMesh& mesh);
+std::string to_binary_ply(const sfx::TriangleMesh& mesh, bool big_endian);
+
+struct DatasetEntry {
+  std::string file;  // relative to the dataset dir, e.g. meshes/1.off.gz
+  std::string cls;
+  std::size_t vertices = 0, faces = 0, edges = 0;
+  int genus = 0;
+};
+std::vector<DatasetEntry> dataset_stats();  // from SFX_DATASET_DIR/stats.csv
+std::string dataset_path(const DatasetEntry& e);
+
+double max_norm(const sfx::TriangleMesh& mesh);
+
+}  // namespace sfx_test

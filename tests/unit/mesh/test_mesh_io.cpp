@@ -1,0 +1,222 @@
+// Reading every format, gzip, writing and round trips, content hashes.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include <sfx/error.hpp>
+#include <sfx/mesh_geometry.hpp>
+#include <sfx/mesh_io.hpp>
+
+#include "mesh_test_support.hpp"
+
+using Catch::Contains;
+using sfx_test::TempDir;
+
+namespace {
+
+sfx::MeshLoadOptions raw() {
+  sfx::MeshLoadOptions o;
+  o.normalize = false;
+  return o;
+}
+
+// Same vertices (within tol) and the same triangles.
+void require_same(const sfx::TriangleMesh& a, const sfx::TriangleMesh& b, double tol) {
+  REQUIRE(a.vertices.size() == b.vertices.size());
+  REQUIRE(a.triangles.size() == b.triangles.size());
+  for (std::size_t i = 0; i < a.vertices.size(); ++i) REQUIRE(sfx::distance(a.vertices[i], b.vertices[i]) <= tol);
+  for (std::size_t i = 0; i < a.triangles.size(); ++i) REQUIRE(a.triangles[i] == b.triangles[i]);
+}
+
+// Same triangles, corner by corner, by position (readers may number vertices differently).
+void require_same_geometry(const sfx::TriangleMesh& a, const sfx::TriangleMesh& b) {
+  REQUIRE(a.vertices.size() == b.vertices.size());
+  REQUIRE(a.triangles.size() == b.triangles.size());
+  for (std::size_t i = 0; i < a.triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k) REQUIRE(a.vertices[a.triangles[i][k]] == b.vertices[b.triangles[i][k]]);
+}
+
+}  // namespace
+
+TEST_CASE("OFF: a hand-written file is read exactly, with comments, colours and line numbers", "[mesh_io]") {
+  TempDir dir;
+  const std::string path = dir.write("tet.off",
+                                     "OFF\n"
+                                     "# a corner tetrahedron\n"
+                                     "4 4 6\n"
+                                     "0 0 0\n"
+                                     "1 0 0   # comment after a vertex\n"
+                                     "0 1 0\n"
+                                     "\n"
+                                     "0 0 0.1\n"
+                                     "3 0 2 1\n"
+                                     "3 0 1 3 255 0 0\n"  // face colour
+                                     "3 0 3 2\n"
+                                     "3 1 2 3\n");
+  const sfx::PolygonSoup soup = sfx::read_polygon_soup(path);
+  REQUIRE(soup.vertices.size() == 4);
+  REQUIRE(soup.faces.size() == 4);
+  CHECK(soup.vertices[3] == sfx::Vec3(0, 0, 0.1));
+  CHECK(soup.faces[1] == std::vector<sfx::VertexId>{0, 1, 3});
+  CHECK(soup.vertex_lines == std::vector<std::size_t>{4, 5, 6, 8});
+  CHECK(soup.face_lines.front() == 9);
+  CHECK(soup.source == path);
+  CHECK(sfx::validate_mesh(soup).ok());
+}
+
+TEST_CASE("every format reads the same cube", "[mesh_io]") {
+  TempDir dir;
+  const sfx::TriangleMesh cube = sfx_test::cube();
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"cube.off", sfx_test::to_off(cube)},
+      {"cube.obj", sfx_test::to_obj(cube)},
+      {"cube.ply", sfx_test::to_ascii_ply(cube)},
+      {"cube_le.ply", sfx_test::to_binary_ply(cube, false)},
+      {"cube_be.ply", sfx_test::to_binary_ply(cube, true)},
+      {"cube.stl", sfx_test::to_ascii_stl(cube)},
+      {"cube_binary.stl", sfx_test::to_binary_stl(cube)},
+      {"CUBE.OFF", sfx_test::to_off(cube)},
+  };
+  for (const auto& [name, content] : files) {
+    INFO(name);
+    const sfx::TriangleMesh m = sfx::load_mesh(dir.write(name, content), raw());
+    require_same_geometry(m, cube);
+    CHECK(sfx::surface_area(m) == Approx(6.0));
+  }
+}
+
+TEST_CASE("OBJ: relative indices, v/vt/vn references and ignored attributes", "[mesh_io]") {
+  TempDir dir;
+  const std::string path = dir.write("tet.obj",
+                                     "mtllib tet.mtl\n"
+                                     "o tet\n"
+                                     "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 2 2\n"  // w = 2 -> z = 1
+                                     "vt 0 0\nvn 0 0 1\n"
+                                     "usemtl none\ns off\n"
+                                     "f -4 -2 -3\n"
+                                     "f 1/1 2/1 4/1\n"
+                                     "f 1//1 4//1 3//1\n"
+                                     "f 2/1/1 3/1/1 4/1/1\n");
+  const sfx::TriangleMesh m = sfx::load_mesh(path, raw());
+  require_same(m, sfx_test::tetrahedron(), 0.0);
+}
+
+TEST_CASE("polygons are triangulated by ear clipping, or refused when triangulation is off", "[mesh_io]") {
+  TempDir dir;
+  // An L-shaped prism: two non-convex hexagons and six quads. A fan from a reflex corner would
+  // produce triangles outside the L and inflate the area.
+  const std::string l_prism =
+      "OFF\n12 8 0\n"
+      "0 0 0\n2 0 0\n2 1 0\n1 1 0\n1 2 0\n0 2 0\n"
+      "0 0 1\n2 0 1\n2 1 1\n1 1 1\n1 2 1\n0 2 1\n"
+      "6 3 2 1 0 5 4\n"     // bottom, seen from below (fan from 3 = the reflex corner)
+      "6 9 10 11 6 7 8\n"   // top, starting at the reflex corner
+      "4 0 1 7 6\n4 1 2 8 7\n4 2 3 9 8\n4 3 4 10 9\n4 4 5 11 10\n4 5 0 6 11\n";
+  const std::string path = dir.write("l.off", l_prism);
+  const sfx::TriangleMesh m = sfx::load_mesh(path, raw());
+  CHECK(m.triangles.size() == 2 * 4 + 6 * 2);
+  // Two L faces of area 3, sides: perimeter 8 times height 1.
+  CHECK(sfx::surface_area(m) == Approx(2 * 3.0 + 8.0));
+  CHECK(sfx::validate_mesh(m).ok());
+
+  sfx::MeshLoadOptions no_triangulation = raw();
+  no_triangulation.triangulate = false;
+  CHECK_THROWS_WITH(sfx::load_mesh(path, no_triangulation),
+                    Contains("8 faces are not triangles (first: face 0 (line 15) has 6 vertices") &&
+                        Contains("refused because triangulation is off"));
+}
+
+TEST_CASE("a closed mesh with every face pointing inward is flipped outward", "[mesh_io]") {
+  sfx::TriangleMesh inward = sfx_test::cube();
+  for (auto& t : inward.triangles) std::swap(t[1], t[2]);
+  TempDir dir;
+  const sfx::TriangleMesh m = sfx::load_mesh(dir.write("inward.off", sfx_test::to_off(inward)), raw());
+  require_same(m, sfx_test::cube(), 0.0);
+}
+
+TEST_CASE("gzip-compressed files read like the plain ones", "[mesh_io]") {
+  TempDir dir;
+  const sfx::TriangleMesh cube = sfx_test::cube();
+  const std::string plain = dir.write("cube.off", sfx_test::to_off(cube));
+  const std::string packed = dir.write_gz("cube.off.gz", sfx_test::to_off(cube));
+  const std::string ply = dir.write_gz("cube.ply.gz", sfx_test::to_binary_ply(cube, false));
+  require_same(sfx::load_mesh(packed, raw()), cube, 0.0);
+  require_same(sfx::load_mesh(ply, raw()), cube, 0.0);
+  // Detected by magic bytes even without the .gz suffix.
+  require_same(sfx::load_mesh(dir.write("sneaky.off", sfx_test::gzip(sfx_test::to_off(cube))), raw()), cube, 0.0);
+  CHECK(sfx::file_content_hash(plain) == sfx::file_content_hash(packed));
+
+  std::string truncated = sfx_test::gzip(sfx_test::to_off(cube));
+  truncated.resize(truncated.size() / 2);
+  CHECK_THROWS_WITH(sfx::load_mesh(dir.write("cut.off.gz", truncated)),
+                    Contains("cut.off.gz") && Contains("corrupt or truncated gzip"));
+  CHECK_THROWS_WITH(sfx::load_mesh(dir.write("junk.off.gz", sfx_test::gzip(sfx_test::to_off(cube)) + "junk")),
+                    Contains("4 unexpected bytes after the compressed data"));
+  // Concatenated gzip members are one stream (as gzip(1) reads them).
+  const std::string off = sfx_test::to_off(cube);
+  const std::string two = sfx_test::gzip(off.substr(0, 40)) + sfx_test::gzip(off.substr(40));
+  require_same(sfx::load_mesh(dir.write("members.off.gz", two), raw()), cube, 0.0);
+  std::string corrupt = sfx_test::gzip(sfx_test::to_off(cube));
+  for (std::size_t i = 12; i < corrupt.size() - 8; ++i) corrupt[i] = static_cast<char>(corrupt[i] ^ 0x5a);
+  CHECK_THROWS_WITH(sfx::load_mesh(dir.write("bad.off.gz", corrupt)), Contains("corrupt or truncated gzip"));
+}
+
+TEST_CASE("write then read gives the same mesh", "[mesh_io]") {
+  TempDir dir;
+  sfx::TriangleMesh m = sfx_test::cube();
+  // Coordinates that need all 17 digits.
+  for (auto& p : m.vertices) p = p * (1.0 / 3.0) + sfx::Vec3{0.1, -1e-7, 12345.678901234567};
+  SECTION("OFF and OBJ are exact") {
+    for (const char* name : {"out.off", "out.obj"}) {
+      INFO(name);
+      sfx::write_mesh(m, dir.path(name));
+      require_same(sfx::load_mesh(dir.path(name), raw()), m, 0.0);
+    }
+  }
+  SECTION("PLY is read through OpenMesh, which keeps float precision") {
+    sfx::write_mesh(m, dir.path("out.ply"));
+    require_same(sfx::load_mesh(dir.path("out.ply"), raw()), m, 2e-3);  // 12345.67 in float: ulp ~ 1e-3
+  }
+  SECTION("coloured PLY") {
+    std::vector<std::array<std::uint8_t, 3>> colors(m.triangles.size(), {255, 0, 0});
+    colors[3] = {0, 128, 255};
+    sfx::write_ply(m, colors, dir.path("colored.ply"));
+    const std::string text = sfx_test::read_text(dir.path("colored.ply"));
+    CHECK_THAT(text, Contains("property uchar red") && Contains("3 5 7 6 0 128 255\n"));
+    const sfx::PolygonSoup soup = sfx::read_polygon_soup(dir.path("colored.ply"));
+    CHECK(soup.faces.size() == m.triangles.size());
+    colors.pop_back();
+    CHECK_THROWS_WITH(sfx::write_ply(m, colors, dir.path("x.ply")),
+                      Contains("11 face colours given for 12 faces"));
+  }
+  SECTION("bad requests are refused") {
+    CHECK_THROWS_WITH(sfx::write_mesh(m, dir.path("out.xyz")), Contains("use .off, .obj or .ply"));
+    CHECK_THROWS_WITH(sfx::write_mesh(m, dir.path("missing/dir/out.off")), Contains("cannot open"));
+    sfx::TriangleMesh broken = m;
+    broken.triangles.push_back({0, 1, 99});
+    CHECK_THROWS_WITH(sfx::write_mesh(broken, dir.path("b.off")), Contains("face 12"));
+  }
+}
+
+TEST_CASE("content hash is FNV-1a 64 of the decompressed bytes", "[mesh_io]") {
+  TempDir dir;
+  // Reference values of 64-bit FNV-1a: "" -> cbf29ce484222325, "a" -> af63dc4c8601ec8c.
+  CHECK(sfx::file_content_hash(dir.write("empty.off", "")) == "cbf29ce484222325");
+  CHECK(sfx::file_content_hash(dir.write("a.off", "a")) == "af63dc4c8601ec8c");
+  CHECK(sfx::file_content_hash(dir.write_gz("a.off.gz", "a")) == "af63dc4c8601ec8c");
+  const std::string off = sfx_test::to_off(sfx_test::cube());
+  std::string changed = off;
+  changed[changed.size() - 2] = '4';
+  CHECK(sfx::file_content_hash(dir.write("x.off", off)) != sfx::file_content_hash(dir.write("y.off", changed)));
+  CHECK_THROWS_AS(sfx::file_content_hash(dir.path("nope.off")), sfx::MeshError);
+}
+
+TEST_CASE("max_faces refuses larger meshes", "[mesh_io]") {
+  TempDir dir;
+  const std::string path = dir.write("cube.off", sfx_test::to_off(sfx_test::cube()));
+  sfx::MeshLoadOptions o;
+  o.max_faces = 10;
+  CHECK_THROWS_WITH(sfx::load_mesh(path, o), Contains("12 triangles exceed the limit of 10"));
+  o.max_faces = 12;
+  CHECK(sfx::load_mesh(path, o).face_count() == 12);
+}

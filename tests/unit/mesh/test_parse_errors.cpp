@@ -1,0 +1,169 @@
+// Malformed files of every format: each is refused with a message naming the file, the line or
+// element, and what is wrong (never a crash, a hang or a silently altered mesh).
+#include <catch2/catch.hpp>
+
+#include <sfx/error.hpp>
+#include <sfx/mesh_io.hpp>
+
+#include "mesh_test_support.hpp"
+
+using Catch::Contains;
+using sfx_test::TempDir;
+
+namespace {
+
+const char* kTetOff =
+    "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+
+// The MeshError message for reading `content` as file `name`.
+std::string error_for(const TempDir& dir, const std::string& name, const std::string& content) {
+  const std::string path = dir.write(name, content);
+  try {
+    sfx::read_polygon_soup(path);
+  } catch (const sfx::MeshError& e) {
+    return e.what();
+  }
+  FAIL("no MeshError for " << name);
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("files that cannot be read at all", "[mesh_io][errors]") {
+  TempDir dir;
+  CHECK_THROWS_WITH(sfx::read_polygon_soup(dir.path("missing.off")), Contains("missing.off: no such file"));
+  CHECK_THROWS_WITH(sfx::read_polygon_soup(dir.path("")), Contains("not a regular file"));
+  CHECK_THROWS_WITH(sfx::read_polygon_soup(dir.write("m.xyz", "OFF\n")),
+                    Contains("unknown mesh format '.xyz'") && Contains(".off, .obj, .ply, .stl"));
+  CHECK_THROWS_WITH(sfx::read_polygon_soup(dir.write("noext", "OFF\n")), Contains("(no extension)"));
+}
+
+TEST_CASE("OFF syntax errors", "[mesh_io][errors]") {
+  TempDir dir;
+  CHECK_THAT(error_for(dir, "empty.off", ""), Contains("empty.off: the file is empty"));
+  CHECK_THAT(error_for(dir, "blank.off", "  \n\n# only a comment\n"), Contains("the file is empty"));
+  CHECK_THAT(error_for(dir, "notoff.off", "PLY\n1 2 3\n"), Contains("notoff.off:1: not an OFF file"));
+  CHECK_THAT(error_for(dir, "binary.off", "OFF BINARY\n"), Contains("binary OFF is not supported"));
+  CHECK_THAT(error_for(dir, "nocounts.off", "OFF\n"), Contains("ends after the header"));
+  CHECK_THAT(error_for(dir, "badcounts.off", "OFF\n4 x 0\n"), Contains("badcounts.off:2: bad counts line: 'x'"));
+  // Truncated: the header promises 4 vertices and 4 faces.
+  CHECK_THAT(error_for(dir, "cut_vertices.off", "OFF\n4 4 6\n0 0 0\n1 0 0\n"),
+             Contains("cut_vertices.off") && Contains("cannot hold them"));
+  CHECK_THAT(error_for(dir, "cut_padded.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n" + std::string(40, ' ')),
+             Contains("cut_padded.off:5: the file ends after 2 of the 3 vertices declared on line 2"));
+  const std::string cut_faces = std::string(kTetOff).substr(0, std::string(kTetOff).rfind("3 0 3 2"));
+  CHECK_THAT(error_for(dir, "cut_faces.off", cut_faces + "\n\n\n\n\n\n\n\n\n\n\n\n\n\n"),
+             Contains("the file ends after 2 of the 4 faces declared on line 2") && Contains("truncated"));
+  // The header count is smaller than the body: data after the last face.
+  CHECK_THAT(error_for(dir, "extra.off", std::string(kTetOff) + "3 0 1 2\n"),
+             Contains("extra.off:11: unexpected data '3' after the last of the 4 faces declared on line 2"));
+  // Too many vertices declared: faces would be read as vertices, then the file runs out.
+  CHECK_THAT(error_for(dir, "more_vertices.off",
+                       "OFF\n6 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"),
+             Contains("more_vertices.off:11: the file ends after 2 of the 4 faces declared on line 2"));
+  CHECK_THAT(error_for(dir, "garbage_vertex.off", "OFF\n4 4 6\n0 0 0\n1 zero 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n"
+                                                  "3 0 3 2\n3 1 2 3\n"),
+             Contains("garbage_vertex.off:4: vertex 1: 'zero' is not a number"));
+  CHECK_THAT(error_for(dir, "short_vertex.off", "OFF\n4 4 6\n0 0 0\n1 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n"
+                                                "3 0 3 2\n3 1 2 3\n"),
+             Contains("short_vertex.off:4: vertex 1 has only 2 of its 3 values"));
+  CHECK_THAT(error_for(dir, "garbage_face.off", "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 x\n"
+                                                "3 0 3 2\n3 1 2 3\n"),
+             Contains("garbage_face.off:8: face 1: vertex index 'x' is not an integer"));
+  CHECK_THAT(error_for(dir, "trailing.off", "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1 junk\n3 0 1 3\n"
+                                            "3 0 3 2\n3 1 2 3\n"),
+             Contains("trailing.off:7: face 0: unexpected token 'junk'"));
+  CHECK_THAT(error_for(dir, "short_face.off", "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2\n3 0 1 3\n"
+                                              "3 0 3 2\n3 1 2 3\n"),
+             Contains("short_face.off:7: face 0 declares 3 vertices but only 2 indices follow"));
+  CHECK_THAT(error_for(dir, "negative.off", "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 -1\n3 0 1 3\n"
+                                            "3 0 3 2\n3 1 2 3\n"),
+             Contains("negative.off:7: face 0: vertex index -1 is negative"));
+  // A header count no file of this size can hold is refused before anything is allocated.
+  CHECK_THAT(error_for(dir, "huge.off", "OFF\n4000000000 1 0\n0 0 0\n"),
+             Contains("declares 4000000000 vertices but only") && Contains("bytes follow"));
+  CHECK_THAT(error_for(dir, "toolarge.off", "OFF\n99999999999 1 0\n"), Contains("exceed 2^32 - 1"));
+}
+
+TEST_CASE("OBJ syntax errors", "[mesh_io][errors]") {
+  TempDir dir;
+  CHECK_THAT(error_for(dir, "empty.obj", "# nothing\n"), Contains("empty.obj: the file is empty"));
+  CHECK_THAT(error_for(dir, "garbage.obj", "v 0 0 0\nv 1 0 0\nv 0 1 O\nf 1 2 3\n"),
+             Contains("garbage.obj:3: vertex 2: 'O' is not a number"));
+  CHECK_THAT(error_for(dir, "short.obj", "v 0 0\n"), Contains("short.obj:1: vertex 0 has 2 coordinates"));
+  CHECK_THAT(error_for(dir, "zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"),
+             Contains("zero.obj:4: face 0: vertex index 0 is invalid; OBJ indices start at 1"));
+  CHECK_THAT(error_for(dir, "relative.obj", "v 0 0 0\nv 1 0 0\nf -1 -2 -3\n"),
+             Contains("relative.obj:3: face 0: relative index -3 refers before the first vertex"));
+  CHECK_THAT(error_for(dir, "badref.obj", "v 0 0 0\nf 1 a/2 3\n"), Contains("'a/2' is not a vertex reference"));
+  CHECK_THAT(error_for(dir, "curve.obj", "v 0 0 0\ncstype bspline\n"),
+             Contains("curve.obj:2: free-form geometry statement 'cstype' is not supported"));
+  CHECK_THAT(error_for(dir, "unknown.obj", "v 0 0 0\nvertex 1 2 3\n"),
+             Contains("unknown.obj:2: unknown OBJ statement 'vertex'"));
+}
+
+TEST_CASE("PLY syntax and structure errors", "[mesh_io][errors]") {
+  TempDir dir;
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 4\nproperty list uchar int vertex_indices\nend_header\n";  // body starts on line 10
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  const std::string faces = "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  REQUIRE_NOTHROW(sfx::read_polygon_soup(dir.write("ok.ply", header + vertices + faces)));
+
+  CHECK_THAT(error_for(dir, "empty.ply", ""), Contains("empty.ply: the file is empty"));
+  CHECK_THAT(error_for(dir, "magic.ply", "plx\n"), Contains("not a PLY file"));
+  CHECK_THAT(error_for(dir, "noend.ply", "ply\nformat ascii 1.0\nelement vertex 4\n"),
+             Contains("no 'end_header' line"));
+  CHECK_THAT(error_for(dir, "format.ply", "ply\nformat binary_middle_endian 1.0\nend_header\n"),
+             Contains("format.ply:2: unknown PLY format 'binary_middle_endian'"));
+  CHECK_THAT(error_for(dir, "noface.ply",
+                       "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                       "property float z\nend_header\n0 0 0\n"),
+             Contains("no 'face' element (a point cloud is not a mesh)"));
+  CHECK_THAT(error_for(dir, "cut.ply", header + vertices + "3 0 2 1\n"),
+             Contains("cut.ply:15: the file ends after 1 of the 4 face elements declared on line 7"));
+  CHECK_THAT(error_for(dir, "garbage.ply", header + "0 0 0\n1 0 0\n0 one 0\n0 0 1\n" + faces),
+             Contains("garbage.ply:12: vertex 2: 'one'") && Contains("is not a number"));
+  CHECK_THAT(error_for(dir, "nan.ply", header + "0 0 0\n1 0 0\n0 nan 0\n0 0 1\n" + faces),
+             Contains("nan.ply:12: vertex 2: 'nan' (property 'y') is not a finite number"));
+  CHECK_THAT(error_for(dir, "extra.ply", header + vertices + faces + "3 0 1 2\n"),
+             Contains("extra.ply:18: unexpected data '3' after the last element"));
+  CHECK_THAT(error_for(dir, "longline.ply", header + "0 0 0 7\n1 0 0\n0 1 0\n0 0 1\n" + faces),
+             Contains("longline.ply:10: vertex 0: unexpected '7' after the declared properties"));
+  CHECK_THAT(error_for(dir, "negative.ply", header + vertices + "3 0 2 -1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"),
+             Contains("negative.ply:14: face 0: vertex index -1 is negative"));
+
+  // Binary bodies: the byte layout must match the header exactly.
+  const std::string binary = sfx_test::to_binary_ply(sfx_test::tetrahedron(), false);
+  REQUIRE_NOTHROW(sfx::read_polygon_soup(dir.write("ok_binary.ply", binary)));
+  CHECK_THAT(error_for(dir, "cut_binary.ply", binary.substr(0, binary.size() - 5)),
+             Contains("cut_binary.ply: the file ends inside face 3") && Contains("truncated"));
+  CHECK_THAT(error_for(dir, "extra_binary.ply", binary + "xyz"),
+             Contains("3 bytes follow the last element; the header counts do not match the body"));
+  std::string huge = binary;
+  huge.replace(huge.find("element face 4"), 14, "element face 9999999");
+  CHECK_THAT(error_for(dir, "huge_binary.ply", huge), Contains("declares 9999999 face elements"));
+}
+
+TEST_CASE("STL syntax and structure errors", "[mesh_io][errors]") {
+  TempDir dir;
+  const std::string ascii = sfx_test::to_ascii_stl(sfx_test::tetrahedron());
+  CHECK_THAT(error_for(dir, "empty.stl", ""), Contains("empty.stl: the file is empty"));
+  const std::size_t second_endloop = ascii.find("    endloop", ascii.find("    endloop") + 1);
+  CHECK_THAT(error_for(dir, "cut.stl", ascii.substr(0, second_endloop)),
+             Contains("cut.stl:") && Contains("the file ends inside facet 1; the file is truncated"));
+  CHECK_THAT(error_for(dir, "noend.stl", ascii.substr(0, ascii.find("endsolid"))),
+             Contains("the file ends without 'endsolid'"));
+  std::string quad = ascii;
+  quad.insert(quad.find("    endloop"), "      vertex 5 5 5\n");
+  CHECK_THAT(error_for(dir, "quad.stl", quad), Contains("quad.stl:7: facet 0 has more than three vertices"));
+  std::string garbage = ascii;
+  garbage.replace(garbage.find("vertex 1 0 0"), 12, "vertex 1 O 0");
+  CHECK_THAT(error_for(dir, "garbage.stl", garbage), Contains("'O' is not a number"));
+
+  const std::string binary = sfx_test::to_binary_stl(sfx_test::tetrahedron());
+  CHECK_THAT(error_for(dir, "cut_binary.stl", binary.substr(0, binary.size() - 10)),
+             Contains("binary STL header declares 4 triangles (284 bytes) but the file has 274 bytes"));
+  CHECK_THAT(error_for(dir, "tiny.stl", std::string(30, '\x01')), Contains("shorter than its 84-byte header"));
+}

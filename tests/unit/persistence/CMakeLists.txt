@@ -1,0 +1,12 @@
+# Size functions, diagram I/O, distances and distance matrices; GUDHI and Hera (header-only)
+# are the peers of the differential tests.
+find_path(SFX_HERA_INCLUDE_DIR NAMES hera/wasserstein/wasserstein.h REQUIRED)
+find_path(SFX_GUDHI_INCLUDE_DIR NAMES gudhi/Bottleneck.h REQUIRED)
+sfx_add_test(test_persistence
+  SOURCES test_size_function.cpp test_diagram_io.cpp test_distances.cpp test_distance_matrix.cpp
+          test_matching_peers.cpp test_wasserstein_peers.cpp
+  LIBRARIES CGAL::CGAL TBB::tbb)
+target_include_directories(test_persistence SYSTEM PRIVATE "${SFX_GUDHI_INCLUDE_DIR}")
+# Hera's Wasserstein headers include their siblings by bare name.
+set_source_files_properties(test_wasserstein_peers.cpp PROPERTIES
+  COMPILE_OPTIONS "-isystem;${SFX_HERA_INCLUDE_DIR}/hera/wasserstein")
