@@ -33,6 +33,10 @@ std::string command_help(const std::string& command) {
     return "usage: sfx skeleton MESH --mapping NAME [--levels N] [--param name=value]... --out PREFIX\n"
            "  Writes PREFIX.graph.obj (nodes at region barycenters, one line per arc, plus the contours) and\n"
            "  PREFIX.regions.ply (the mesh coloured by region), to open in any mesh viewer.\n";
+  if (command == "synth")
+    return "usage: sfx synth --out DIR [--per-class N] [--seed S] [--faces F]\n"
+           "  Generates closed 2-manifold meshes in classes (biped, fourleg, cup, glasses, teddy, part) with\n"
+           "  intra-class variation and random similarity transforms, plus DIR/classes.csv. Deterministic for a seed.\n";
   if (command == "help") return "usage: sfx help [COMMAND]\n";
   return "";
 }

@@ -11,6 +11,7 @@
 
 #include <sfx/geometry.hpp>
 #include <sfx/mesh.hpp>
+#include <sfx/plugin.hpp>
 #include <sfx/skeletal_graph.hpp>
 
 namespace sfx {
@@ -64,6 +65,10 @@ std::vector<double> face_pair_distances(const SkeletalGraph& graph,
 // The same with the minimal oriented bounding box of the mesh vertices (computed once per call).
 std::vector<double> bounding_box_pair_distances(const TriangleMesh& mesh, const SkeletalGraph& graph,
                                                 int pair);
+
+// The same, taking the box from input.context when the framework shares one for the mesh (one
+// box per mesh instead of one per measuring function and mapping).
+std::vector<double> bounding_box_pair_distances(const SizeGraphInput& input, int pair);
 
 // Region::f_mean: the area-weighted mean of f over each region.
 std::vector<double> mapping_values(const SkeletalGraph& graph);

@@ -15,6 +15,7 @@
 #include <set>
 
 #include <cstring>
+#include <fstream>
 
 #include <boost/filesystem.hpp>
 #include <nlohmann/json.hpp>
@@ -23,10 +24,12 @@
 
 #include <sfx/cache.hpp>
 #include <sfx/diagram_io.hpp>
+#include <sfx/mesh_context.hpp>
 #include <sfx/mesh_io.hpp>
 #include <sfx/persistence.hpp>
 #include <sfx/registry.hpp>
 #include <sfx/skeleton.hpp>
+#include <sfx/synth.hpp>
 
 #include "outputs.hpp"
 #include "progress.hpp"
@@ -147,8 +150,24 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
     if (!options.quiet) log(s);
   };
 
-  // ---- dataset
+  // ---- dataset (the project's own shapes are generated on first use, and again if the
+  // generator settings change)
   auto t = Clock::now();
+  if (ex.dataset.generate == "synth") {
+    const std::string stamp = "synth per_class=" + std::to_string(ex.dataset.generate_per_class) +
+                              " seed=" + std::to_string(ex.dataset.generate_seed) + " generator=" + SFX_VERSION_STRING;
+    const fs::path stamp_file = fs::path(ex.dataset.root) / ".sfx-synth";
+    std::string existing;
+    if (std::ifstream in(stamp_file.string()); in) std::getline(in, existing);
+    if (existing != stamp || !fs::exists(ex.dataset.classes)) {
+      info("sfx: generating the built-in dataset into " + ex.dataset.root);
+      SynthOptions so;
+      so.per_class = ex.dataset.generate_per_class;
+      so.seed = ex.dataset.generate_seed;
+      generate_dataset(ex.dataset.root, so);
+      detail::write_file_atomic(stamp_file.string(), stamp + "\n");
+    }
+  }
   r.dataset = load_dataset(ex.dataset);
   const Dataset& ds = r.dataset;
   const std::size_t n = ds.models.size();
@@ -268,6 +287,7 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
             progress.tick();
             continue;
           }
+          const LazyMeshContext context(mesh);  // one bounding box per mesh, shared by every measuring
           std::vector<std::pair<std::string, std::string>> new_entries, new_fields, new_graphs;
           for (std::size_t m = 0; m < ex.mappings.size(); ++m) {
             std::vector<std::size_t> todo;
@@ -310,7 +330,7 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
             for (std::size_t p : todo) {
               const auto& si = ex.measurings[pairs[p].measuring];
               try {
-                auto phi = measurings[pairs[p].measuring]->evaluate({mesh, f, graph});
+                auto phi = measurings[pairs[p].measuring]->evaluate({mesh, f, graph, &context});
                 check_values(phi, graph.node_count(), "measuring plugin '" + si.plugin + "'", "nodes");
                 sf[i][p] = size_function(graph, phi);
                 if (cache) new_entries.emplace_back(keys[p], encode_size_function(*sf[i][p]));

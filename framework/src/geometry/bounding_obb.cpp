@@ -8,7 +8,8 @@
 #include <string>
 
 #include <CGAL/Aff_transformation_3.h>
-#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/convex_hull_3.h>
 #include <CGAL/optimal_bounding_box.h>
 
 #include <sfx/error.hpp>
@@ -16,7 +17,9 @@
 namespace sfx {
 namespace {
 
-using Kernel = CGAL::Simple_cartesian<double>;
+// Exact predicates: the convex hull inside the optimizer corrupts memory on nearly coplanar
+// points with a non-robust kernel (seen on 17 SHREC meshes with Simple_cartesian).
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 
 void require_finite(const std::vector<Vec3>& points, const char* what) {
@@ -84,9 +87,15 @@ OrientedBox oriented_bounding_box(const std::vector<Vec3>& points) {
   std::vector<Point> pts;
   pts.reserve(points.size());
   for (const Vec3& p : points) pts.emplace_back(p.x, p.y, p.z);
+  // The optimizer runs on the hull's vertices. Thinning them (tried: 256 by a stride) made it
+  // 3-10x faster but broke rotation invariance of the box, so all are kept; the framework computes
+  // one box per mesh (LazyMeshContext) instead.
+  std::vector<Point> hull;
+  CGAL::extreme_points_3(pts, std::back_inserter(hull));
+  if (hull.size() < 4) hull = pts;
   CGAL::Aff_transformation_3<Kernel> rotation;  // world -> box frame
   // A fixed seed: the optimizer is randomized, and cached results must be reproducible.
-  CGAL::oriented_bounding_box(pts, rotation, CGAL::parameters::random_seed(1));
+  CGAL::oriented_bounding_box(hull, rotation, CGAL::parameters::random_seed(1).use_convex_hull(true));
 
   std::array<Vec3, 3> axes;
   for (int i = 0; i < 3; ++i)

@@ -11,4 +11,10 @@ std::vector<double> bounding_box_pair_distances(const TriangleMesh& mesh, const 
   return face_pair_distances(graph, oriented_bounding_box(mesh.vertices).face_centers_by_area(), pair);
 }
 
+std::vector<double> bounding_box_pair_distances(const SizeGraphInput& input, int pair) {
+  if (!input.context) return bounding_box_pair_distances(input.mesh, input.graph, pair);
+  if (input.graph.nodes.empty()) return {};
+  return face_pair_distances(input.graph, input.context->box_face_centers(), pair);
+}
+
 }  // namespace sfx

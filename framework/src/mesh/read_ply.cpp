@@ -26,6 +26,8 @@ enum class PlyFormat { ascii, binary_le, binary_be };
 
 struct PlyProperty {
   std::string name;
+  std::string type_name;        // as written, for the canonical header
+  std::string count_type_name;  // lists only
   int size = 0;             // bytes of the value type
   bool is_float = false;
   bool is_signed = false;
@@ -112,11 +114,13 @@ PlyHeader parse_header(const std::string& content, const std::string& source) {
         const std::string_view ct = in.token_on_line();
         if (!scalar_type(ct, count) || count.is_float)
           in.fail("list count type " + quote(ct) + " is not an integer type");
+        p.count_type_name = std::string(ct);
         p.count_size = count.size;
         p.count_signed = count.is_signed;
         t = in.token_on_line();
       }
       if (!scalar_type(t, p)) in.fail("unknown property type " + quote(t));
+      p.type_name = std::string(t);
       p.name = std::string(in.token_on_line());
       if (p.name.empty()) in.fail("the property has no name");
       if (in.line_has_more()) in.fail("unexpected " + quote(in.token_on_line()) + " after the property name");
@@ -136,12 +140,20 @@ const PlyProperty* find_property(const PlyElement& e, std::initializer_list<cons
   return nullptr;
 }
 
-// The element roles OpenMesh understands; refuse layouts its reader would misread.
+// The element roles OpenMesh understands; refuse the layouts its reader accepts but misreads
+// (each was checked against OpenMesh 9.0: the data comes back shifted, without an error).
 void check_layout(const PlyHeader& h, const std::string& source) {
   const PlyElement* vertex = nullptr;
   const PlyElement* face = nullptr;
   for (const PlyElement& e : h.elements) {
     const std::string where = source + ":" + std::to_string(e.line) + ": element '" + e.name + "'";
+    for (const PlyProperty& p : e.properties)
+      if (p.is_list && p.count_type_name != "uchar" && p.count_type_name != "uint8" && p.count_type_name != "uint16" &&
+          p.count_type_name != "int")
+        throw MeshError(where + ": the list count type '" + p.count_type_name + "' of '" + p.name +
+                        "' is not supported by OpenMesh's PLY reader; use uchar, uint8, uint16 or int");
+    if ((e.name == "vertex" && vertex) || (e.name == "face" && face))
+      throw MeshError(where + " is declared twice");
     if (e.name == "vertex") {
       vertex = &e;
       for (const char* c : {"x", "y", "z"}) {
@@ -156,14 +168,40 @@ void check_layout(const PlyHeader& h, const std::string& source) {
       const PlyProperty* p = find_property(e, {"vertex_indices", "vertex_index"});
       if (!p || !p->is_list) throw MeshError(where + " has no list property 'vertex_indices'");
       if (p->is_float) throw MeshError(where + ": 'vertex_indices' holds floating-point values; expected integers");
-    } else {
+      if (p != &e.properties.front())
+        throw MeshError(where + ": property '" + e.properties.front().name + "' is declared before '" + p->name +
+                        "'; OpenMesh's PLY reader misreads that layout, so declare '" + p->name + "' first");
+      for (const PlyProperty& q : e.properties)
+        if (q.is_list && &q != p)
+          throw MeshError(where + ": a second list property '" + q.name + "' is not supported (OpenMesh's PLY "
+                          "reader misreads it); only 'vertex_indices' may be a list");
+    } else if (!(vertex && face)) {
+      // OpenMesh stops after the faces; extra elements before that must be skippable.
       for (const PlyProperty& p : e.properties)
-        if (p.is_list && h.format == PlyFormat::ascii)
-          throw MeshError(where + ": list properties on extra elements are not supported in ASCII PLY");
+        if (p.is_list)
+          throw MeshError(where + ": list property '" + p.name + "' on an element before the vertices and faces "
+                          "is not supported");
     }
   }
   if (!vertex) throw MeshError(source + ": the PLY header declares no 'vertex' element");
   if (!face) throw MeshError(source + ": the PLY header declares no 'face' element (a point cloud is not a mesh)");
+}
+
+// The header rebuilt from what was parsed: OpenMesh's own header parser is token based and, for
+// binary files, seeks a fixed 12 bytes past the last property, so stray spaces or comments in an
+// otherwise valid header would make it read the body from the wrong offset.
+std::string canonical_header(const PlyHeader& h) {
+  std::string s = "ply\nformat ";
+  s += h.format == PlyFormat::ascii ? "ascii" : h.format == PlyFormat::binary_le ? "binary_little_endian"
+                                                                                   : "binary_big_endian";
+  s += " 1.0\n";
+  for (const PlyElement& e : h.elements) {
+    s += "element " + e.name + " " + std::to_string(e.count) + "\n";
+    for (const PlyProperty& p : e.properties)
+      s += p.is_list ? "property list " + p.count_type_name + " " + p.type_name + " " + p.name + "\n"
+                     : "property " + p.type_name + " " + p.name + "\n";
+  }
+  return s + "end_header\n";
 }
 
 std::string record_name(const PlyElement& e, std::uint64_t i) { return e.name + " " + std::to_string(i); }
@@ -350,11 +388,14 @@ PolygonSoup parse_ply(const std::string& content, const std::string& source) {
     std::lock_guard<std::mutex> lock(reader_mutex);
     SoupImporter importer(soup);
     OpenMesh::IO::Options options;  // no attributes requested
-    std::istringstream stream(content, std::ios::in | std::ios::binary);
-    const bool was_enabled = omerr().is_enabled();
+    std::istringstream stream(canonical_header(header) + content.substr(header.body_offset),
+                              std::ios::in | std::ios::binary);
+    const bool err_enabled = omerr().is_enabled(), log_enabled = omlog().is_enabled();
     omerr().disable();
+    omlog().disable();
     const bool ok = OpenMesh::IO::PLYReader().read(stream, importer, options);
-    if (was_enabled) omerr().enable();
+    if (err_enabled) omerr().enable();
+    if (log_enabled) omlog().enable();
     if (!ok) throw MeshError(source + ": OpenMesh's PLY reader could not read the file (the header is unsupported)");
   }
   for (const PlyElement& e : header.elements) {

@@ -82,9 +82,6 @@ std::string join(const std::vector<std::string>& items, std::size_t total) {
 struct Tally {
   std::size_t count = 0;
   std::vector<std::string> first;
-  void add(const std::string& what) {
-    if (count++ < kShown) first.push_back(what);
-  }
   template <class Describe>
   void add_lazy(Describe&& describe) {
     if (count++ < kShown) first.push_back(describe());

@@ -85,7 +85,7 @@ ojson pr_chart(const std::string& title, const std::string& subtitle, const std:
          {{"field", "descriptor"},
           {"type", "nominal"},
           {"scale", palette.scale(series)},
-          {"legend", {{"title", "descriptor"}, {"labelLimit", 320}}}}},
+          {"legend", {{"title", "descriptor"}, {"labelLimit", 320}, {"symbolLimit", 400}}}}},
         {"strokeWidth", {{"condition", {{"test", "datum.highlight"}, {"value", 3.5}}}, {"value", 1.5}}},
         {"opacity", {{"condition", {{"test", "datum.highlight"}, {"value", 1}}}, {"value", faded ? 0.45 : 0.9}}},
         // Dashed, so a descriptor the combination coincides with shows through it.
@@ -128,7 +128,7 @@ ojson recall_chart(const std::vector<ChartSeries>& series, const Palette& palett
              {{"field", "descriptor"},
               {"type", "nominal"},
               {"scale", palette.scale(series)},
-              {"legend", {{"title", "descriptor"}, {"labelLimit", 320}}}}},
+              {"legend", {{"title", "descriptor"}, {"labelLimit", 320}, {"symbolLimit", 400}}}}},
             {"tooltip",
              {{{"field", "descriptor"}}, {{"field", "N"}}, {{"field", "recall"}, {"format", ".1f"}, {"title", "recall %"}}}}}}};
 }

@@ -11,7 +11,7 @@ class BboxPair2 final : public MeasuringFunction {
  public:
   explicit BboxPair2(const Params&) {}
   std::vector<double> evaluate(const SizeGraphInput& input) const override {
-    return bounding_box_pair_distances(input.mesh, input.graph, 2);
+    return bounding_box_pair_distances(input, 2);
   }
 };
 
@@ -24,8 +24,8 @@ SFX_PLUGIN_LIBRARY(bbox_pair_2, "1.0.0") {
       "phi(v_R) = phi_{P3,P4}(v_R) = min(|v_R - P3|, |v_R - P4|), where v_R is the node's "
       "embedding (Region::barycenter) and P1..P6 are the centres of the faces of the minimal "
       "oriented bounding box of the mesh (CGAL::oriented_bounding_box), ordered by increasing "
-      "face area, so that (P3, P4) is the middle pair of opposite faces. The box is computed once"
-      " per evaluation. Invariances: translation and uniform scaling (mesh normalization), "
+      "face area, so that (P3, P4) is the middle pair of opposite faces. The box is computed once per"
+      " mesh (shared through SizeGraphInput::context). Invariances: translation and uniform scaling (mesh normalization), "
       "rotation (the box turns with the mesh) when the skeletal graph is invariant; taking the "
       "nearer of the two opposite faces gives invariance under the axial symmetries of the box "
       "(paper 4.3). Not stable when two face areas are nearly equal: their order, hence the pair,"

@@ -11,7 +11,7 @@ class BboxPair3 final : public MeasuringFunction {
  public:
   explicit BboxPair3(const Params&) {}
   std::vector<double> evaluate(const SizeGraphInput& input) const override {
-    return bounding_box_pair_distances(input.mesh, input.graph, 3);
+    return bounding_box_pair_distances(input, 3);
   }
 };
 
@@ -25,7 +25,7 @@ SFX_PLUGIN_LIBRARY(bbox_pair_3, "1.0.0") {
       "embedding (Region::barycenter) and P1..P6 are the centres of the faces of the minimal "
       "oriented bounding box of the mesh (CGAL::oriented_bounding_box), ordered by increasing "
       "face area, so that (P5, P6) is the largest pair of opposite faces. The box is computed "
-      "once per evaluation. Invariances: translation and uniform scaling (mesh normalization), "
+      "once per mesh (shared through SizeGraphInput::context). Invariances: translation and uniform scaling (mesh normalization), "
       "rotation (the box turns with the mesh) when the skeletal graph is invariant; taking the "
       "nearer of the two opposite faces gives invariance under the axial symmetries of the box "
       "(paper 4.3). Not stable when two face areas are nearly equal: their order, hence the pair,"

@@ -12,6 +12,7 @@
 // `void sfx_register_my_library(sfx::Registrar&)`, which the test calls directly.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -42,12 +43,23 @@ class MappingFunction {
   virtual ScalarField evaluate(const TriangleMesh& mesh) const = 0;
 };
 
-// What a measuring function sees: the normalized mesh, the mapping function on it and the
-// skeletal graph it induced.
+// Per-mesh quantities several plugins need, computed once per mesh on first use and shared by
+// every measuring function evaluated on that mesh (thread-safe).
+class MeshContext {
+ public:
+  virtual ~MeshContext() = default;
+  // Centres of the faces of the mesh's minimal oriented bounding box, ordered by increasing
+  // face area: (0,1), (2,3), (4,5) are the opposite pairs P1..P6 of paper §4.3.
+  virtual const std::array<Vec3, 6>& box_face_centers() const = 0;
+};
+
+// What a measuring function sees: the normalized mesh, the mapping function on it, the
+// skeletal graph it induced and (when the framework provides it) the mesh's shared context.
 struct SizeGraphInput {
   const TriangleMesh& mesh;
   const ScalarField& f;
   const SkeletalGraph& graph;
+  const MeshContext* context = nullptr;
 };
 
 // φ: nodes of G^f -> R. Returns one finite value per node, in node order.

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include <sfx/bounding.hpp>
+#include <sfx/geodesic.hpp>
 #include <sfx/mesh_io.hpp>
 
 #include "mapping_support.hpp"
@@ -57,11 +57,25 @@ void check_class(const std::string& cls) {
           CHECK(*lo == 0.0);
           CHECK(*hi == 1.0);
           break;
-        case 3:  // 0 exactly at the feature points, negative elsewhere, within the geodesic diameter
+        case 3: {  // 0 exactly at the feature points, negative elsewhere
           CHECK(*hi == 0.0);
           CHECK(*lo < 0);
-          CHECK(*lo > -10);
+          // -f4 against edge-path distances from the same points (Dijkstra is an upper bound on
+          // surface geodesics, at most ~15-30% too long on these triangulations).
+          std::vector<VertexId> tips;
+          for (std::size_t v = 0; v < f.size(); ++v)
+            if (f[v] == 0.0) tips.push_back(static_cast<VertexId>(v));
+          REQUIRE_FALSE(tips.empty());
+          const std::vector<double> d = GeodesicSolver(mesh, GeodesicMethod::dijkstra).distances_from(tips);
+          std::size_t above = 0, below = 0;
+          for (std::size_t v = 0; v < f.size(); ++v) {
+            above += -f[v] > 1.03 * d[v] + 0.03;
+            below += -f[v] < 0.7 * d[v] - 0.03;
+          }
+          CHECK(above == 0);
+          CHECK(below == 0);
           break;
+        }
       }
     }
   }

@@ -99,8 +99,8 @@ TEST_CASE("unit sphere sliced by height: zone areas, contour lengths, flat cones
   const auto node = node_by_interval(g);
   const std::vector<double> z = {-1, -0.6, -0.2, 0.3, 0.7, 1};  // zone i spans [z[i], z[i+1]]
 
-  std::map<std::string, std::vector<double>> v;
-  for (const auto& name : all_measures()) v[name] = measure(name, g, mesh, f);
+  std::map<std::string, std::vector<double>> v;  // (the box of a sphere is arbitrary: no bbox-pair)
+  for (const auto& name : sfx::test::graph_only_measures()) v[name] = measure(name, g, mesh, f);
 
   const double rel = 2e-3;  // polyhedral sphere (20480 faces) against the smooth one
   for (std::size_t i = 0; i + 1 < z.size(); ++i) {
@@ -306,8 +306,9 @@ std::map<std::string, std::vector<double>> normalized_values(TriangleMesh mesh,
 
 void check_similarity_invariance(const std::vector<std::string>& names) {
   // Shapes without rotational symmetry, so that the minimal oriented box is unique.
-  const std::vector<TriangleMesh> shapes = {scaled_axes(sfx::testing::icosphere(4), 1, 0.7, 0.4),
-                                            scaled_axes(sfx::testing::capsule(0.4, 1.2), 1, 0.8, 1)};
+  // Coarse (642 and 602 vertices): the oriented box dominates the cost.
+  const std::vector<TriangleMesh> shapes = {scaled_axes(sfx::testing::icosphere(3), 1, 0.7, 0.4),
+                                            scaled_axes(sfx::testing::capsule(0.4, 1.2, 24, 6, 14), 1, 0.8, 1)};
   for (std::size_t s = 0; s < shapes.size(); ++s) {
     const auto reference = normalized_values(shapes[s], names);
     for (std::uint64_t seed : {1u, 2u, 3u}) {

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
 
 #include <sfx/error.hpp>
 #include <sfx/mesh_geometry.hpp>
@@ -219,4 +220,51 @@ TEST_CASE("max_faces refuses larger meshes", "[mesh_io]") {
   CHECK_THROWS_WITH(sfx::load_mesh(path, o), Contains("12 triangles exceed the limit of 10"));
   o.max_faces = 12;
   CHECK(sfx::load_mesh(path, o).face_count() == 12);
+}
+
+TEST_CASE("PLY layouts that OpenMesh's reader misreads are either read correctly or refused", "[mesh_io]") {
+  // Each of these came back from OpenMesh 9.0 shifted or garbled, without any error.
+  auto f32 = [](float v) { std::string s(4, '\0'); std::memcpy(&s[0], &v, 4); return s; };
+  auto u32 = [](std::uint32_t v) { std::string s(4, '\0'); std::memcpy(&s[0], &v, 4); return s; };
+  const sfx::TriangleMesh tet = sfx_test::tetrahedron();
+  SECTION("binary: comments, stray spaces, an extra element first, extra properties") {
+    std::string ply =
+        "ply\r\nformat binary_little_endian 1.0  \ncomment made by hand end_header\nelement material 1\n"
+        "property float k\nelement vertex 4\nproperty float x\nproperty float quality\nproperty float y\n"
+        "property float z   \nelement face 4\nproperty list uchar int vertex_indices\nproperty int flags\n"
+        "property uchar red \nend_header\n";
+    ply += f32(0.25f);
+    for (const auto& p : tet.vertices) ply += f32(float(p.x)) + f32(9.0f) + f32(float(p.y)) + f32(float(p.z));
+    for (const auto& t : tet.triangles) ply += std::string(1, '\3') + u32(t[0]) + u32(t[1]) + u32(t[2]) + u32(77) + "\x05";
+    const sfx::PolygonSoup soup = sfx::read_polygon_soup_from_memory(ply, "ply", "hand.ply");
+    REQUIRE(soup.vertices == tet.vertices);
+    REQUIRE(soup.faces.size() == 4);
+    for (std::size_t f = 0; f < 4; ++f)
+      CHECK(soup.faces[f] == std::vector<sfx::VertexId>(tet.triangles[f].begin(), tet.triangles[f].end()));
+  }
+  const std::string v4 = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string body = "0 0 0\n1 0 0\n0 1 0\n";
+  SECTION("a face property before vertex_indices") {
+    CHECK_THROWS_WITH(sfx::read_polygon_soup_from_memory("ply\nformat ascii 1.0\n" + v4 +
+                                                             "element face 1\nproperty int flags\nproperty list uchar "
+                                                             "int vertex_indices\nend_header\n" + body + "7 3 0 1 2\n",
+                                                         "ply", "before.ply"),
+                      Contains("before.ply:7: element 'face': property 'flags' is declared before 'vertex_indices'"));
+  }
+  SECTION("a second list on faces") {
+    CHECK_THROWS_WITH(sfx::read_polygon_soup_from_memory("ply\nformat ascii 1.0\n" + v4 +
+                                                             "element face 1\nproperty list uchar int vertex_indices\n"
+                                                             "property list uchar float stuff\nend_header\n" + body +
+                                                             "3 0 1 2 2 9 9\n",
+                                                         "ply", "lists.ply"),
+                      Contains("a second list property 'stuff' is not supported"));
+  }
+  SECTION("a list count type OpenMesh cannot read") {
+    CHECK_THROWS_WITH(sfx::read_polygon_soup_from_memory("ply\nformat ascii 1.0\n" + v4 +
+                                                             "element face 1\nproperty list uint int vertex_indices\n"
+                                                             "end_header\n" + body + "3 0 1 2\n",
+                                                         "ply", "count.ply"),
+                      Contains("count.ply:7: element 'face': the list count type 'uint' of 'vertex_indices' is not "
+                               "supported by OpenMesh's PLY reader; use uchar, uint8, uint16 or int"));
+  }
 }

@@ -167,3 +167,43 @@ TEST_CASE("STL syntax and structure errors", "[mesh_io][errors]") {
              Contains("binary STL header declares 4 triangles (284 bytes) but the file has 274 bytes"));
   CHECK_THAT(error_for(dir, "tiny.stl", std::string(30, '\x01')), Contains("shorter than its 84-byte header"));
 }
+
+TEST_CASE("every truncation and random corruption is either read or refused with a MeshError", "[mesh_io][errors]") {
+  TempDir dir;
+  const sfx::TriangleMesh cube = sfx_test::cube();
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"c.off", sfx_test::to_off(cube)},          {"c.obj", sfx_test::to_obj(cube)},
+      {"c.ply", sfx_test::to_ascii_ply(cube)},    {"c_le.ply", sfx_test::to_binary_ply(cube, false)},
+      {"c_be.ply", sfx_test::to_binary_ply(cube, true)}, {"c.stl", sfx_test::to_ascii_stl(cube)},
+      {"cb.stl", sfx_test::to_binary_stl(cube)},  {"c.off.gz", sfx_test::gzip(sfx_test::to_off(cube))}};
+  std::uint32_t state = 12345;
+  auto next = [&] { return state = state * 1664525u + 1013904223u; };
+  for (const auto& [name, content] : files) {
+    INFO(name);
+    const bool gz = name.size() > 3 && name.compare(name.size() - 3, 3, ".gz") == 0;
+    const std::string format = name.substr(name.find('.') + 1, 3);
+    std::size_t refused = 0, read = 0, tried = 0;
+    auto attempt = [&](const std::string& bytes) {
+      ++tried;
+      try {
+        // In memory, except for gzip (decompression is part of reading a file).
+        const sfx::PolygonSoup soup = gz ? sfx::read_polygon_soup(dir.write(name, bytes))
+                                         : sfx::read_polygon_soup_from_memory(bytes, format, name);
+        sfx::validate_mesh(soup);  // must not crash on whatever was read
+        ++read;
+      } catch (const sfx::MeshError&) {
+        ++refused;
+      }
+    };
+    const std::size_t stride = gz ? 7 : 1;
+    for (std::size_t len = 0; len < content.size(); len += stride) attempt(content.substr(0, len));
+    for (int trial = 0; trial < (gz ? 60 : 300); ++trial) {
+      std::string bytes = content;
+      const int edits = 1 + static_cast<int>(next() % 3);
+      for (int e = 0; e < edits; ++e) bytes[next() % bytes.size()] = static_cast<char>(next() & 0xff);
+      attempt(bytes);
+    }
+    CHECK(refused > tried / 3);  // most truncations must be refused
+    CHECK(read + refused == tried);
+  }
+}

@@ -1,0 +1,45 @@
+// `sfx synth --out DIR`: the project's own classed shapes (no download needed).
+#include <iostream>
+
+#include <boost/program_options.hpp>
+
+#include <sfx/synth.hpp>
+
+#include "commands.hpp"
+
+namespace po = boost::program_options;
+
+namespace sfx::cli {
+
+int synth_command(const std::vector<std::string>& args) {
+  po::options_description opts("sfx synth options");
+  std::string out;
+  std::size_t per_class = 6, faces = 4000;
+  std::uint64_t seed = 1;
+  opts.add_options()("out", po::value(&out), "folder")("per-class", po::value(&per_class), "models per class")(
+      "seed", po::value(&seed), "seed")("faces", po::value(&faces), "target faces per model");
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(opts).run(), vm);
+  po::notify(vm);
+  if (out.empty()) {
+    std::cerr << "sfx synth: needs --out DIR (try `sfx help synth`)\n";
+    return 2;
+  }
+  if (per_class < 1 || faces < 500) {
+    std::cerr << "sfx synth: --per-class must be ≥ 1 and --faces ≥ 500\n";
+    return 2;
+  }
+  SynthOptions o;
+  o.per_class = per_class;
+  o.seed = seed;
+  o.target_faces = faces;
+  const auto models = generate_dataset(out, o, [](const SynthModel& m, std::size_t done, std::size_t total) {
+    std::cerr << "\r" << done << "/" << total << " " << m.file << "        " << std::flush;
+  });
+  std::cerr << "\n";
+  std::cout << "wrote " << models.size() << " models in " << synth_classes().size() << " classes and "
+            << out << "/classes.csv\n";
+  return 0;
+}
+
+}  // namespace sfx::cli
