@@ -7,3 +7,4 @@ foreach(entry IN LISTS entries)
     add_subdirectory(${entry})
   endif()
 endforeach()
+# bench/run_all.sh runs all of them and prints one table (see README).
