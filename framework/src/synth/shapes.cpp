@@ -108,7 +108,9 @@ void build_biped(Random& rnd, ShapeSpec& spec, Skeleton& sk) {
   const int neck = sk.add(neck_a, neck_b, neck_r, torso);
 
   const double hx = rnd.uniform(0.09, 0.11), hy = rnd.uniform(0.11, 0.13), hz = rnd.uniform(0.10, 0.12);
-  const Vec3 head_up = rotate(rotate(kY, kX, rnd.degrees(-20, 20)), kZ, rnd.degrees(-15, 15));
+  // (Draws in separate statements: the order of evaluating function arguments is unspecified.)
+  const double nod = rnd.degrees(-20, 20), tilt = rnd.degrees(-15, 15);
+  const Vec3 head_up = rotate(rotate(kY, kX, nod), kZ, tilt);
   const Vec3 hc = neck_b + head_up * (0.85 * hy) + Vec3{0, 0, 0.01};
   f.solids.push_back(ellipsoid(Frame::oriented(hc, head_up, kX), {hx, hz, hy}, 0.04));
   const int head = sk.add_ellipsoid(hc, head_up, hy, std::max(hx, hz), neck);
@@ -118,7 +120,8 @@ void build_biped(Random& rnd, ShapeSpec& spec, Skeleton& sk) {
     // Arm: abduction from hanging, forward swing, elbow bent forward.
     const Vec3 shoulder{side * (tx + 0.01), shoulder_y - 0.06, 0};
     const double upper = rnd.uniform(0.27, 0.33), fore = rnd.uniform(0.24, 0.30);
-    Vec3 d = rotate(rotate(-1.0 * kY, kZ, side * rnd.degrees(20, 110)), kX, -rnd.degrees(-40, 70));
+    const double abduction = rnd.degrees(20, 110), swing = rnd.degrees(-40, 70);
+    const Vec3 d = rotate(rotate(-1.0 * kY, kZ, side * abduction), kX, -swing);
     const Vec3 elbow = shoulder + d * upper;
     const Vec3 d2 = bend(d, kZ, rnd.degrees(0, 100));
     const Vec3 wrist = elbow + d2 * fore;
@@ -133,7 +136,8 @@ void build_biped(Random& rnd, ShapeSpec& spec, Skeleton& sk) {
     // Leg: abduction, hip flexion, knee bent backward, foot forward.
     const Vec3 hip{side * hip_x, pelvis_y - 0.04, 0};
     const double flex = rnd.degrees(-30, 55);
-    Vec3 e = rotate(rotate(-1.0 * kY, kZ, side * rnd.degrees(5, 14)), kX, -flex);
+    const double spread = rnd.degrees(5, 14);
+    const Vec3 e = rotate(rotate(-1.0 * kY, kZ, side * spread), kX, -flex);
     const Vec3 knee = hip + e * thigh;
     const double knee_max = std::min(90.0, flex * 180 / kPi + 50);
     const Vec3 e2 = bend(e, -1.0 * kZ, rnd.degrees(0, std::max(5.0, knee_max)));
@@ -170,7 +174,8 @@ void build_fourleg(Random& rnd, ShapeSpec& spec, Skeleton& sk) {
   for (double fb : {1.0, -1.0})
     for (double side : {1.0, -1.0}) {
       const Vec3 top{fb * (0.5 * len - 0.9 * ry), body_y - 0.3 * ry, side * (0.5 * rz + 0.05)};
-      Vec3 d = rotate(rotate(-1.0 * kY, kX, -side * rnd.degrees(4, 10)), kZ, rnd.degrees(-25, 25));
+      const double spread = rnd.degrees(4, 10), swing = rnd.degrees(-25, 25);
+      const Vec3 d = rotate(rotate(-1.0 * kY, kX, -side * spread), kZ, swing);
       const Vec3 knee = top + d * thigh;
       const Vec3 d2 = bend(d, fb > 0 ? -1.0 * kX : kX, rnd.degrees(0, 35));
       const Vec3 foot = knee + d2 * shin;
@@ -237,7 +242,8 @@ void build_teddy(Random& rnd, ShapeSpec& spec, Skeleton& sk) {
 
   for (double side : {1.0, -1.0}) {
     const Vec3 shoulder{side * 0.75 * bx, 0.45 * by, 0.02};
-    const Vec3 d = rotate(rotate(-1.0 * kY, kZ, side * rnd.degrees(35, 110)), kX, -rnd.degrees(-20, 60));
+    const double abduction = rnd.degrees(35, 110), swing = rnd.degrees(-20, 60);
+    const Vec3 d = rotate(rotate(-1.0 * kY, kZ, side * abduction), kX, -swing);
     const double arm_len = rnd.uniform(0.28, 0.4), arm_r = rnd.uniform(0.12, 0.15);
     const Vec3 hand = shoulder + d * (0.7 * bx + arm_len);
     f.solids.push_back(capsule(shoulder, hand, arm_r, 0.9 * arm_r, 0.08));
@@ -245,7 +251,8 @@ void build_teddy(Random& rnd, ShapeSpec& spec, Skeleton& sk) {
 
     const double leg_r = rnd.uniform(0.15, 0.19);
     const Vec3 hip{side * std::max(0.55 * bx, leg_r + 0.07), -0.55 * by, 0.05};
-    const Vec3 e = rotate(rotate(-1.0 * kY, kZ, side * rnd.degrees(8, 20)), kX, -rnd.degrees(0, 90));
+    const double spread = rnd.degrees(8, 20), flex = rnd.degrees(0, 90);
+    const Vec3 e = rotate(rotate(-1.0 * kY, kZ, side * spread), kX, -flex);
     const Vec3 foot = hip + e * (0.45 * by + rnd.uniform(0.25, 0.38));
     f.solids.push_back(capsule(hip, foot, leg_r, 1.05 * leg_r, 0.08));
     sk.add(hip, foot, 1.05 * leg_r, body, 0.45);
