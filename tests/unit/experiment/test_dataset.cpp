@@ -1,0 +1,107 @@
+// Class files: CSV and Princeton Shape Benchmark .cla, filters, distractors, errors with lines.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <fstream>
+
+#include <boost/filesystem.hpp>
+
+#include <sfx/dataset.hpp>
+
+namespace fs = boost::filesystem;
+using Catch::Matchers::Contains;
+
+namespace {
+
+fs::path make_dir(const std::string& tag) {
+  fs::path d = fs::temp_directory_path() / ("sfx-dataset-" + tag + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+sfx::DatasetConfig config_for(const fs::path& dir, const std::string& classes) {
+  sfx::DatasetConfig c;
+  c.root = dir.string();
+  c.classes = (dir / classes).string();
+  return c;
+}
+
+std::string error_of(const sfx::DatasetConfig& c) {
+  try {
+    sfx::load_dataset(c);
+  } catch (const sfx::DataError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("CSV class files: order, classes, distractors, filters", "[classes]") {
+  const auto dir = make_dir("csv");
+  std::ofstream(dir.string() + "/c.csv") << "file,class\n# comment\na.off,cat\nb.off,dog\nc.off,cat\nd.off,\ne.off,dog\nf.off,cat\n";
+  auto c = config_for(dir, "c.csv");
+  auto ds = sfx::load_dataset(c);
+  REQUIRE(ds.models.size() == 6);
+  CHECK(ds.class_names == std::vector<std::string>{"cat", "dog"});
+  CHECK(ds.models[0].path == (dir / "a.off").string());
+  CHECK(ds.models[1].label == 1);
+  CHECK(ds.models[3].label == -1);  // empty class: a distractor
+
+  c.max_per_class = 2;
+  CHECK(sfx::load_dataset(c).models.size() == 5);  // f.off is the third cat
+  c.max_per_class = 0;
+  c.include_classes = {"dog"};
+  auto dogs = sfx::load_dataset(c);
+  REQUIRE(dogs.models.size() == 3);  // two dogs and the distractor
+  CHECK(dogs.class_names == std::vector<std::string>{"dog"});
+  c.include_classes = {"cat"};
+  c.distractor_classes = {"dog"};
+  c.distractors_per_class = 1;
+  auto mixed = sfx::load_dataset(c);
+  REQUIRE(mixed.models.size() == 5);  // 3 cats, d.off, the first dog as a distractor
+  CHECK(mixed.models[1].name == "b.off");
+  CHECK(mixed.models[1].label == -1);
+  CHECK(mixed.class_names == std::vector<std::string>{"cat"});
+  fs::remove_all(dir);
+}
+
+TEST_CASE("CSV errors name the file and line", "[classes]") {
+  const auto dir = make_dir("csv-bad");
+  std::ofstream(dir.string() + "/c.csv") << "file,class\na.off,cat\nb.off\n";
+  CHECK_THAT(error_of(config_for(dir, "c.csv")), Contains("c.csv:3: expected 'file,class', found 'b.off'"));
+  std::ofstream(dir.string() + "/d.csv") << "file,class\na.off,cat\na.off,dog\n";
+  CHECK_THAT(error_of(config_for(dir, "d.csv")), Contains("model 'a.off' is listed twice"));
+  CHECK_THAT(error_of(config_for(dir, "missing.csv")), Contains("missing.csv: class file not found"));
+  auto c = config_for(dir, "d.csv");
+  std::ofstream(dir.string() + "/d.csv") << "file,class\na.off,cat\n";
+  c.include_classes = {"cta"};
+  CHECK_THAT(error_of(c), Contains("class filter names 'cta'"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("PSB .cla files resolve model ids to files under the root", "[classes]") {
+  const auto dir = make_dir("cla");
+  fs::create_directories(dir / "db" / "0" / "m7");
+  std::ofstream((dir / "db" / "0" / "m7" / "m7.off").string()) << "OFF\n";
+  std::ofstream((dir / "12.off.gz").string()) << "";
+  std::ofstream(dir.string() + "/test.cla") << "PSB 1\n\n2 3\n\nplane aircraft 2\n7\n12\n\nchair 0 1\n99\n";
+  auto ds = sfx::load_dataset(config_for(dir, "test.cla"));
+  REQUIRE(ds.models.size() == 3);
+  CHECK(ds.class_names == std::vector<std::string>{"plane", "chair"});
+  CHECK(ds.models[0].name == "7");
+  CHECK(ds.models[0].path == (dir / "db" / "0" / "m7" / "m7.off").string());
+  CHECK(ds.models[1].path == (dir / "12.off.gz").string());
+  CHECK(ds.models[2].label == 1);
+  CHECK_FALSE(fs::exists(ds.models[2].path));  // reported per model when the run reaches it
+
+  std::ofstream(dir.string() + "/bad.cla") << "PSB 1\n1 2\nplane 0 two\n";
+  CHECK_THAT(error_of(config_for(dir, "bad.cla")), Contains("bad.cla:3: expected the class's model count, found 'two'"));
+  std::ofstream(dir.string() + "/short.cla") << "PSB 1\n1 2\nplane 0 2\n7\n";
+  CHECK_THAT(error_of(config_for(dir, "short.cla")), Contains("truncated .cla file"));
+  std::ofstream(dir.string() + "/notpsb.cla") << "hello\n";
+  CHECK_THAT(error_of(config_for(dir, "notpsb.cla")), Contains("not a PSB .cla file"));
+  fs::remove_all(dir);
+}
