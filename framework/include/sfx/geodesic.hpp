@@ -13,7 +13,10 @@
 
 namespace sfx {
 
-// heat:     CGAL Heat_method_3 on the intrinsic Delaunay triangulation (fast; a few % error).
+// heat:     CGAL Heat_method_3 on the intrinsic Delaunay triangulation (fast; ~1% mean error),
+//           clamped by the Dijkstra edge-path distance, an upper bound of the true distance
+//           (CGAL's heat kernel underflows beyond ~700 mean edge lengths from the source, e.g. on
+//           long springs; there the result is the Dijkstra distance).
 // exact:    CGAL Surface_mesh_shortest_path (Mitchell-Mount-Papadimitriou; exact polyhedral
 //           distances, slow on large meshes).
 // dijkstra: shortest paths along mesh edges (an upper bound; error depends on the triangulation).
@@ -42,7 +45,10 @@ class GeodesicSolver {
   // g(v, source) for every vertex v (0 at the source).
   std::vector<double> distances_from(VertexId source) const;
   // min over the sources of g(v, s), computed in one solve. Throws sfx::Error on an empty list or
-  // a vertex id out of range.
+  // a vertex id out of range. For heat, CGAL diffuses from all sources at once and takes the
+  // nearest source potential; on SHREC meshes that is ~1.5x the error of the minimum of single
+  // solves (human 1.off, 5 sources: mean |error| 0.020 vs 0.012 in the unit sphere), for one
+  // solve instead of one per source.
   std::vector<double> distances_from(const std::vector<VertexId>& sources) const;
 
   const TriangleMesh& mesh() const { return *mesh_; }

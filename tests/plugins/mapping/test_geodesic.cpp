@@ -98,6 +98,24 @@ TEST_CASE("heat geodesics on an icosphere are within a few percent of great circ
   }
 }
 
+TEST_CASE("heat geodesics stay accurate along a tube 1300 edge lengths long", "[geodesic]") {
+  // Capsule of radius 0.05 and length 60 (mean edge ~0.045). CGAL's heat kernel underflows after
+  // ~700 edge lengths (it returns DBL_MAX); the solver clamps by the edge-path distance.
+  const double rho = 0.05, length = 60;
+  const TriangleMesh tube = sfx::testing::capsule(rho, length, 8, 2, 1200);
+  const GeodesicSolver solver(tube, GeodesicMethod::heat);
+  const std::vector<double> d = solver.distances_from(VertexId{0});  // the pole at z = -L/2 - rho
+  double worst = 0;
+  for (std::size_t v = 0; v < tube.vertex_count(); ++v) {
+    const double along = tube.vertices[v].z + length / 2;
+    if (along < rho) continue;  // on the first hemisphere
+    const double truth = kPi / 2 * rho + along;
+    worst = std::max(worst, std::abs(d[v] - truth) / truth);
+  }
+  INFO("worst relative error " << worst);
+  CHECK(worst < 0.05);
+}
+
 TEST_CASE("dijkstra geodesics are an upper bound with a larger error", "[geodesic]") {
   const TriangleMesh sphere = sfx::testing::icosphere(3);
   const GeodesicSolver exact(sphere, GeodesicMethod::exact), dijkstra(sphere, GeodesicMethod::dijkstra);
@@ -138,6 +156,15 @@ TEST_CASE("multi-source distances are the minimum over the sources", "[geodesic]
     INFO(to_string(method) << ": worst difference to the min of single solves " << worst << ", to exact "
                            << worst_truth << " (mean " << mean_truth << ")");
     for (VertexId s : sources) CHECK(multi[s] == 0.0);
+    // Rigorous bounds of the geodesic distance: Euclidean below, edge paths above.
+    const std::vector<double> edge_paths = GeodesicSolver(sphere, GeodesicMethod::dijkstra).distances_from(sources);
+    std::size_t outside = 0;
+    for (std::size_t v = 0; v < multi.size(); ++v) {
+      double euclidean = 1e300;
+      for (VertexId s : sources) euclidean = std::min(euclidean, distance(sphere.vertices[v], sphere.vertices[s]));
+      outside += multi[v] < euclidean * (1 - 1e-12) || multi[v] > edge_paths[v] * (1 + 1e-12);
+    }
+    CHECK(outside == 0);
     if (method == GeodesicMethod::heat) {
       // One diffusion from all sources: the potentials at the sources differ by the method's
       // error, which CGAL's min over sources turns into an error of the same size.

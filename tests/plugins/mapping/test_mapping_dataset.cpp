@@ -60,20 +60,29 @@ void check_class(const std::string& cls) {
         case 3: {  // 0 exactly at the feature points, negative elsewhere
           CHECK(*hi == 0.0);
           CHECK(*lo < 0);
-          // -f4 against edge-path distances from the same points (Dijkstra is an upper bound on
-          // surface geodesics, at most ~15-30% too long on these triangulations).
+          // -f4 = g(., tips) lies between two rigorous bounds of the geodesic distance: the
+          // Euclidean distance and the edge-path (Dijkstra) distance to the nearest tip. On these
+          // meshes the heat method's mean is 0.88..1.00 of the Dijkstra mean (measured; Dijkstra
+          // runs 3-8% long), so a mean below 0.85 means the field is wrong somewhere large.
           std::vector<VertexId> tips;
           for (std::size_t v = 0; v < f.size(); ++v)
             if (f[v] == 0.0) tips.push_back(static_cast<VertexId>(v));
           REQUIRE_FALSE(tips.empty());
           const std::vector<double> d = GeodesicSolver(mesh, GeodesicMethod::dijkstra).distances_from(tips);
           std::size_t above = 0, below = 0;
+          double sum_f = 0, sum_d = 0;
           for (std::size_t v = 0; v < f.size(); ++v) {
-            above += -f[v] > 1.03 * d[v] + 0.03;
-            below += -f[v] < 0.7 * d[v] - 0.03;
+            double euclidean = 1e300;
+            for (VertexId t : tips) euclidean = std::min(euclidean, distance(mesh.vertices[v], mesh.vertices[t]));
+            above += -f[v] > d[v] * (1 + 1e-12);
+            below += -f[v] < euclidean * (1 - 1e-12);
+            sum_f += -f[v];
+            sum_d += d[v];
           }
           CHECK(above == 0);
           CHECK(below == 0);
+          CHECK(sum_f / sum_d > 0.85);
+          CHECK(sum_f / sum_d <= 1.0);
           break;
         }
       }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <sfx/error.hpp>
 #include <sfx/plugin.hpp>
@@ -140,13 +141,16 @@ TEST_CASE("integral geodesic plugin honours its parameters", "[mapping][f3]") {
 }
 
 TEST_CASE("every mapping is invariant under similarity transforms", "[mapping][invariance]") {
-  // Deformed so that no symmetry makes sampling or tip choice a tie.
-  const TriangleMesh base = sfx::testing::deformed(sfx::testing::star(5, 0.06));
+  // Thin arms so that f4 finds all five tips; deformed so that no symmetry makes sampling or
+  // tip choice a tie.
+  const TriangleMesh base = sfx::testing::deformed(sfx::testing::star(5, 0.045, 0.5, 0.12, 1.5));
   const TriangleMesh reference = sfx::testing::renormalize(base);
   for (const char* name : kMappings) {
     const auto f = make_builtin_mapping(name);
     const ScalarField expected = f->evaluate(reference);
     REQUIRE(expected.size() == reference.vertex_count());
+    if (std::string(name) == "curvature-geodesic")
+      CHECK(std::count(expected.values.begin(), expected.values.end(), 0.0) == 5);  // one zero per tip
     for (std::uint64_t seed : {1u, 2u, 3u}) {
       const TriangleMesh moved =
           sfx::testing::renormalize(sfx::testing::transformed(base, sfx::testing::random_similarity(seed)));
