@@ -7,7 +7,10 @@
 #include <string>
 #include <vector>
 
+#include <map>
+
 #include <sfx/geodesic.hpp>
+#include <sfx/skeleton.hpp>
 #include <sfx/mesh_io.hpp>
 
 #include "mapping_support.hpp"
@@ -29,7 +32,27 @@ std::vector<std::string> meshes_of_class(const std::string& cls) {
   return files;
 }
 
+// stats.csv: file -> genus.
+std::map<std::string, int> genus_by_file() {
+  std::ifstream in(std::string(SFX_DATASET_DIR) + "/stats.csv");
+  std::string line;
+  std::getline(in, line);
+  std::map<std::string, int> out;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cols;
+    std::size_t start = 0;
+    for (std::size_t c = line.find(','); ; c = line.find(',', start)) {
+      cols.push_back(line.substr(start, c == std::string::npos ? std::string::npos : c - start));
+      if (c == std::string::npos) break;
+      start = c + 1;
+    }
+    if (cols.size() > 7) out[cols[0]] = std::stoi(cols[7]);
+  }
+  return out;
+}
+
 void check_class(const std::string& cls) {
+  static const std::map<std::string, int> genus = genus_by_file();
   const std::vector<std::string> files = meshes_of_class(cls);
   REQUIRE(files.size() == 20);
   const char* names[] = {"barycenter-distance", "bounding-sphere-distance", "integral-geodesic",
@@ -44,6 +67,11 @@ void check_class(const std::string& cls) {
       REQUIRE(f.size() == mesh.vertex_count());
       REQUIRE(std::all_of(f.values.begin(), f.values.end(), [](double x) { return std::isfinite(x); }));
       const auto [lo, hi] = std::minmax_element(f.values.begin(), f.values.end());
+      // Topological consistency (paper §4.1): G^f has as many independent cycles as M has
+      // handles, with 15 levels and refinement, for every mapping function.
+      REQUIRE(genus.count(file));
+      const SkeletalGraph graph = build_skeletal_graph(mesh, f);
+      CHECK(independent_cycles(graph) == static_cast<std::size_t>(genus.at(file)));
       switch (m) {
         case 0:  // distances inside the unit sphere, not all equal
           CHECK(*lo >= 0);
