@@ -29,10 +29,16 @@ double directed_lines(const std::vector<Cornerline>& from, const std::vector<Cor
   return result;
 }
 
+// Not inlined, so that callers keep a plain reference (see size_function.cpp).
+[[gnu::noinline]] Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
 }  // namespace
 
 double hausdorff_distance(const SizeFunction& a, const SizeFunction& b) {
-  thread_local Scratch s;
+  Scratch& s = scratch();
   detail::collect_points(a, "hausdorff_distance (first size function)", s.a);
   detail::collect_points(b, "hausdorff_distance (second size function)", s.b);
   detail::check_lines(a, "hausdorff_distance (first size function)");

@@ -126,7 +126,8 @@ struct Scratch {
   Cover cover_a, cover_b;
 };
 
-Scratch& scratch() {
+// Not inlined, so that callers keep a plain reference (see size_function.cpp).
+[[gnu::noinline]] Scratch& scratch() {
   thread_local Scratch s;
   return s;
 }

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <sstream>
+#include <string>
 
 #include <sfx/error.hpp>
 
@@ -27,6 +29,9 @@ void check_phi(std::size_t node_count, const std::vector<double>& phi) {
   if (node_count > std::numeric_limits<std::uint32_t>::max())
     throw Error("size_function: " + std::to_string(node_count) +
                 " nodes is more than the 2^32-1 node ids can address");
+  bool finite = true;  // one branch-free pass; x − x is NaN for ±inf and NaN
+  for (double x : phi) finite &= x - x == 0;
+  if (finite) return;
   for (std::size_t i = 0; i < phi.size(); ++i)
     if (!std::isfinite(phi[i]))
       throw Error("size_function: φ(node " + std::to_string(i) + ") = " + format_double(phi[i]) +
@@ -39,72 +44,255 @@ std::uint32_t add_multiplicity(std::uint32_t a, std::uint32_t b) {
   return a + b;
 }
 
+// Scratch arrays reused across calls: for the small graphs of size functions the allocations
+// would cost more than the computation.
+struct Workspace {
+  struct Entry {
+    double value;
+    std::uint32_t node;
+  };
+  struct Edge {
+    std::uint32_t later, earlier;  // filtration ranks of the endpoints
+  };
+  std::vector<Entry> sorted;
+  std::vector<Edge> edge, grouped;
+  std::vector<std::uint32_t> bucket, rank, start, parent, size, oldest, dies;
+  std::vector<double> death;
+  std::vector<Cornerpoint> points;
+};
+
+// Not inlined: the caller then holds a plain reference instead of recomputing the TLS address
+// (a call into the dynamic loader in a shared library) after every call it makes.
+[[gnu::noinline]] Workspace& workspace() {
+  thread_local Workspace w;
+  return w;
+}
+
+// w.sorted = (φ, node) by increasing φ, ties by node index. A bucket sort by value (the bucket
+// index is monotone in φ; buckets are filled in index order), then one insertion pass over the
+// whole array, which only ever moves entries inside their bucket and keeps equal values in index
+// order. Buckets holding more than 32 entries (skewed φ) are sorted first so that the insertion
+// pass stays linear. For the few hundred nodes of a size graph this is several times faster
+// than a comparison sort, whose branches the data makes unpredictable.
+void filtration_order(const std::vector<double>& phi, std::size_t n, Workspace& w) {
+  using Entry = Workspace::Entry;
+  auto before = [](const Entry& a, const Entry& b) {
+    return a.value < b.value || (a.value == b.value && a.node < b.node);
+  };
+  w.sorted.resize(n);
+  double vmin = phi[0], vmax = phi[0];
+  for (std::size_t v = 1; v < n; ++v) {  // branch-free, unlike std::minmax_element
+    vmin = std::min(vmin, phi[v]);
+    vmax = std::max(vmax, phi[v]);
+  }
+  const double range = vmax - vmin;
+  if (n < 32 || !std::isfinite(range) || range == 0) {
+    for (std::uint32_t v = 0; v < n; ++v) w.sorted[v] = {phi[v], v};
+    if (range != 0) std::sort(w.sorted.begin(), w.sorted.end(), before);
+    return;
+  }
+  // Twice as many buckets as values: fewer shared buckets, fewer moves in the insertion pass.
+  const std::size_t buckets = 2 * n;
+  const double last = static_cast<double>(buckets - 1);
+  const double scale = last / range;
+  w.bucket.resize(n);
+  w.start.assign(buckets, 0);
+  std::uint32_t* start = w.start.data();
+  for (std::uint32_t v = 0; v < n; ++v) {
+    const double t = std::min((phi[v] - vmin) * scale, last);  // monotone in φ[v]
+    const auto b = static_cast<std::uint32_t>(t);
+    w.bucket[v] = b;
+    ++start[b];
+  }
+  std::uint32_t crowded = 0, sum = 0;
+  for (std::size_t b = 0; b < buckets; ++b) {  // counts -> first slot of each bucket
+    const std::uint32_t c = start[b];
+    crowded = std::max(crowded, c);
+    start[b] = sum;
+    sum += c;
+  }
+  Entry* out = w.sorted.data();
+  for (std::uint32_t v = 0; v < n; ++v) out[start[w.bucket[v]]++] = {phi[v], v};  // start[b] -> end of b
+  if (crowded > 32)
+    for (std::size_t b = 0; b < buckets; ++b) {
+      const std::uint32_t s = b == 0 ? 0 : start[b - 1], e = start[b];
+      if (e - s > 32) std::sort(out + s, out + e, before);
+    }
+  for (std::size_t i = 1; i < n; ++i) {
+    const Entry e = out[i];
+    std::size_t j = i;
+    for (; j > 0 && out[j - 1].value > e.value; --j) out[j] = out[j - 1];
+    out[j] = e;
+  }
+}
+
 // Union-find over filtration ranks; each root remembers the oldest rank (its minimum) of its
 // component, which survives a merge (elder rule).
 template <class EdgeAt>
 SizeFunction compute(std::size_t n, std::size_t m, const std::vector<double>& phi, EdgeAt edge_at) {
   SizeFunction sf;
   if (n == 0) return sf;
+  Workspace& w = workspace();
 
-  std::vector<std::uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return phi[a] < phi[b] || (phi[a] == phi[b] && a < b);
-  });
-  std::vector<std::uint32_t> rank(n);
-  for (std::uint32_t r = 0; r < n; ++r) rank[order[r]] = r;
+  filtration_order(phi, n, w);
+  const Workspace::Entry* sorted = w.sorted.data();
+  w.rank.resize(n);
+  for (std::uint32_t r = 0; r < n; ++r) w.rank[sorted[r].node] = r;
+  const std::uint32_t* rank = w.rank.data();
 
-  // Counting sort of the edges by the rank at which they enter (the later endpoint); we keep
-  // only the earlier endpoint's rank: the later one is the bucket itself.
-  std::vector<std::uint32_t> start(n + 1, 0);
+  // The edges as (rank of the later endpoint, rank of the earlier one), grouped by the rank at
+  // which they enter with a counting sort.
+  using Edge = Workspace::Edge;
+  w.edge.resize(m);
+  w.grouped.resize(m);
+  w.start.assign(n, 0);
+  std::uint32_t* start = w.start.data();
+  Edge* edge = w.edge.data();
+  // Endpoints are checked after the pass (clamped meanwhile) so that the pass has no branch.
+  std::uint32_t largest = 0;
+  const auto clamp = static_cast<std::uint32_t>(n - 1);
   for (std::size_t k = 0; k < m; ++k) {
     auto [u, v] = edge_at(k);
-    if (u >= n || v >= n)
-      throw Error("size_function: edge " + std::to_string(k) + " joins nodes " + std::to_string(u) +
-                  " and " + std::to_string(v) + ", but the graph has only " + std::to_string(n) +
-                  " nodes (ids 0.." + std::to_string(n - 1) + ")");
-    ++start[std::max(rank[u], rank[v]) + 1];
+    largest = std::max(largest, std::max(u, v));
+    const std::uint32_t ru = rank[std::min(u, clamp)], rv = rank[std::min(v, clamp)];
+    edge[k] = {std::max(ru, rv), std::min(ru, rv)};
+    ++start[edge[k].later];
   }
-  std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<std::uint32_t> earlier(m);
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  if (largest >= n)
     for (std::size_t k = 0; k < m; ++k) {
       auto [u, v] = edge_at(k);
-      std::uint32_t ru = rank[u], rv = rank[v];
-      earlier[fill[std::max(ru, rv)]++] = std::min(ru, rv);
+      if (u >= n || v >= n)
+        throw Error("size_function: edge " + std::to_string(k) + " joins nodes " + std::to_string(u) + " and " +
+                    std::to_string(v) + ", but the graph has only " + std::to_string(n) + " nodes (ids 0.." +
+                    std::to_string(n - 1) + ")");
     }
+  std::uint32_t sum = 0;
+  for (std::size_t r = 0; r < n; ++r) {  // counts -> first slot of each group
+    const std::uint32_t c = start[r];
+    start[r] = sum;
+    sum += c;
+  }
+  Edge* grouped = w.grouped.data();
+  for (std::size_t k = 0; k < m; ++k) grouped[start[edge[k].later]++] = edge[k];
+
+  w.parent.resize(n);
+  w.size.assign(n, 1);
+  w.oldest.resize(n);
+  w.dies.assign(n, 0);
+  w.death.resize(n);
+  std::iota(w.parent.begin(), w.parent.end(), 0u);
+  std::iota(w.oldest.begin(), w.oldest.end(), 0u);
+  std::uint32_t* parent = w.parent.data();
+  std::uint32_t* size = w.size.data();
+  std::uint32_t* oldest = w.oldest.data();
+  std::uint32_t* dies = w.dies.data();
+  double* death = w.death.data();
+
+  // A component's minimum dies at most once, so deaths are recorded by the rank of the
+  // minimum: reading them in rank order yields the cornerpoints sorted by birth for free.
+  // dies: 0 alive (a cornerline), 1 died (a cornerpoint), 2 died with zero persistence.
+  // One flat loop over the edges in entry order, with selects instead of branches where the
+  // data would make them unpredictable.
+  std::uint32_t current = std::numeric_limits<std::uint32_t>::max(), root = 0;
+  for (std::size_t e = 0; e < m; ++e) {
+    const std::uint32_t r = grouped[e].later;
+    root = r != current ? r : root;  // a vertex enters as a singleton
+    current = r;
+    // find: two hops without branching (a root is its own parent), path halving beyond (rare),
+    // then both hopped-over nodes point at the root.
+    const std::uint32_t b0 = grouped[e].earlier, b1 = parent[b0];
+    std::uint32_t b = parent[b1];
+    while (parent[b] != b) b = parent[b] = parent[parent[b]];
+    parent[b0] = b;
+    parent[b1] = b;
+    if (b == root) continue;  // self-loop, repeated edge or cycle
+    const double value = sorted[r].value;
+    const std::uint32_t young = std::max(oldest[root], oldest[b]);
+    const std::uint32_t old = std::min(oldest[root], oldest[b]);
+    dies[young] = sorted[young].value < value ? 1 : 2;
+    death[young] = value;
+    const bool swap = size[root] < size[b];
+    const std::uint32_t big = swap ? b : root, small = swap ? root : b;
+    parent[small] = big;
+    size[big] += size[small];
+    oldest[big] = old;
+    root = big;
   }
 
-  std::vector<std::uint32_t> parent(n), size(n, 1), oldest(n);
-  std::iota(parent.begin(), parent.end(), 0u);
-  std::iota(oldest.begin(), oldest.end(), 0u);
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-
-  std::vector<Cornerpoint>& points = sf.cornerpoints;
+  // Cornerpoints in rank order of their birth, compacted without branching on `dies`.
+  w.points.resize(n);
+  Cornerpoint* pts = w.points.data();
+  std::size_t count = 0;
   for (std::uint32_t r = 0; r < n; ++r) {
-    const double death = phi[order[r]];
-    for (std::uint32_t e = start[r]; e < start[r + 1]; ++e) {
-      std::uint32_t a = find(r), b = find(earlier[e]);
-      if (a == b) continue;  // self-loop, repeated edge or cycle
-      const std::uint32_t young = std::max(oldest[a], oldest[b]);
-      const std::uint32_t old = std::min(oldest[a], oldest[b]);
-      const double birth = phi[order[young]];
-      if (birth < death) points.push_back({birth, death, 1});
-      if (size[a] < size[b]) std::swap(a, b);
-      parent[b] = a;
-      size[a] += size[b];
-      oldest[a] = old;
-    }
+    pts[count] = {sorted[r].value, death[r], 1};
+    count += dies[r] == 1;
   }
-  for (std::uint32_t r = 0; r < n; ++r)
-    if (parent[r] == r) sf.cornerlines.push_back({phi[order[oldest[r]]], 1});
-
-  canonicalize(sf);
+  auto& points = sf.cornerpoints;
+  bool ties = false;
+  for (std::size_t i = 1; i < count; ++i) ties |= pts[i - 1].x == pts[i].x;
+  if (!ties) {  // the common case: already canonical
+    points.assign(pts, pts + count);
+    count = 0;
+  } else {
+    points.reserve(count);
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    const Cornerpoint& p = pts[i];
+    if (points.empty() || points.back().x != p.x) {
+      points.push_back(p);
+      continue;
+    }
+    // Equal births (ties in φ): keep the run sorted by death, merging equal points.
+    auto run = points.end();
+    while (run != points.begin() && (run - 1)->x == p.x && (run - 1)->y > p.y) --run;
+    if (run != points.begin() && (run - 1)->x == p.x && (run - 1)->y == p.y)
+      (run - 1)->multiplicity = add_multiplicity((run - 1)->multiplicity, 1);
+    else
+      points.insert(run, p);
+  }
+  // The minima that never died, in rank order: the cornerlines sorted by x.
+  for (std::uint32_t r = 0; r < n; ++r) {
+    if (dies[r] != 0) continue;
+    const double x = sorted[r].value;
+    if (!sf.cornerlines.empty() && sf.cornerlines.back().x == x)
+      sf.cornerlines.back().multiplicity = add_multiplicity(sf.cornerlines.back().multiplicity, 1);
+    else
+      sf.cornerlines.push_back({x, 1});
+  }
   return sf;
+}
+
+// Sorts, merges and drops; entries are known to be finite with x <= y.
+void canonicalize_trusted(SizeFunction& sf) {
+  auto& pts = sf.cornerpoints;
+  pts.erase(std::remove_if(pts.begin(), pts.end(),
+                           [](const Cornerpoint& p) { return p.multiplicity == 0 || p.x == p.y; }),
+            pts.end());
+  std::sort(pts.begin(), pts.end(), [](const Cornerpoint& a, const Cornerpoint& b) {
+    return a.x < b.x || (a.x == b.x && a.y < b.y);
+  });
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (out > 0 && pts[out - 1].x == pts[i].x && pts[out - 1].y == pts[i].y)
+      pts[out - 1].multiplicity = add_multiplicity(pts[out - 1].multiplicity, pts[i].multiplicity);
+    else
+      pts[out++] = pts[i];
+  }
+  pts.resize(out);
+
+  auto& lines = sf.cornerlines;
+  lines.erase(std::remove_if(lines.begin(), lines.end(), [](const Cornerline& l) { return l.multiplicity == 0; }),
+              lines.end());
+  auto by_x = [](const Cornerline& a, const Cornerline& b) { return a.x < b.x; };
+  if (!std::is_sorted(lines.begin(), lines.end(), by_x)) std::sort(lines.begin(), lines.end(), by_x);
+  out = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (out > 0 && lines[out - 1].x == lines[i].x)
+      lines[out - 1].multiplicity = add_multiplicity(lines[out - 1].multiplicity, lines[i].multiplicity);
+    else
+      lines[out++] = lines[i];
+  }
+  lines.resize(out);
 }
 
 }  // namespace
@@ -140,34 +328,7 @@ void validate_size_function(const SizeFunction& sf, const std::string& context) 
 
 void canonicalize(SizeFunction& sf) {
   validate_size_function(sf, "size function");
-  auto& pts = sf.cornerpoints;
-  pts.erase(std::remove_if(pts.begin(), pts.end(),
-                           [](const Cornerpoint& p) { return p.multiplicity == 0 || p.x == p.y; }),
-            pts.end());
-  std::sort(pts.begin(), pts.end(), [](const Cornerpoint& a, const Cornerpoint& b) {
-    return a.x < b.x || (a.x == b.x && a.y < b.y);
-  });
-  std::size_t out = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    if (out > 0 && pts[out - 1].x == pts[i].x && pts[out - 1].y == pts[i].y)
-      pts[out - 1].multiplicity = add_multiplicity(pts[out - 1].multiplicity, pts[i].multiplicity);
-    else
-      pts[out++] = pts[i];
-  }
-  pts.resize(out);
-
-  auto& lines = sf.cornerlines;
-  lines.erase(std::remove_if(lines.begin(), lines.end(), [](const Cornerline& l) { return l.multiplicity == 0; }),
-              lines.end());
-  std::sort(lines.begin(), lines.end(), [](const Cornerline& a, const Cornerline& b) { return a.x < b.x; });
-  out = 0;
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    if (out > 0 && lines[out - 1].x == lines[i].x)
-      lines[out - 1].multiplicity = add_multiplicity(lines[out - 1].multiplicity, lines[i].multiplicity);
-    else
-      lines[out++] = lines[i];
-  }
-  lines.resize(out);
+  canonicalize_trusted(sf);
 }
 
 std::size_t cornerpoint_count(const SizeFunction& sf) {

@@ -122,6 +122,12 @@ double hungarian(Scratch& s, double p, double q) {
 
 std::string show(double v) { return std::to_string(v); }
 
+// Not inlined, so that callers keep a plain reference (see size_function.cpp).
+[[gnu::noinline]] Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
 }  // namespace
 
 double wasserstein_distance(const SizeFunction& a, const SizeFunction& b, double p,
@@ -135,7 +141,7 @@ double wasserstein_distance(const SizeFunction& a, const SizeFunction& b, double
   if (!(options.auction_relative_error > 0))
     throw Error("wasserstein_distance: auction_relative_error must be > 0");
 
-  thread_local Scratch s;
+  Scratch& s = scratch();
   detail::collect_points(a, "wasserstein_distance (first size function)", s.a);
   detail::collect_points(b, "wasserstein_distance (second size function)", s.b);
   detail::check_lines(a, "wasserstein_distance (first size function)");

@@ -14,12 +14,22 @@
 namespace {
 
 double hera_wasserstein(const sfx::SizeFunction& a, const sfx::SizeFunction& b, double p, double q, double delta) {
-  auto pa = sfx::testing::to_pairs(a), pb = sfx::testing::to_pairs(b);
   hera::AuctionParams<double> params;
   params.wasserstein_power = p;
   params.internal_p = std::isinf(q) ? hera::get_infinity<double>() : q;
   params.delta = delta;
-  return hera::wasserstein_dist(pa, pb, params);
+  // Hera 1.0's auction hangs or crashes when one diagram has off-diagonal finite points and the
+  // other has none but is not empty (only points at infinity or on the diagonal): give it the
+  // off-diagonal points and the cornerlines separately.
+  auto split = [](const sfx::SizeFunction& sf, bool lines) {
+    std::vector<std::pair<double, double>> out;
+    for (const auto& pt : sfx::testing::to_pairs(sf))
+      if (std::isinf(pt.second) == lines && pt.first != pt.second) out.push_back(pt);
+    return out;
+  };
+  const double lines = hera::wasserstein_cost(split(a, true), split(b, true), params);
+  const double finite = hera::wasserstein_cost(split(a, false), split(b, false), params);
+  return std::pow(lines + finite, 1 / p);
 }
 
 }  // namespace
