@@ -25,9 +25,13 @@ namespace sfx {
 // max-norm ground metric. Cornerlines are matched in sorted order (optimal on a line); if the
 // two size functions have a different number of cornerlines (counted with multiplicity, i.e.
 // size graphs with a different number of connected components) the distance is +inf.
-// Exact: the result is one of the candidate costs, found by binary search over the sorted
-// candidates with a bipartite covering test (equal to hera::bottleneckDistExact and
-// Gudhi::persistence_diagram::bottleneck_distance(a, b, 0) up to rounding of the diagonal cost).
+// Exact: the result is one of the candidate costs, found by binary search over the pruned,
+// sorted candidates with a bipartite covering test in which repeated points are capacities.
+// It equals hera::bottleneckDistExact and Gudhi::persistence_diagram::bottleneck_distance(a, b, 0)
+// up to the rounding of the diagonal cost (a few ulps of the largest coordinate); GUDHI 3.7's
+// exact mode occasionally overestimates (an early exit in its augmenting-path search,
+// GUDHI/gudhi-devel PR #1367), which the differential tests check and count.
+// Thread-safe (per-thread scratch buffers); no allocation once the buffers have grown.
 double matching_distance(const SizeFunction& a, const SizeFunction& b);
 
 // The Hausdorff distance between the two formal series seen as sets (multiplicities ignored),

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -44,6 +43,8 @@ std::uint32_t add_multiplicity(std::uint32_t a, std::uint32_t b) {
   return a + b;
 }
 
+constexpr std::uint32_t kAlive = std::numeric_limits<std::uint32_t>::max();
+
 // Scratch arrays reused across calls: for the small graphs of size functions the allocations
 // would cost more than the computation.
 struct Workspace {
@@ -56,8 +57,7 @@ struct Workspace {
   };
   std::vector<Entry> sorted;
   std::vector<Edge> edge, grouped;
-  std::vector<std::uint32_t> bucket, rank, start, parent, size, oldest, dies;
-  std::vector<double> death;
+  std::vector<std::uint32_t> bucket, rank, start, parent, size, oldest, killed_at;
   std::vector<Cornerpoint> points;
 };
 
@@ -178,22 +178,19 @@ SizeFunction compute(std::size_t n, std::size_t m, const std::vector<double>& ph
   w.parent.resize(n);
   w.size.assign(n, 1);
   w.oldest.resize(n);
-  w.dies.assign(n, 0);
-  w.death.resize(n);
+  w.killed_at.assign(n, kAlive);
   std::iota(w.parent.begin(), w.parent.end(), 0u);
   std::iota(w.oldest.begin(), w.oldest.end(), 0u);
   std::uint32_t* parent = w.parent.data();
   std::uint32_t* size = w.size.data();
   std::uint32_t* oldest = w.oldest.data();
-  std::uint32_t* dies = w.dies.data();
-  double* death = w.death.data();
+  std::uint32_t* killed_at = w.killed_at.data();
 
-  // A component's minimum dies at most once, so deaths are recorded by the rank of the
-  // minimum: reading them in rank order yields the cornerpoints sorted by birth for free.
-  // dies: 0 alive (a cornerline), 1 died (a cornerpoint), 2 died with zero persistence.
-  // One flat loop over the edges in entry order, with selects instead of branches where the
-  // data would make them unpredictable.
-  std::uint32_t current = std::numeric_limits<std::uint32_t>::max(), root = 0;
+  // A component's minimum dies at most once, so each death is recorded at the rank of the
+  // minimum (killed_at = rank of the edge's later endpoint): reading them in rank order yields
+  // the cornerpoints sorted by birth for free. One flat loop over the edges in entry order, with
+  // selects instead of branches where the data would make them unpredictable.
+  std::uint32_t current = kAlive, root = 0;
   for (std::size_t e = 0; e < m; ++e) {
     const std::uint32_t r = grouped[e].later;
     root = r != current ? r : root;  // a vertex enters as a singleton
@@ -206,11 +203,9 @@ SizeFunction compute(std::size_t n, std::size_t m, const std::vector<double>& ph
     parent[b0] = b;
     parent[b1] = b;
     if (b == root) continue;  // self-loop, repeated edge or cycle
-    const double value = sorted[r].value;
     const std::uint32_t young = std::max(oldest[root], oldest[b]);
     const std::uint32_t old = std::min(oldest[root], oldest[b]);
-    dies[young] = sorted[young].value < value ? 1 : 2;
-    death[young] = value;
+    killed_at[young] = r;
     const bool swap = size[root] < size[b];
     const std::uint32_t big = swap ? b : root, small = swap ? root : b;
     parent[small] = big;
@@ -219,13 +214,17 @@ SizeFunction compute(std::size_t n, std::size_t m, const std::vector<double>& ph
     root = big;
   }
 
-  // Cornerpoints in rank order of their birth, compacted without branching on `dies`.
+  // Cornerpoints (positive persistence only) in rank order of their birth, compacted without
+  // branching on the data.
   w.points.resize(n);
   Cornerpoint* pts = w.points.data();
   std::size_t count = 0;
+  const auto last = static_cast<std::uint32_t>(n - 1);
   for (std::uint32_t r = 0; r < n; ++r) {
-    pts[count] = {sorted[r].value, death[r], 1};
-    count += dies[r] == 1;
+    const std::uint32_t k = killed_at[r];
+    const double x = sorted[r].value, y = sorted[std::min(k, last)].value;
+    pts[count] = {x, y, 1};
+    count += (k != kAlive) & (x < y);
   }
   auto& points = sf.cornerpoints;
   bool ties = false;
@@ -252,7 +251,7 @@ SizeFunction compute(std::size_t n, std::size_t m, const std::vector<double>& ph
   }
   // The minima that never died, in rank order: the cornerlines sorted by x.
   for (std::uint32_t r = 0; r < n; ++r) {
-    if (dies[r] != 0) continue;
+    if (killed_at[r] != kAlive) continue;
     const double x = sorted[r].value;
     if (!sf.cornerlines.empty() && sf.cornerlines.back().x == x)
       sf.cornerlines.back().multiplicity = add_multiplicity(sf.cornerlines.back().multiplicity, 1);

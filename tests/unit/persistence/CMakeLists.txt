@@ -10,3 +10,5 @@ target_include_directories(test_persistence SYSTEM PRIVATE "${SFX_GUDHI_INCLUDE_
 # Hera's Wasserstein headers include their siblings by bare name.
 set_source_files_properties(test_wasserstein_peers.cpp PROPERTIES
   COMPILE_OPTIONS "-isystem;${SFX_HERA_INCLUDE_DIR}/hera/wasserstein")
+# Hera's bottleneck headers include <boost/bind.hpp>, which otherwise prints a deprecation note.
+target_compile_definitions(test_persistence PRIVATE BOOST_BIND_GLOBAL_PLACEHOLDERS)

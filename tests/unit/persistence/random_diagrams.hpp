@@ -97,7 +97,8 @@ inline DiagramPair random_pair(std::mt19937_64& rng, int index, std::size_t max_
       const std::size_t lines = 1 + rng() % 3;
       p.a = random_diagram(rng, size(), 1, false, false, false, lines);
       p.b = random_diagram(rng, size(), 1, false, false, false, 0);
-      for (const auto& l : p.a.cornerlines) p.b.cornerlines.push_back({std::uniform_real_distribution<double>(0, 1)(rng), l.multiplicity});
+      std::uniform_real_distribution<double> unit(0, 1);
+      for (const auto& l : p.a.cornerlines) p.b.cornerlines.push_back({unit(rng), l.multiplicity});
       break;
     }
     default:

@@ -125,6 +125,35 @@ TEST_CASE("Hausdorff distance: hand-computed examples", "[persistence][hausdorff
   CHECK(sfx::matching_distance(a, b) == 4);
 }
 
+TEST_CASE("Hausdorff distance equals its definition with the paper's pseudo-metric", "[persistence][hausdorff]") {
+  // d(p, q) = min(‖p − q‖∞, max((y − x)/2, (y' − x')/2)) between cornerpoints, (y − x)/2 to the
+  // diagonal; sets (multiplicities ignored) augmented with the diagonal.
+  std::mt19937_64 rng(23);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const auto pair = sfx::testing::random_pair(rng, trial, 12);
+    if (!pair.a.cornerlines.empty() || !pair.b.cornerlines.empty()) continue;
+    auto directed = [](const SizeFunction& from, const SizeFunction& to) {
+      double worst = 0;
+      for (const auto& p : from.cornerpoints) {
+        if (p.multiplicity == 0) continue;
+        const double hp = 0.5 * p.y - 0.5 * p.x;
+        double best = hp;
+        for (const auto& q : to.cornerpoints) {
+          if (q.multiplicity == 0) continue;
+          const double hq = 0.5 * q.y - 0.5 * q.x;
+          const double move = std::max(std::fabs(p.x - q.x), std::fabs(p.y - q.y));
+          best = std::min(best, std::min(move, std::max(hp, hq)));
+        }
+        worst = std::max(worst, best);
+      }
+      return worst;
+    };
+    INFO("trial " << trial << " (" << pair.kind << ")");
+    REQUIRE(sfx::hausdorff_distance(pair.a, pair.b) ==
+            std::max(directed(pair.a, pair.b), directed(pair.b, pair.a)));
+  }
+}
+
 TEST_CASE("Wasserstein distance: hand-computed examples", "[persistence][wasserstein]") {
   const SizeFunction a = points({{0, 2, 2}});
   const SizeFunction b = points({{0, 2.5, 1}});
