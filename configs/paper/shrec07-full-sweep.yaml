@@ -7,6 +7,8 @@ dataset:
   classes: classes.csv
 skeleton:
   levels: 15
+cache:
+  skeletal_graphs: false   # 1600 graphs would take ~600 MB for ~2 ms saved each; f and size functions are kept
 mappings:
   f1: barycenter-distance
   f2: bounding-sphere-distance

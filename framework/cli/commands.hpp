@@ -3,12 +3,19 @@
 #include <string>
 #include <vector>
 
+#include <sfx/preprocess.hpp>
+
 namespace sfx::cli {
+
+// `--preprocess`/`--step` values (name or name:param=value,...) checked against the step catalogue.
+std::vector<PreprocessStep> preprocess_steps_from(const std::vector<std::string>& texts, const std::string& option);
+void print_preprocess_report(const std::string& source, const PreprocessReport& report);
 
 std::string command_help(const std::string& command);  // empty if unknown
 int run_command(const std::vector<std::string>& args);
 int plugins_command(const std::vector<std::string>& args);
 int skeleton_command(const std::vector<std::string>& args);
 int synth_command(const std::vector<std::string>& args);
+int preprocess_command(const std::vector<std::string>& args);
 
 }  // namespace sfx::cli

@@ -25,6 +25,8 @@ const char* const kUsage =
     "  plugins [--kind K] [--json]  list the loaded plugins with their parameters\n"
     "  skeleton MESH --mapping NAME [--levels N] [--param k=v]... --out PREFIX\n"
     "                           write a mesh's skeletal graph (OBJ) and its regions (PLY)\n"
+    "  preprocess MESH --step NAME[:k=v,...]... --out FILE\n"
+    "                           repair a mesh, polygon soup or point cloud into a closed 2-manifold\n"
     "  synth --out DIR [--per-class N] [--seed S] [--faces F]\n"
     "                           generate the project's own classed shapes (closed manifolds)\n"
     "  help [COMMAND]           show help for a command\n"
@@ -70,6 +72,7 @@ int main(int argc, char** argv) {
     if (command == "plugins") return sfx::cli::plugins_command(rest);
     if (command == "skeleton") return sfx::cli::skeleton_command(rest);
     if (command == "synth") return sfx::cli::synth_command(rest);
+    if (command == "preprocess") return sfx::cli::preprocess_command(rest);
     std::cerr << "sfx: unknown command '" << command << "' (try `sfx help`)\n";
     return 2;
   } catch (const po::error& e) {

@@ -4,7 +4,9 @@
 #include <boost/program_options.hpp>
 
 #include <sfx/experiment.hpp>
+#include <sfx/degrade.hpp>
 #include <sfx/pipeline.hpp>
+#include <sfx/preprocess.hpp>
 #include <sfx/registry.hpp>
 
 #include "commands.hpp"
@@ -30,9 +32,34 @@ std::string command_help(const std::string& command) {
            "  Lists the plugins found in the built-in plugin folder and in $SFX_PLUGIN_PATH (colon-separated),\n"
            "  with version, library file and every parameter (type, default, range or choices, doc).\n";
   if (command == "skeleton")
-    return "usage: sfx skeleton MESH --mapping NAME [--levels N] [--param name=value]... --out PREFIX\n"
+    return "usage: sfx skeleton MESH --mapping NAME [--levels N] [--param name=value]...\n"
+           "                    [--preprocess STEP[:name=value,...]]... --out PREFIX\n"
            "  Writes PREFIX.graph.obj (nodes at region barycenters, one line per arc, plus the contours) and\n"
            "  PREFIX.regions.ply (the mesh coloured by region), to open in any mesh viewer.\n";
+  if (command == "preprocess")
+    return "usage: sfx preprocess MESH --step NAME[:name=value,...]... --out FILE [--keep-scale]\n"
+           "  Applies the steps in order (as a `preprocess:` block of an experiment would), validates the result\n"
+           "  as a closed 2-manifold, writes it (.off or .ply; normalized into the unit sphere unless\n"
+           "  --keep-scale) and prints what every step changed. MESH may be a point cloud (.xyz/.pwn, PLY with\n"
+           "  normals) when the first step is from-points. Steps: from-points, orient (alias from-soup), stitch,\n"
+           "  fill-holes, components, remesh, simplify; `sfx help preprocess-steps` lists their parameters.\n";
+  if (command == "preprocess-steps") {
+    std::string out = "preprocess steps (use in `preprocess:` lists, --preprocess and --step):\n";
+    for (const auto& st : preprocess_steps()) {
+      out += "  " + st.name + "  " + st.doc + "\n";
+      for (const auto& p : st.schema)
+        out += "      " + p.name + " (" + to_string(p.type) + ", default " + format_param_value(p.default_value) + ")  " +
+               p.doc + "\n";
+    }
+    out += "degrade steps (use in robustness variants):\n";
+    for (const auto& st : degrade_steps()) {
+      out += "  " + st.name + "  " + st.doc + "\n";
+      for (const auto& p : st.schema)
+        out += "      " + p.name + " (" + to_string(p.type) + ", default " + format_param_value(p.default_value) + ")  " +
+               p.doc + "\n";
+    }
+    return out;
+  }
   if (command == "synth")
     return "usage: sfx synth --out DIR [--per-class N] [--seed S] [--faces F]\n"
            "  Generates closed 2-manifold meshes in classes (biped, fourleg, cup, glasses, teddy, part) with\n"

@@ -18,8 +18,8 @@ int skeleton_command(const std::vector<std::string>& args) {
   po::options_description opts("sfx skeleton options");
   std::string mesh_path, mapping, out;
   int levels = 15;
-  std::vector<std::string> params;
-  opts.add_options()("mesh", po::value(&mesh_path), "mesh file")("mapping", po::value(&mapping), "mapping plugin")(
+  std::vector<std::string> params, preprocess;
+  opts.add_options()("preprocess", po::value(&preprocess), "step")("mesh", po::value(&mesh_path), "mesh file")("mapping", po::value(&mapping), "mapping plugin")(
       "levels", po::value(&levels), "levels")("param", po::value(&params), "name=value")("out", po::value(&out), "prefix");
   po::positional_options_description pos;
   pos.add("mesh", 1);
@@ -50,7 +50,10 @@ int skeleton_command(const std::vector<std::string>& args) {
     raw.push_back(rp);
   }
   const Params resolved = resolve_params(plugin.descriptor.params, raw, mapping, {"--param", 0, 0});
-  TriangleMesh mesh = load_mesh(mesh_path);
+  const auto steps = preprocess_steps_from(preprocess, "--preprocess");
+  PreprocessReport report;
+  TriangleMesh mesh = steps.empty() ? load_mesh(mesh_path) : load_preprocessed(mesh_path, steps, {}, &report);
+  print_preprocess_report(mesh_path, report);
   auto fn = make_mapping(plugin, resolved);
   ScalarField f = fn->evaluate(mesh);
   if (f.size() != mesh.vertex_count())

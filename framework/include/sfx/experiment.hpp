@@ -102,10 +102,45 @@ struct OutputConfig {
   bool diagrams = true;
 };
 
+// What the descriptor cache keeps besides size functions (always kept). A skeletal graph of a
+// 20k-face mesh takes ~0.4 MB and saves ~2 ms of rebuilding when only measuring functions change;
+// a field takes 8 bytes per vertex and saves the mapping function (seconds for geodesic ones).
+struct CacheConfig {
+  bool skeletal_graphs = true;
+  bool fields = true;
+};
+
 struct LimitsConfig {
   std::size_t max_models = 100000;
   std::size_t max_descriptors = 1000;
   std::size_t max_matrix_entries = 400'000'000;  // models² × descriptors
+};
+
+// One named step of a `preprocess:` or `degrade:` list, e.g. `- fill-holes: {max_hole_edges: 200}`.
+struct StepConfig {
+  std::string name;
+  std::vector<RawParam> raw_params;
+  SourceLocation where;
+  // Filled by resolve_experiment():
+  Params params;
+  std::string canonical() const;  // "name{a=1;b=2}": part of cache keys
+};
+std::string canonical_steps(const std::vector<StepConfig>& steps);  // "" for no steps
+
+// A degraded copy of the dataset (paper §7.2 / Table 1 robustness): each chosen model is damaged by
+// `degrade`, repaired by `preprocess`, and retrieved as a query against the clean models.
+struct VariantConfig {
+  std::string name;
+  std::vector<StepConfig> degrade, preprocess;
+  SourceLocation where;
+};
+
+struct RobustnessConfig {
+  std::vector<VariantConfig> variants;  // empty = no robustness check
+  std::size_t per_class = 0;            // models per class that get variants; 0 = every query model
+  std::uint64_t seed = 1;
+  std::vector<std::string> descriptors; // Descriptor::id()s evaluated; empty = all
+  SourceLocation where;
 };
 
 struct Experiment {
@@ -120,6 +155,9 @@ struct Experiment {
   EvaluationConfig evaluation;
   OutputConfig output;
   LimitsConfig limits;
+  CacheConfig cache;
+  std::vector<StepConfig> preprocess;  // applied to every model before validation, in order
+  RobustnessConfig robustness;
   std::string source_text;  // the file as read, echoed into results
 
   const PluginInstance* mapping(const std::string& id) const;
@@ -139,5 +177,12 @@ void resolve_experiment(Experiment& experiment, PluginRegistry& registry);
 // Checks raw values against a schema (also used by CLI --param name=value).
 Params resolve_params(const std::vector<ParamSpec>& schema, const std::vector<RawParam>& raw,
                       const std::string& plugin_name, const SourceLocation& where);
+// The same with the subject of messages spelled out, e.g. "preprocess step 'fill-holes'".
+Params resolve_params_of(const std::vector<ParamSpec>& schema, const std::vector<RawParam>& raw,
+                         const std::string& subject, const SourceLocation& where);
+
+// The command-line form of one preprocess step, `name` or `name:param=value,param=value`
+// (`option` names the flag in messages). Checked against the step catalogue; throws ConfigError.
+StepConfig parse_preprocess_option(const std::string& text, const std::string& option = "--preprocess");
 
 }  // namespace sfx

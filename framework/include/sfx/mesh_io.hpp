@@ -35,6 +35,7 @@ struct PolygonSoup {
   std::string source;                     // file name, for messages
   std::vector<std::size_t> vertex_lines;  // 1-based line of each vertex when the format has lines, else empty
   std::vector<std::size_t> face_lines;    // 1-based line of each face when the format has lines, else empty
+  std::vector<Vec3> normals;              // per-vertex normals (point clouds), else empty
 };
 
 // Reads a file (optionally gzip-compressed) into a polygon soup. Throws MeshError naming the file

@@ -13,6 +13,7 @@
 #include <sfx/dataset.hpp>
 #include <sfx/distances.hpp>
 #include <sfx/experiment.hpp>
+#include <sfx/preprocess.hpp>
 #include <sfx/retrieval.hpp>
 #include <sfx/size_function.hpp>
 
@@ -61,13 +62,49 @@ struct SweepResult {
   DistanceMatrix combined_matrix;       // over all models of the sweep
 };
 
+// Robustness (paper §7.2, Table 1): a variant copy v of model q, retrieved against the clean models.
+struct RobustnessModel {
+  std::size_t model = 0;          // index into Dataset::models
+  double to_original = 0;         // d(v, q)
+  double nearest_same = 0;        // min d(q, j) over the other clean models j of q's class (+inf if none)
+  double nearest_other = 0;       // min d(q, j) over clean models of other classes and distractors
+  std::size_t original_rank = 0;  // rank of q in v's result list over all clean models (1 = identified)
+};
+
+struct RobustnessEntry {
+  std::string variant, descriptor;
+  std::vector<RobustnessModel> models;
+  // v queries the clean collection with q left out, so its class size and relevant items are
+  // exactly q's in the clean run: `clean` scores the same queries without damage.
+  RetrievalScores degraded, clean;
+  double identified = 0;          // fraction with original_rank == 1
+  double closer_than_class = 0;   // fraction with to_original < nearest_same (Table 1's claim)
+  double mean_original_rank = 0;
+};
+
+struct RobustnessVariantModel {
+  std::size_t model = 0;
+  bool ok = false;                // false: degrading or repairing failed (see RunResult::failures)
+  PreprocessReport repair;        // what the variant's preprocess steps changed
+};
+
+struct RobustnessResult {
+  bool enabled = false;
+  std::vector<std::string> variants;
+  std::vector<std::vector<RobustnessVariantModel>> variant_models;  // per variant
+  std::vector<RobustnessEntry> entries;  // variant-major, descriptors in experiment order
+};
+
 struct RunResult {
   int exit_code = 0;                    // 0, 1 (failure under --strict), 3 (some models failed)
   Dataset dataset;
   std::vector<ModelFailure> failures;
   std::vector<DescriptorResult> descriptors;
   SweepResult sweep;
+  RobustnessResult robustness;
+  std::vector<PreprocessReport> preprocess;  // per model, what `preprocess:` changed (empty without it)
   std::size_t cached = 0, computed = 0; // size functions taken from / added to the cache
+  std::size_t graphs_cached = 0, graphs_built = 0;  // skeletal graphs of the computed size functions
   std::map<std::string, double> stage_seconds;
   std::string out_dir;
 };

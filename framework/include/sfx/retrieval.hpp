@@ -105,6 +105,11 @@ RetrievalMetrics evaluate_retrieval(const RetrievalInput& input,
 QueryMetrics evaluate_query(const RetrievalInput& input, std::size_t query,
                             const std::vector<std::size_t>& recall_ranks = {});
 
+// The mean of queries scored one by one with evaluate_query (e.g. queries from outside the
+// collection substituted for one of its models), with the same recall ranks.
+RetrievalScores average_queries(const std::vector<QueryMetrics>& queries,
+                                const std::vector<std::size_t>& recall_ranks = {});
+
 // The ordered result list for `query` (any model, distractors included): N = n - 1 model indices.
 // Checks the shape of the input and the query's row only.
 std::vector<std::size_t> ranking(const RetrievalInput& input, std::size_t query);

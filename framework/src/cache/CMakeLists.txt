@@ -1,3 +1,4 @@
 target_sources(sfx PRIVATE
   cache_key.cpp
-  descriptor_cache.cpp)
+  descriptor_cache.cpp
+  graph_codec.cpp)

@@ -3,4 +3,5 @@ target_sources(sfx PRIVATE
   dataset.cpp
   outputs.cpp
   progress.cpp
-  run.cpp)
+  run.cpp
+  steps.cpp)

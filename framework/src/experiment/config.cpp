@@ -14,6 +14,8 @@
 #include <sfx/registry.hpp>
 #include <sfx/text.hpp>
 
+#include "steps.hpp"
+
 namespace sfx {
 
 namespace fs = boost::filesystem;
@@ -218,7 +220,60 @@ void add_descriptor(std::vector<Descriptor>& out, Descriptor d) {
   out.push_back(std::move(d));
 }
 
+// `- name` or `- name: {param: value, ...}` entries, in order.
+std::vector<StepConfig> parse_steps(const Parser& P, const YAML::Node& n, const std::string& what) {
+  std::vector<StepConfig> out;
+  if (n.IsNull()) return out;
+  if (!n.IsSequence())
+    P.fail(n, what + " must be a list of steps, e.g.\n  " + what.substr(what.rfind('.') + 1) +
+                  ":\n    - orient\n    - fill-holes: {max_hole_edges: 200}");
+  for (const auto& item : n) {
+    StepConfig step;
+    step.where = P.at(item);
+    YAML::Node params;
+    if (item.IsScalar()) {
+      step.name = P.name(item, what + " step");
+    } else if (item.IsMap() && item.size() == 1) {
+      const auto kv = *item.begin();
+      step.name = P.name(kv.first, what + " step");
+      step.where = P.at(kv.first);
+      params = kv.second;
+      if (!params.IsNull() && !params.IsMap())
+        P.fail(params, what + " step '" + step.name + "' takes a mapping of parameter: value, found " + Parser::kind_of(params));
+    } else {
+      P.fail(item, what + " entries are a step name or `name: {param: value}` (one step per list entry)");
+    }
+    if (params && params.IsMap()) {
+      std::set<std::string> pseen;
+      for (const auto& pkv : params) {
+        RawParam rp;
+        rp.name = P.name(pkv.first, "parameter name");
+        if (!pseen.insert(rp.name).second) P.fail(pkv.first, "duplicate parameter '" + rp.name + "'");
+        rp.where = P.at(pkv.second);
+        rp.key_where = P.at(pkv.first);
+        rp.is_scalar = pkv.second.IsScalar();
+        if (rp.is_scalar) {
+          rp.text = pkv.second.Scalar();
+          rp.quoted = pkv.second.Tag() == "!";
+        }
+        if (pkv.second.IsNull()) rp.where = P.at(pkv.first);
+        step.raw_params.push_back(std::move(rp));
+      }
+    }
+    out.push_back(std::move(step));
+  }
+  return out;
+}
+
 }  // namespace
+
+std::string StepConfig::canonical() const { return name + "{" + params.canonical() + "}"; }
+
+std::string canonical_steps(const std::vector<StepConfig>& steps) {
+  std::string s;
+  for (const auto& st : steps) s += (s.empty() ? "" : ";") + st.canonical();
+  return s;
+}
 
 const PluginInstance* Experiment::mapping(const std::string& id) const { return find_instance(mappings, id); }
 const PluginInstance* Experiment::measuring(const std::string& id) const { return find_instance(measurings, id); }
@@ -249,7 +304,7 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
   ex.source_text = text;
   P.check_keys(root,
                {"sfx", "name", "plugin_paths", "dataset", "skeleton", "mappings", "measurings", "distances",
-                "descriptors", "sweep", "evaluation", "output", "limits"},
+                "descriptors", "sweep", "evaluation", "output", "limits", "cache", "preprocess", "robustness"},
                "the experiment file");
   if (!root["sfx"]) P.fail(root, "missing 'sfx: 1' (the schema version) at the top of the file");
   P.integer(root["sfx"], "sfx (schema version)", 1, 1);
@@ -404,6 +459,58 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
       ex.limits.max_matrix_entries = P.integer(l["max_matrix_entries"], "limits.max_matrix_entries", 1, 1LL << 50);
   }
 
+  if (const auto c = root["cache"]) {
+    P.check_keys(c, {"skeletal_graphs", "fields"}, "cache");
+    if (c["skeletal_graphs"]) ex.cache.skeletal_graphs = P.boolean(c["skeletal_graphs"], "cache.skeletal_graphs");
+    if (c["fields"]) ex.cache.fields = P.boolean(c["fields"], "cache.fields");
+  }
+
+  if (const auto pp = root["preprocess"]) ex.preprocess = parse_steps(P, pp, "preprocess");
+
+  if (const auto rb = root["robustness"]) {
+    P.check_keys(rb, {"variants", "per_class", "seed", "descriptors"}, "robustness");
+    auto& rc = ex.robustness;
+    rc.where = P.at(rb);
+    if (!rb["variants"]) P.fail(rb, "robustness needs 'variants:' (name: {degrade: [...], preprocess: [...]})");
+    const auto vs = rb["variants"];
+    if (!vs.IsMap()) P.fail(vs, "robustness.variants must map variant names to {degrade: [...], preprocess: [...]}");
+    std::set<std::string> seen;
+    for (const auto& kv : vs) {
+      VariantConfig v;
+      v.name = P.name(kv.first, "robustness variant name");
+      v.where = P.at(kv.first);
+      if (!seen.insert(v.name).second) P.fail(kv.first, "duplicate robustness variant '" + v.name + "'");
+      const std::string ctx = "robustness.variants." + v.name;
+      P.check_keys(kv.second, {"degrade", "preprocess"}, ctx);
+      if (!kv.second["degrade"]) P.fail(kv.second, ctx + " needs 'degrade: [...]' (how the copy is damaged)");
+      v.degrade = parse_steps(P, kv.second["degrade"], ctx + ".degrade");
+      if (v.degrade.empty()) P.fail(kv.second["degrade"], ctx + ".degrade is empty");
+      if (kv.second["preprocess"]) v.preprocess = parse_steps(P, kv.second["preprocess"], ctx + ".preprocess");
+      rc.variants.push_back(std::move(v));
+    }
+    if (rc.variants.empty()) P.fail(vs, "robustness.variants is empty");
+    if (rb["per_class"]) rc.per_class = P.integer(rb["per_class"], "robustness.per_class", 0, 1 << 20);
+    if (rb["seed"]) rc.seed = P.integer(rb["seed"], "robustness.seed", 0, 1LL << 62);
+    if (const auto d = rb["descriptors"]) {
+      rc.descriptors = P.names(d, "robustness.descriptors");
+      if (!(rc.descriptors.size() == 1 && rc.descriptors[0] == "all")) {
+        for (const auto& id : rc.descriptors) {
+          bool found = false;
+          for (const auto& de : ex.descriptors) found |= de.id() == id;
+          if (!found) {
+            std::vector<std::string> avail;
+            for (const auto& de : ex.descriptors) avail.push_back(de.id());
+            auto close = closest_names(id, avail);
+            P.fail(d, "robustness.descriptors: no descriptor '" + id + "' (write mapping/measuring/distance ids)" +
+                          (close.empty() ? "" : "; did you mean '" + close.front() + "'?"));
+          }
+        }
+      } else {
+        rc.descriptors.clear();
+      }
+    }
+  }
+
   if (ex.descriptors.empty())
     P.fail(root, "nothing to compute: add a 'descriptors:' list or a 'sweep:' section");
   if (ex.descriptors.size() > ex.limits.max_descriptors)
@@ -414,15 +521,20 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
 
 Params resolve_params(const std::vector<ParamSpec>& schema, const std::vector<RawParam>& raw,
                       const std::string& plugin_name, const SourceLocation& where) {
+  return resolve_params_of(schema, raw, "plugin '" + plugin_name + "'", where);
+}
+
+Params resolve_params_of(const std::vector<ParamSpec>& schema, const std::vector<RawParam>& raw,
+                         const std::string& subject, const SourceLocation& where) {
   Params params = default_params(schema);
   std::vector<std::string> declared;
   for (const auto& s : schema) declared.push_back(s.name);
   for (const auto& rp : raw) {
     auto it = std::find_if(schema.begin(), schema.end(), [&](const ParamSpec& s) { return s.name == rp.name; });
-    const std::string here = (rp.where.line ? rp.where : where).str() + ": plugin '" + plugin_name + "'";
+    const std::string here = (rp.where.line ? rp.where : where).str() + ": " + subject;
     if (it == schema.end()) {
-      std::string msg = (rp.key_where.line ? rp.key_where : where).str() + ": plugin '" + plugin_name +
-                        "' has no parameter '" + rp.name + "'";
+      std::string msg = (rp.key_where.line ? rp.key_where : where).str() + ": " + subject +
+                        " has no parameter '" + rp.name + "'";
       auto close = closest_names(rp.name, declared);
       if (!close.empty()) msg += "; did you mean '" + close.front() + "'?";
       msg += declared.empty() ? " (it takes no parameters)" : " (parameters: " + join_alternatives(declared, ", ") + ")";
@@ -495,6 +607,11 @@ void resolve_experiment(Experiment& ex, PluginRegistry& registry) {
       }
       inst.params = resolve_params(inst.resolved->descriptor.params, inst.raw_params, inst.plugin, inst.where);
     }
+  }
+  detail::resolve_steps(ex.preprocess, detail::StepKind::preprocess);
+  for (auto& v : ex.robustness.variants) {
+    detail::resolve_steps(v.degrade, detail::StepKind::degrade);
+    detail::resolve_steps(v.preprocess, detail::StepKind::preprocess);
   }
 }
 

@@ -135,6 +135,26 @@ std::string matrix_binary(const DistanceMatrix& m) {
   return out;
 }
 
+ojson report_json(const PreprocessReport& report) {
+  ojson steps = ojson::array();
+  for (const auto& st : report.steps) {
+    ojson changes = ojson::object();
+    for (const auto& [k, v] : st.changes) changes[k] = number(v);
+    steps.push_back({{"step", st.step}, {"changes", changes}, {"notes", st.notes}});
+  }
+  return steps;
+}
+
+ojson steps_json(const std::vector<StepConfig>& steps) {
+  ojson out = ojson::array();
+  for (const auto& st : steps) {
+    ojson params = ojson::object();
+    for (const auto& [k, v] : st.params.values()) params[k] = std::visit([](const auto& x) { return ojson(x); }, v);
+    out.push_back({{"step", st.name}, {"params", params}});
+  }
+  return out;
+}
+
 }  // namespace
 
 ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<std::vector<nlohmann::json>>& graph_info) {
@@ -156,6 +176,7 @@ ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<s
     for (std::size_t g = 0; g < ex.mappings.size(); ++g)
       if (i < graph_info.size() && !graph_info[i][g].is_null()) graphs[ex.mappings[g].id] = graph_info[i][g];
     mj["graphs"] = graphs;
+    if (i < r.preprocess.size() && !r.preprocess[i].steps.empty()) mj["preprocess"] = report_json(r.preprocess[i]);
     models.push_back(mj);
   }
   j["dataset"] = {{"root", ds.root}, {"classes", ds.class_names}, {"models", models}};
@@ -210,7 +231,48 @@ ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<s
       sj["combined"] = {{"of", sw.combined_of}, {"weights", sw.combined_weights}, {"test", scores_json(sw.combined_test)}};
     j["sweep"] = sj;
   }
-  j["cache"] = {{"cached", r.cached}, {"computed", r.computed}};
+  if (!ex.preprocess.empty()) j["preprocess"] = steps_json(ex.preprocess);
+  if (r.robustness.enabled) {
+    const auto& rr = r.robustness;
+    ojson variants = ojson::array();
+    for (std::size_t v = 0; v < rr.variants.size(); ++v) {
+      const auto& vc = ex.robustness.variants[v];
+      ojson vmodels = ojson::array();
+      for (const auto& vm : rr.variant_models[v]) {
+        ojson mj = {{"name", ds.models[vm.model].name}, {"ok", vm.ok}};
+        if (!vm.repair.steps.empty()) mj["repair"] = report_json(vm.repair);
+        vmodels.push_back(mj);
+      }
+      variants.push_back({{"name", vc.name},
+                          {"degrade", steps_json(vc.degrade)},
+                          {"preprocess", steps_json(vc.preprocess)},
+                          {"models", vmodels}});
+    }
+    ojson entries = ojson::array();
+    for (const auto& e : rr.entries) {
+      ojson per_model = ojson::array();
+      for (const auto& m : e.models)
+        per_model.push_back({{"name", ds.models[m.model].name},
+                             {"to_original", number(m.to_original)},
+                             {"nearest_same_class", number(m.nearest_same)},
+                             {"nearest_other_class", number(m.nearest_other)},
+                             {"original_rank", m.original_rank}});
+      entries.push_back({{"variant", e.variant},
+                         {"descriptor", e.descriptor},
+                         {"queries", e.models.size()},
+                         {"identified", number(e.identified)},
+                         {"closer_than_class", number(e.closer_than_class)},
+                         {"mean_original_rank", number(e.mean_original_rank)},
+                         {"degraded", scores_json(e.degraded)},
+                         {"clean", scores_json(e.clean)},
+                         {"models", per_model}});
+    }
+    j["robustness"] = {{"variants", variants}, {"entries", entries}};
+  }
+  j["cache"] = {{"cached", r.cached},
+                {"computed", r.computed},
+                {"graphs_cached", r.graphs_cached},
+                {"graphs_built", r.graphs_built}};
   ojson timings = ojson::object();
   for (const auto& [k, v] : r.stage_seconds) timings[k] = v;
   j["timings"] = timings;  // the only part that differs between identical runs
@@ -259,6 +321,28 @@ void write_outputs(const Experiment& ex, const RunResult& r, const std::vector<s
             << fmt(c.e_measure) << "," << fmt(c.dcg) << "\n";
     }
     write_file_atomic((out / "sweep.csv").string(), sweep.str());
+  }
+
+  if (r.robustness.enabled) {
+    std::ostringstream rob, pairs;
+    rob << "variant,descriptor,queries,identified,closer_than_class,mean_original_rank,clean_pr_area,degraded_pr_area,"
+           "clean_nn,degraded_nn,clean_ft,degraded_ft,clean_st,degraded_st,clean_e,degraded_e,clean_dcg,degraded_dcg\n";
+    pairs << "variant,descriptor,model,to_original,nearest_same_class,nearest_other_class,original_rank\n";
+    for (const auto& e : r.robustness.entries) {
+      const auto& c = e.clean;
+      const auto& g = e.degraded;
+      rob << csv_escape(e.variant) << "," << csv_escape(e.descriptor) << "," << e.models.size() << ","
+          << fmt(e.identified) << "," << fmt(e.closer_than_class) << "," << fmt(e.mean_original_rank) << ","
+          << fmt(c.pr_area) << "," << fmt(g.pr_area) << "," << fmt(c.nn) << "," << fmt(g.nn) << ","
+          << fmt(c.first_tier) << "," << fmt(g.first_tier) << "," << fmt(c.second_tier) << "," << fmt(g.second_tier)
+          << "," << fmt(c.e_measure) << "," << fmt(g.e_measure) << "," << fmt(c.dcg) << "," << fmt(g.dcg) << "\n";
+      for (const auto& m : e.models)
+        pairs << csv_escape(e.variant) << "," << csv_escape(e.descriptor) << "," << csv_escape(ds.models[m.model].name)
+              << "," << fmt(m.to_original) << "," << fmt(m.nearest_same) << "," << fmt(m.nearest_other) << ","
+              << m.original_rank << "\n";
+    }
+    write_file_atomic((out / "robustness.csv").string(), rob.str());
+    write_file_atomic((out / "robustness_models.csv").string(), pairs.str());
   }
 
   if (ex.output.matrices) {

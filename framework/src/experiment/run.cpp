@@ -23,16 +23,20 @@
 #include <tbb/task_arena.h>
 
 #include <sfx/cache.hpp>
+#include <sfx/degrade.hpp>
 #include <sfx/diagram_io.hpp>
+#include <sfx/graph_codec.hpp>
 #include <sfx/mesh_context.hpp>
 #include <sfx/mesh_io.hpp>
 #include <sfx/persistence.hpp>
+#include <sfx/preprocess.hpp>
 #include <sfx/registry.hpp>
 #include <sfx/skeleton.hpp>
 #include <sfx/synth.hpp>
 
 #include "outputs.hpp"
 #include "progress.hpp"
+#include "steps.hpp"
 
 namespace sfx {
 
@@ -138,6 +142,51 @@ std::vector<std::size_t> pick_training(const SweepConfig& sweep, const Dataset& 
   return out;
 }
 
+// The models that get robustness variants: labelled models whose class has another member (so the
+// variant is a scorable query), `per_class` of them per class drawn with the seed (0 = all).
+std::vector<std::size_t> pick_variant_models(const RobustnessConfig& rob, const Dataset& ds) {
+  std::vector<std::size_t> out;
+  if (rob.variants.empty()) return out;
+  std::mt19937_64 rng(rob.seed);
+  for (std::size_t c = 0; c < ds.class_names.size(); ++c) {
+    std::vector<std::size_t> members;
+    for (std::size_t i = 0; i < ds.models.size(); ++i)
+      if (ds.models[i].label == static_cast<int>(c)) members.push_back(i);
+    if (members.size() < 2) continue;
+    if (rob.per_class > 0 && rob.per_class < members.size()) {
+      for (std::size_t k = members.size(); k > 1; --k) std::swap(members[k - 1], members[rng() % k]);
+      members.resize(rob.per_class);
+    }
+    out.insert(out.end(), members.begin(), members.end());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string encode_report(const PreprocessReport& report) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& s : report.steps) j.push_back({{"step", s.step}, {"changes", s.changes}, {"notes", s.notes}});
+  return j.dump();
+}
+
+std::optional<PreprocessReport> decode_report(const std::string& bytes) {
+  const auto j = nlohmann::json::parse(bytes, nullptr, false);
+  if (!j.is_array()) return std::nullopt;
+  PreprocessReport report;
+  try {
+    for (const auto& s : j) {
+      StepReport step;
+      step.step = s.at("step").get<std::string>();
+      step.changes = s.at("changes").get<std::map<std::string, double>>();
+      step.notes = s.at("notes").get<std::vector<std::string>>();
+      report.steps.push_back(std::move(step));
+    }
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
+  return report;
+}
+
 }  // namespace
 
 RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, const RunOptions& options) {
@@ -213,32 +262,62 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
   settings.refine = ex.skeleton.refine;
   settings.max_refinement_rounds = ex.skeleton.max_refinement_rounds;
 
+  // ---- items: the dataset's models, then the robustness variants' damaged copies
+  struct Item {
+    std::size_t model;
+    int variant;  // -1 = the model itself
+  };
+  std::vector<Item> items;
+  for (std::size_t i = 0; i < n; ++i) items.push_back({i, -1});
+  const auto& rob = ex.robustness;
+  std::vector<std::size_t> variant_sources = pick_variant_models(rob, ds);
+  for (std::size_t v = 0; v < rob.variants.size(); ++v)
+    for (std::size_t q : variant_sources) items.push_back({q, static_cast<int>(v)});
+  const std::size_t n_items = items.size();
+  // Pairs the variants need: those of the robustness descriptors.
+  std::vector<char> variant_pair(pairs.size(), 0);
+  for (std::size_t d = 0; d < ex.descriptors.size(); ++d)
+    if (rob.descriptors.empty() ||
+        std::count(rob.descriptors.begin(), rob.descriptors.end(), ex.descriptors[d].id()))
+      variant_pair[pair_of_descriptor[d]] = 1;
+  auto item_name = [&](std::size_t it) {
+    const Item& item = items[it];
+    return ds.models[item.model].name + (item.variant < 0 ? "" : " [" + rob.variants[item.variant].name + "]");
+  };
+  const std::vector<PreprocessStep> pre_steps = detail::preprocess_steps_of(ex.preprocess);
+  const std::string pre_canonical = canonical_steps(ex.preprocess);
+
   fs::create_directories(r.out_dir);
   std::unique_ptr<DescriptorCache> cache;
   if (options.use_cache) cache = std::make_unique<DescriptorCache>((fs::path(r.out_dir) / "cache.sqlite").string(), log);
 
-  // ---- per model: load, f per mapping, G^f once per mapping, φ and size function per pair
-  std::vector<std::vector<std::optional<SizeFunction>>> sf(n, std::vector<std::optional<SizeFunction>>(pairs.size()));
-  std::vector<std::vector<nlohmann::json>> graph_info(n, std::vector<nlohmann::json>(ex.mappings.size()));
+  // ---- per item: load (+ preprocess / degrade + repair), f per mapping, G^f once per mapping,
+  // φ and size function per pair
+  std::vector<std::vector<std::optional<SizeFunction>>> sf(n_items, std::vector<std::optional<SizeFunction>>(pairs.size()));
+  std::vector<std::vector<nlohmann::json>> graph_info(n_items, std::vector<nlohmann::json>(ex.mappings.size()));
+  std::vector<PreprocessReport> reports(n_items);
+  std::vector<char> loaded_ok(n_items, 0);
   std::mutex failures_mutex;
-  std::atomic<std::size_t> cached{0}, computed{0};
+  std::atomic<std::size_t> cached{0}, computed{0}, graphs_cached{0}, graphs_built{0};
   std::atomic<bool> stop{false};
-  auto fail = [&](std::size_t model, const std::string& stage, const std::string& what, const std::string& message) {
+  auto fail = [&](std::size_t it, const std::string& stage, const std::string& what, const std::string& message) {
     std::lock_guard<std::mutex> lock(failures_mutex);
-    r.failures.push_back({ds.models[model].name, stage, what, message});
-    log("sfx: model " + ds.models[model].name + " failed (" + stage + (what.empty() ? "" : ", " + what) + "): " + message);
+    r.failures.push_back({item_name(it), stage, what, message});
+    log("sfx: model " + item_name(it) + " failed (" + stage + (what.empty() ? "" : ", " + what) + "): " + message);
     if (options.strict) stop = true;
   };
 
   t = Clock::now();
   {
-    detail::Progress progress("descriptors", n, !options.quiet, log);
+    detail::Progress progress("descriptors", n_items, !options.quiet, log);
     tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
     arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& range) {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_items, 1), [&](const tbb::blocked_range<std::size_t>& range) {
         for (std::size_t i = range.begin(); i != range.end(); ++i) {
           if (stop) return;
-          const Model& model = ds.models[i];
+          const Item item = items[i];
+          const Model& model = ds.models[item.model];
+          const VariantConfig* variant = item.variant < 0 ? nullptr : &rob.variants[static_cast<std::size_t>(item.variant)];
           std::string hash;
           try {
             if (!fs::exists(model.path)) throw MeshError(model.path + ": file not found");
@@ -248,11 +327,19 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
             progress.tick();
             continue;
           }
+          // Everything computed from a model depends on its content and on what was done to it.
+          if (!pre_canonical.empty()) hash = cache_key({"preprocessed/1", hash, pre_canonical});
+          if (variant)
+            hash = cache_key({"variant/1", hash, canonical_steps(variant->degrade), canonical_steps(variant->preprocess)});
+          const bool has_report = variant || !pre_canonical.empty();
           std::vector<std::string> keys(pairs.size());
           std::vector<std::string> graph_keys(ex.mappings.size());
+          std::vector<char> needed(pairs.size(), 1);
+          if (variant) needed = variant_pair;
           bool all_cached = cache != nullptr;
           std::vector<char> hit(pairs.size(), 0);
           for (std::size_t p = 0; p < pairs.size(); ++p) {
+            if (!needed[p]) continue;
             const auto& mi = ex.mappings[pairs[p].mapping];
             const auto& si = ex.measurings[pairs[p].measuring];
             keys[p] = cache_key({"size-function/1", hash, plugin_key(mi), skeleton_key, plugin_key(si)});
@@ -269,11 +356,18 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
               if (!sf[i][p]) all_cached = false;
             }
           }
+          std::optional<PreprocessReport> cached_report;
+          if (all_cached && has_report) {
+            if (auto bytes = cache->get("preprocess", hash)) cached_report = decode_report(*bytes);
+            if (!cached_report) all_cached = false;
+          }
           if (all_cached) {
             for (std::size_t m = 0; m < ex.mappings.size(); ++m)
               if (!graph_keys[m].empty())
                 if (auto g = cache->get("graph", graph_keys[m])) graph_info[i][m] = nlohmann::json::parse(*g, nullptr, false);
-            cached += pairs.size();
+            if (cached_report) reports[i] = std::move(*cached_report);
+            loaded_ok[i] = 1;
+            cached += static_cast<std::size_t>(std::count(hit.begin(), hit.end(), 1));
             progress.tick();
             continue;
           }
@@ -281,44 +375,77 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
           try {
             MeshLoadOptions lo;
             lo.max_faces = ex.dataset.max_faces;
-            mesh = load_mesh(model.path, lo);
+            if (!variant) {
+              // Also without steps: a validation error then names the preprocess step that would fix it.
+              mesh = load_preprocessed(model.path, pre_steps, lo, &reports[i]);
+            } else {
+              const TriangleMesh clean = load_preprocessed(model.path, pre_steps, lo);
+              PolygonSoup damaged = degrade(clean, detail::degrade_steps_of(variant->degrade));
+              damaged.source = model.path + " [" + variant->name + "]";
+              mesh = build_preprocessed(std::move(damaged), detail::preprocess_steps_of(variant->preprocess), lo, &reports[i]);
+            }
           } catch (const std::exception& e) {
-            fail(i, "load", "", e.what());
+            fail(i, variant ? "variant" : "load", variant ? variant->name : "", e.what());
             progress.tick();
             continue;
           }
+          loaded_ok[i] = 1;
           const LazyMeshContext context(mesh);  // one bounding box per mesh, shared by every measuring
-          std::vector<std::pair<std::string, std::string>> new_entries, new_fields, new_graphs;
+          std::vector<std::pair<std::string, std::string>> new_entries, new_fields, new_graphs, new_skeletons;
           for (std::size_t m = 0; m < ex.mappings.size(); ++m) {
             std::vector<std::size_t> todo;
             for (std::size_t p = 0; p < pairs.size(); ++p)
-              if (pairs[p].mapping == m && !sf[i][p]) todo.push_back(p);
+              if (pairs[p].mapping == m && needed[p] && !sf[i][p]) todo.push_back(p);
             if (todo.empty()) continue;
             const auto& mi = ex.mappings[m];
-            const std::string what = "mapping '" + mi.id + "' (" + mi.plugin + ")";
             ScalarField f;
             try {
               const std::string fkey = cache_key({"field/1", hash, plugin_key(mi)});
               std::optional<ScalarField> hit;
-              if (cache)
+              if (cache && ex.cache.fields)
                 if (auto bytes = cache->get("field", fkey)) hit = decode_field(*bytes, mesh.vertex_count());
               if (hit) {
                 f = std::move(*hit);
               } else {
                 f = mappings[m]->evaluate(mesh);
                 check_values(f.values, mesh.vertex_count(), "mapping plugin '" + mi.plugin + "'", "vertices");
-                if (cache) new_fields.emplace_back(fkey, encode_field(f));
+                if (cache && ex.cache.fields) new_fields.emplace_back(fkey, encode_field(f));
               }
             } catch (const std::exception& e) {
               fail(i, "mapping", mi.id, e.what());
               continue;
+            } catch (...) {  // a plugin may throw anything; it must not take the run down
+              fail(i, "mapping", mi.id, "mapping plugin '" + mi.plugin + "' threw an exception that is not a std::exception");
+              continue;
             }
             SkeletalGraph graph;
-            try {
-              graph = build_skeletal_graph(mesh, f, settings);
-            } catch (const std::exception& e) {
-              fail(i, "skeleton", mi.id, e.what());
-              continue;
+            bool graph_hit = false;
+            const bool keep_graphs = cache && ex.cache.skeletal_graphs;
+            if (keep_graphs)
+              if (auto bytes = cache->get("skeletal-graph", graph_keys[m])) {
+                try {
+                  graph = decode_skeletal_graph(*bytes, mesh.vertex_count());
+                  graph_hit = true;
+                  ++graphs_cached;
+                } catch (const Error&) {
+                  graph = SkeletalGraph{};  // unreadable entry: rebuild it
+                }
+              }
+            if (!graph_hit) {
+              try {
+                graph = build_skeletal_graph(mesh, f, settings);
+                ++graphs_built;
+              } catch (const std::exception& e) {
+                fail(i, "skeleton", mi.id, e.what());
+                continue;
+              }
+              if (keep_graphs) {
+                try {
+                  new_skeletons.emplace_back(graph_keys[m], encode_skeletal_graph(graph));
+                } catch (const Error& e) {  // not storable (e.g. over 2^32 elements): rebuild next time
+                  log("sfx: warning: " + item_name(i) + ": skeletal graph of '" + mi.id + "' not cached: " + e.what());
+                }
+              }
             }
             nlohmann::json gi = {{"nodes", graph.node_count()},
                                  {"arcs", graph.arc_count()},
@@ -337,13 +464,19 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
                 ++computed;
               } catch (const std::exception& e) {
                 fail(i, "measuring", si.id + " on " + mi.id, e.what());
+              } catch (...) {
+                fail(i, "measuring", si.id + " on " + mi.id,
+                     "measuring plugin '" + si.plugin + "' threw an exception that is not a std::exception");
               }
             }
           }
           if (cache) {
-            // Size functions last: an entry present implies its graph summary was written too.
+            // Size functions last: an entry present implies its graph summary (and the model's
+            // preprocessing report) was written too.
+            if (has_report) cache->put("preprocess", hash, encode_report(reports[i]));
             if (!new_fields.empty()) cache->put_many("field", new_fields);
             if (!new_graphs.empty()) cache->put_many("graph", new_graphs);
+            if (!new_skeletons.empty()) cache->put_many("skeletal-graph", new_skeletons);
             if (!new_entries.empty()) cache->put_many("size-function", new_entries);
           }
           cached += static_cast<std::size_t>(std::count(hit.begin(), hit.end(), 1));
@@ -353,8 +486,11 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
     });
   }
   r.stage_seconds["descriptors"] = seconds_since(t);
+  r.preprocess.assign(reports.begin(), reports.begin() + static_cast<std::ptrdiff_t>(n));
   r.cached = cached;
   r.computed = computed;
+  r.graphs_cached = graphs_cached;
+  r.graphs_built = graphs_built;
   // Failures in a deterministic order, whatever the thread schedule.
   std::sort(r.failures.begin(), r.failures.end(), [&](const ModelFailure& a, const ModelFailure& b) {
     return std::tie(a.model, a.stage, a.what) < std::tie(b.model, b.stage, b.what);
@@ -363,7 +499,9 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
     r.exit_code = 1;
     return r;
   }
-  info("sfx: size functions: " + std::to_string(r.cached) + " cached, " + std::to_string(r.computed) + " computed");
+  info("sfx: size functions: " + std::to_string(r.cached) + " cached, " + std::to_string(r.computed) +
+       " computed; skeletal graphs: " + std::to_string(r.graphs_cached) + " cached, " + std::to_string(r.graphs_built) +
+       " built");
 
   // ---- distance matrices and evaluation, per descriptor
   std::vector<int> all_labels(n);
@@ -527,6 +665,94 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
     }
   }
   r.stage_seconds["sweep"] = seconds_since(t);
+
+  // ---- robustness (paper §7.2, Table 1): each variant copy queries the clean collection in place
+  // of its original, so its relevant items and class size are the original's in the clean run
+  t = Clock::now();
+  if (!rob.variants.empty()) {
+    RobustnessResult& rr = r.robustness;
+    rr.enabled = true;
+    for (const auto& v : rob.variants) rr.variants.push_back(v.name);
+    rr.variant_models.resize(rob.variants.size());
+    for (std::size_t it = n; it < n_items; ++it) {
+      RobustnessVariantModel vm;
+      vm.model = items[it].model;
+      vm.ok = loaded_ok[it] != 0;
+      vm.repair = reports[it];
+      rr.variant_models[static_cast<std::size_t>(items[it].variant)].push_back(std::move(vm));
+    }
+    std::vector<std::size_t> rob_descriptors;
+    for (std::size_t d = 0; d < ex.descriptors.size(); ++d)
+      if (variant_pair[pair_of_descriptor[d]]) rob_descriptors.push_back(d);
+    std::vector<RobustnessEntry> entries(rob.variants.size() * rob_descriptors.size());
+    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+    arena.execute([&] {
+      tbb::parallel_for(std::size_t{0}, entries.size(), [&](std::size_t e) {
+        const std::size_t v = e / rob_descriptors.size();
+        const std::size_t d = rob_descriptors[e % rob_descriptors.size()];
+        const DescriptorResult& res = r.descriptors[d];
+        const std::size_t p = pair_of_descriptor[d];
+        const Distance& dist = *distances[index_of(ex.distances, res.descriptor.distance)];
+        RobustnessEntry& entry = entries[e];
+        entry.variant = rob.variants[v].name;
+        entry.descriptor = res.descriptor.id();
+        const std::size_t m = res.models.size();
+        std::vector<double> work(res.matrix.values);  // row q is replaced by the variant's row, then restored
+        RetrievalInput in;
+        in.n = m;
+        in.distances = work.data();
+        in.labels.resize(m);
+        for (std::size_t k = 0; k < m; ++k) in.labels[k] = all_labels[res.models[k]];
+        std::vector<QueryMetrics> degraded, clean;
+        double identified = 0, closer = 0, rank_sum = 0;
+        for (std::size_t it = n; it < n_items; ++it) {
+          if (items[it].variant != static_cast<int>(v) || !sf[it][p]) continue;
+          const auto pos = std::lower_bound(res.models.begin(), res.models.end(), items[it].model);
+          if (pos == res.models.end() || *pos != items[it].model) continue;  // the original failed
+          const std::size_t q = static_cast<std::size_t>(pos - res.models.begin());
+          RobustnessModel rm;
+          rm.model = items[it].model;
+          rm.nearest_same = rm.nearest_other = INFINITY;
+          for (std::size_t j = 0; j < m; ++j) {
+            if (j == q) continue;
+            const double dq = res.matrix(q, j);
+            if (in.labels[j] == in.labels[q]) rm.nearest_same = std::min(rm.nearest_same, dq);
+            else rm.nearest_other = std::min(rm.nearest_other, dq);
+          }
+          try {
+            clean.push_back(evaluate_query(in, q, ex.evaluation.recall_at));
+          } catch (const DataError&) {
+            continue;  // the rest of its class failed: nothing relevant to retrieve
+          }
+          std::vector<double> row(m);
+          for (std::size_t j = 0; j < m; ++j) row[j] = dist.evaluate(*sf[it][p], res.size_functions[j]);
+          rm.to_original = row[q];
+          rm.original_rank = 1;  // the original among every other clean model, ties by index as in rankings
+          for (std::size_t j = 0; j < m; ++j)
+            if (j != q && (row[j] < row[q] || (row[j] == row[q] && j < q))) ++rm.original_rank;
+          std::copy(row.begin(), row.end(), work.begin() + static_cast<std::ptrdiff_t>(q * m));
+          degraded.push_back(evaluate_query(in, q, ex.evaluation.recall_at));
+          std::copy(res.matrix.values.begin() + static_cast<std::ptrdiff_t>(q * m),
+                    res.matrix.values.begin() + static_cast<std::ptrdiff_t>((q + 1) * m),
+                    work.begin() + static_cast<std::ptrdiff_t>(q * m));
+          identified += rm.original_rank == 1;
+          closer += rm.to_original < rm.nearest_same;
+          rank_sum += static_cast<double>(rm.original_rank);
+          entry.models.push_back(rm);
+        }
+        if (!entry.models.empty()) {
+          const double k = static_cast<double>(entry.models.size());
+          entry.degraded = average_queries(degraded, ex.evaluation.recall_at);
+          entry.clean = average_queries(clean, ex.evaluation.recall_at);
+          entry.identified = identified / k;
+          entry.closer_than_class = closer / k;
+          entry.mean_original_rank = rank_sum / k;
+        }
+      });
+    });
+    rr.entries = std::move(entries);
+  }
+  r.stage_seconds["robustness"] = seconds_since(t);
 
   // ---- outputs
   t = Clock::now();

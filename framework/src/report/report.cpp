@@ -109,6 +109,7 @@ class PageBuilder {
   void metrics_section();
   void heatmap_section();
   void diagrams_section();
+  void robustness_section();
   void failures_section();
   void run_section();
 
@@ -148,10 +149,11 @@ void PageBuilder::header() {
   if (std::isfinite(total)) card(fixed(total, 1) + " s", "total time");
   body_ << "</div>\n<nav>";
   const char* sections[][2] = {{"retrieval", "Retrieval"}, {"sweep", "Sweep"},         {"metrics", "Metrics"},
-                               {"distances", "Distances"}, {"diagrams", "Size functions"}, {"failures", "Failures"},
-                               {"run", "Run"}};
+                               {"distances", "Distances"}, {"diagrams", "Size functions"}, {"robustness", "Robustness"},
+                               {"failures", "Failures"}, {"run", "Run"}};
   for (const auto& s : sections) {
     if (std::string(s[0]) == "sweep" && !sweep_) continue;
+    if (std::string(s[0]) == "robustness" && !member(results_, "robustness")) continue;
     body_ << "<a href=\"#" << s[0] << "\">" << s[1] << "</a>";
   }
   body_ << "</nav>\n<p id=\"sfx-status\" class=\"status\">Drawing the charts…</p>\n"
@@ -381,6 +383,53 @@ void PageBuilder::diagrams_section() {
   body_ << "</div></section>\n";
 }
 
+// Paper §7.2 / Table 1: each damaged (and repaired) copy queries the clean models in place of its
+// original; its scores stand beside the clean scores of the same queries.
+void PageBuilder::robustness_section() {
+  const ojson* rob = member(results_, "robustness");
+  if (!rob) return;
+  body_ << "<section id=\"robustness\"><h2>Robustness</h2>\n<p class=\"note\">Each variant damages (and "
+           "optionally repairs) copies of the models; a copy then queries the clean collection in place of its "
+           "original, so its relevant items are the original's. <b>identified</b>: the original ranks first; "
+           "<b>closer than class</b>: the copy is nearer its original than the original's nearest class-mate "
+           "(the paper's Table 1 claim).</p>\n";
+  const ojson* variants = member(*rob, "variants");
+  if (variants && variants->is_array()) {
+    body_ << "<table><thead><tr><th>variant</th><th>degrade</th><th>repair</th><th>copies</th><th>failed</th>"
+             "</tr></thead><tbody>\n";
+    auto steps_text = [](const ojson* steps) {
+      std::string out;
+      if (!steps || !steps->is_array()) return out;
+      for (const auto& st : *steps) out += (out.empty() ? "" : ", ") + text_of(st, "step");
+      return out;
+    };
+    for (const auto& v : *variants) {
+      std::size_t copies = 0, failed = 0;
+      if (const ojson* ms = member(v, "models"))
+        for (const auto& m : *ms) ++copies, failed += m.value("ok", false) ? 0 : 1;
+      body_ << "<tr><td>" << html_escape(text_of(v, "name")) << "</td><td>" << html_escape(steps_text(member(v, "degrade")))
+            << "</td><td>" << html_escape(steps_text(member(v, "preprocess"))) << "</td><td class=\"num\">" << copies
+            << "</td><td class=\"num\">" << failed << "</td></tr>\n";
+    }
+    body_ << "</tbody></table>\n";
+  }
+  body_ << "<table><thead><tr><th>variant</th><th>descriptor</th><th>queries</th><th>identified</th>"
+           "<th>closer than class</th><th>mean rank of original</th><th>PR area clean</th><th>PR area variant</th>"
+           "<th>NN clean</th><th>NN variant</th><th>FT clean</th><th>FT variant</th></tr></thead><tbody>\n";
+  if (const ojson* entries = member(*rob, "entries"))
+    for (const auto& e : *entries) {
+      const ojson* c = member(e, "clean");
+      const ojson* g = member(e, "degraded");
+      body_ << "<tr><td>" << html_escape(text_of(e, "variant")) << "</td><td>" << html_escape(text_of(e, "descriptor"))
+            << "</td><td class=\"num\">" << html_escape(text_of(e, "queries")) << "</td>"
+            << cell(number_of(&e, "identified"), 3) << cell(number_of(&e, "closer_than_class"), 3)
+            << cell(number_of(&e, "mean_original_rank"), 2) << cell(number_of(c, "pr_area"), 3)
+            << cell(number_of(g, "pr_area"), 3) << cell(number_of(c, "nn"), 3) << cell(number_of(g, "nn"), 3)
+            << cell(number_of(c, "ft"), 3) << cell(number_of(g, "ft"), 3) << "</tr>\n";
+    }
+  body_ << "</tbody></table></section>\n";
+}
+
 void PageBuilder::failures_section() {
   body_ << "<section id=\"failures\"><h2>Failures</h2>\n";
   const ojson* failures = member(results_, "failures");
@@ -578,6 +627,7 @@ std::string PageBuilder::render() {
   metrics_section();
   heatmap_section();
   diagrams_section();
+  robustness_section();
   failures_section();
   run_section();
 

@@ -319,4 +319,17 @@ RetrievalMetrics evaluate_retrieval(const RetrievalInput& input,
   return metrics;
 }
 
+RetrievalScores average_queries(const std::vector<QueryMetrics>& queries,
+                                const std::vector<std::size_t>& recall_ranks) {
+  const auto ranks = checked_ranks(recall_ranks);
+  std::vector<const QueryMetrics*> all;
+  for (const QueryMetrics& q : queries) {
+    if (q.recall_at.size() != ranks.size())
+      throw DataError("retrieval: a query was scored with " + std::to_string(q.recall_at.size()) +
+                      " recall ranks, not the " + std::to_string(ranks.size()) + " asked for");
+    all.push_back(&q);
+  }
+  return average(all, 0, ranks);
+}
+
 }  // namespace sfx

@@ -1,2 +1,2 @@
-sfx_add_test(test_pipeline SOURCES test_pipeline.cpp LIBRARIES sfx_builtin_plugins nlohmann_json::nlohmann_json
+sfx_add_test(test_pipeline SOURCES test_pipeline.cpp test_robustness.cpp LIBRARIES sfx_builtin_plugins nlohmann_json::nlohmann_json
              LABELS integration)

@@ -146,6 +146,34 @@ TEST_CASE("a run writes every output, a rerun computes nothing, a changed parame
   auto third = run(experiment_text(dir, "12"), dir);
   CHECK(third.result.computed == 12 * 2);
   CHECK(third.result.cached == 12 * 2);
+  CHECK(third.result.graphs_built == 12);  // the new f3 graphs only
+  CHECK(third.result.graphs_cached == 0);
+
+  // A new measuring function reuses every cached skeletal graph (f1 and the new f3): none is rebuilt,
+  // and its size functions equal those computed from freshly built graphs.
+  std::string more = experiment_text(dir, "12");
+  more.replace(more.find("  rmin: radius-min\n"), 19, "  rmin: radius-min\n  rmax: radius-max\n");
+  auto fourth = run(more, dir);
+  CHECK(fourth.result.computed == 12 * 2);
+  CHECK(fourth.result.graphs_built == 0);
+  CHECK(fourth.result.graphs_cached == 12 * 2);
+  const auto fresh_dir = temp_dir("cache-fresh");
+  small_classes(fresh_dir);
+  std::string fresh_text = more;
+  for (auto pos = fresh_text.find(dir.string()); pos != std::string::npos; pos = fresh_text.find(dir.string()))
+    fresh_text.replace(pos, dir.string().size(), fresh_dir.string());
+  auto fresh = run(fresh_text, fresh_dir);
+  CHECK(fresh.result.graphs_built == 12 * 2);
+  for (const char* id : {"f1/rmax/match", "f3/rmax/match"}) {
+    const auto& a = descriptor(fourth.result, id);
+    const auto& b = descriptor(fresh.result, id);
+    REQUIRE(a.size_functions.size() == b.size_functions.size());
+    for (std::size_t k = 0; k < a.size_functions.size(); ++k) {
+      CHECK(a.size_functions[k].cornerpoints == b.size_functions[k].cornerpoints);
+      CHECK(a.size_functions[k].cornerlines == b.size_functions[k].cornerlines);
+    }
+  }
+  fs::remove_all(fresh_dir);
   fs::remove_all(dir);
 }
 

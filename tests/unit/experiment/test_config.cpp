@@ -191,3 +191,92 @@ TEST_CASE("a sweep expands every mapping x measuring pair", "[config]") {
   CHECK(ex.sweep.training.seed == 7);
   CHECK(ex.descriptors.size() == 2);  // same pairs as the explicit list: not duplicated
 }
+
+TEST_CASE("preprocess steps parse in order with typed parameters and enter cache keys", "[config][preprocess]") {
+  auto ex = sfx::parse_experiment_text(std::string(kGood) +
+                                           "preprocess:\n"
+                                           "  - orient\n"
+                                           "  - fill-holes: {max_hole_edges: 200, fair: false}\n"
+                                           "  - components: {policy: largest}\n",
+                                       "/tmp/exp.yaml");
+  sfx::PluginRegistry registry;
+  registry.add_static(&register_test_plugins);
+  sfx::resolve_experiment(ex, registry);
+  REQUIRE(ex.preprocess.size() == 3);
+  CHECK(ex.preprocess[0].name == "orient");
+  CHECK(ex.preprocess[1].params.get_int("max_hole_edges") == 200);
+  CHECK_FALSE(ex.preprocess[1].params.get_bool("fair"));
+  CHECK(ex.preprocess[1].params.get_real("max_hole_diameter") == 0.25);  // default filled in
+  CHECK(ex.preprocess[2].params.get_string("policy") == "largest");
+  const std::string key = sfx::canonical_steps(ex.preprocess);
+  CHECK_THAT(key, Contains("orient{"));
+  CHECK_THAT(key, Contains("max_hole_edges=200"));
+  CHECK(key.find("orient") < key.find("fill-holes"));
+}
+
+TEST_CASE("preprocess errors: unknown step, unknown parameter, bad value, bad shape", "[config][preprocess]") {
+  auto msg = error_of(std::string(kGood) + "preprocess:\n  - fill-hole\n");
+  CHECK_THAT(msg, Contains("/tmp/exp.yaml:18:5: unknown preprocess step 'fill-hole'"));
+  CHECK_THAT(msg, Contains("did you mean 'fill-holes'?"));
+  msg = error_of(std::string(kGood) + "preprocess:\n  - fill-holes: {max_hole_edge: 3}\n");
+  CHECK_THAT(msg, Contains("/tmp/exp.yaml:18:18: preprocess step 'fill-holes' has no parameter 'max_hole_edge'"));
+  CHECK_THAT(msg, Contains("did you mean 'max_hole_edges'?"));
+  msg = error_of(std::string(kGood) + "preprocess:\n  - components: {policy: biggest}\n");
+  CHECK_THAT(msg, Contains("preprocess step 'components', parameter 'policy': expected one of"));
+  msg = error_of(std::string(kGood) + "preprocess:\n  - fill-holes: 3\n", false);
+  CHECK_THAT(msg, Contains("/tmp/exp.yaml:18:17: preprocess step 'fill-holes' takes a mapping"));
+  msg = error_of(std::string(kGood) + "preprocess: orient\n", false);
+  CHECK_THAT(msg, Contains("/tmp/exp.yaml:17:13: preprocess must be a list of steps"));
+  msg = error_of(std::string(kGood) + "preprocess:\n  - {orient: {}, stitch: {}}\n", false);
+  CHECK_THAT(msg, Contains("one step per list entry"));
+}
+
+TEST_CASE("robustness variants parse, resolve their degrade and repair steps, and check descriptors", "[config][robustness]") {
+  const std::string rob = "robustness:\n"
+                          "  per_class: 2\n"
+                          "  seed: 7\n"
+                          "  descriptors: [f3/area/match]\n"
+                          "  variants:\n"
+                          "    simplified: {degrade: [{simplify: {vertex_fraction: 0.1}}]}\n"
+                          "    holes:\n"
+                          "      degrade: [{punch-holes: {count: 2}}]\n"
+                          "      preprocess: [fill-holes]\n";
+  auto ex = sfx::parse_experiment_text(std::string(kGood) + rob, "/tmp/exp.yaml");
+  sfx::PluginRegistry registry;
+  registry.add_static(&register_test_plugins);
+  sfx::resolve_experiment(ex, registry);
+  REQUIRE(ex.robustness.variants.size() == 2);
+  CHECK(ex.robustness.per_class == 2);
+  CHECK(ex.robustness.seed == 7);
+  CHECK(ex.robustness.descriptors == std::vector<std::string>{"f3/area/match"});
+  CHECK(ex.robustness.variants[0].name == "simplified");
+  CHECK(ex.robustness.variants[0].degrade.at(0).params.get_real("vertex_fraction") == 0.1);
+  CHECK(ex.robustness.variants[1].degrade.at(0).params.get_int("count") == 2);
+  CHECK(ex.robustness.variants[1].preprocess.at(0).name == "fill-holes");
+
+  auto msg = error_of(std::string(kGood) + replace(rob, "punch-holes", "punch-hole"));
+  CHECK_THAT(msg, Contains("unknown degrade step 'punch-hole'; did you mean 'punch-holes'?"));
+  msg = error_of(std::string(kGood) + replace(rob, "f3/area/match", "f3/areas/match"), false);
+  CHECK_THAT(msg, Contains("robustness.descriptors: no descriptor 'f3/areas/match'"));
+  CHECK_THAT(msg, Contains("did you mean 'f3/area/match'?"));
+  msg = error_of(std::string(kGood) + replace(rob, "    simplified: {degrade:", "    simplified: {degrad:"), false);
+  CHECK_THAT(msg, Contains("unknown key 'degrad' in robustness.variants.simplified; did you mean 'degrade'?"));
+}
+
+TEST_CASE("--preprocess options parse name:param=value lists against the catalogue", "[config][preprocess]") {
+  const auto step = sfx::parse_preprocess_option("fill-holes:max_hole_edges=50,fair=false");
+  CHECK(step.name == "fill-holes");
+  CHECK(step.params.get_int("max_hole_edges") == 50);
+  CHECK_FALSE(step.params.get_bool("fair"));
+  CHECK(sfx::parse_preprocess_option("orient").params.get_real("merge_tolerance") == 1e-6);
+  CHECK_THROWS_WITH(sfx::parse_preprocess_option("orient:tolerance"), Contains("expected param=value, found 'tolerance'"));
+  CHECK_THROWS_WITH(sfx::parse_preprocess_option("orien"), Contains("did you mean 'orient'?"));
+}
+
+TEST_CASE("the cache section takes booleans and refuses unknown keys", "[config]") {
+  auto ex = sfx::parse_experiment_text(std::string(kGood) + "cache: {skeletal_graphs: false}\n", "/tmp/exp.yaml");
+  CHECK_FALSE(ex.cache.skeletal_graphs);
+  CHECK(ex.cache.fields);
+  const auto msg = error_of(std::string(kGood) + "cache: {graphs: false}\n", false);
+  CHECK_THAT(msg, Contains("/tmp/exp.yaml:17:9: unknown key 'graphs' in cache"));
+}

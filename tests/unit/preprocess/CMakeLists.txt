@@ -1,0 +1,1 @@
+sfx_add_test(test_preprocess SOURCES test_preprocess.cpp test_point_cloud.cpp preprocess_checks.cpp)
