@@ -63,3 +63,8 @@ foreach(group unit plugins integration)
     endif()
   endforeach()
 endforeach()
+
+# Seeds and regression inputs of the fuzz targets, replayed in the normal suite (tests/fuzz).
+if(NOT SFX_FUZZ)
+  add_subdirectory(fuzz)
+endif()

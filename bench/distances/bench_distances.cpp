@@ -1,15 +1,20 @@
 // bench_distances: sfx's matching distance, size functions and distance matrices beside the
-// peers (Hera and GUDHI exact bottleneck distances, GUDHI persistent cohomology), as ratios.
+// peers (Hera and GUDHI exact bottleneck distances, GUDHI persistent cohomology), as ratios, on
+// random diagrams and on the size graphs of real SHREC 2007 meshes (computed here with the
+// framework: load, mapping f1 and f3, G^f with 15 levels, measuring functions, size function).
 //
-//   bench_distances [--quick]
+//   bench_distances [--quick] [--dataset DIR] [--meshes N]
 //
 // Targets: matching >= 20x faster than GUDHI exact and >= 50x faster than Hera exact at 5-50
-// points with identical results; size functions >= 20x faster than GUDHI; a 400 x 400 matrix of
-// diagrams with 10-20 points in < 0.2 s on 2 threads. Times are the best of 3 batches.
+// points with identical results; size functions >= 20x faster than GUDHI (simplex tree +
+// persistence, the same work); a 400 x 400 matrix of diagrams in < 0.2 s on 2 threads. Times are
+// the best of 3 batches. Every comparison is also a differential check: the results must be
+// identical, and the exit status is 1 if any differs (or, without --quick, a target is missed).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdarg>
 #include <cstring>
 #include <functional>
 #include <random>
@@ -19,6 +24,7 @@
 #include <sfx/distances.hpp>
 #include <sfx/persistence.hpp>
 
+#include "bench_support.hpp"
 #include "peers.hpp"
 
 namespace {
@@ -96,105 +102,280 @@ bool same_multiset(bench::Diagram peer, const sfx::SizeFunction& sf) {
 
 const char* verdict(bool ok) { return ok ? "ok" : "MISS"; }
 
+
+// One row of a matching-distance table: sfx, Hera and GUDHI on the same pairs, with the largest
+// difference between sfx and either peer (a differential check).
+struct MatchingRow {
+  double sfx = 0, hera = 0, gudhi = 0, deviation = 0;
+  double deviation_hera = 0, deviation_gudhi = 0;  // max |sfx - peer| per peer
+  std::string worst;                                // the pair with the largest deviation, if any
+  // Pairs where GUDHI 3.7's "exact" bottleneck (Debian 12) returns MORE than sfx and Hera agree
+  // on: its Graph_matching::multi_augment() gives up early on an augmenting path and so misses
+  // the optimal matching (fixed upstream in GUDHI PR #1367, "Fix bottleneck distance asymmetry").
+  // A larger value from a min-over-matchings can only be a missed matching; such pairs are
+  // counted, not treated as sfx errors. A smaller GUDHI value would be.
+  std::size_t gudhi_overestimates = 0;
+  double gudhi_overestimate_max = 0;
+};
+
+MatchingRow time_matching(const std::vector<sfx::SizeFunction>& a, const std::vector<sfx::SizeFunction>& b,
+                          double min_seconds, double peer_seconds) {
+  const std::size_t pairs = a.size();
+  std::vector<bench::Diagram> pa, pb;
+  for (std::size_t k = 0; k < pairs; ++k) {
+    pa.push_back(to_pairs(a[k]));
+    pb.push_back(to_pairs(b[k]));
+  }
+  MatchingRow row;
+  for (std::size_t k = 0; k < pairs; ++k) {
+    const double ours = sfx::matching_distance(a[k], b[k]);
+    const double hera = bench::hera_bottleneck_exact(pa[k], pb[k]), gudhi = bench::gudhi_bottleneck_exact(pa[k], pb[k]);
+    const bool gudhi_missed_matching = gudhi > ours + 1e-12 && std::fabs(ours - hera) <= 1e-12;
+    if (gudhi_missed_matching) {
+      ++row.gudhi_overestimates;
+      row.gudhi_overestimate_max = std::max(row.gudhi_overestimate_max, gudhi - ours);
+    }
+    const double dev = std::max(std::fabs(ours - hera), gudhi_missed_matching ? 0.0 : std::fabs(ours - gudhi));
+    row.deviation_hera = std::max(row.deviation_hera, std::fabs(ours - hera));
+    if (!gudhi_missed_matching) row.deviation_gudhi = std::max(row.deviation_gudhi, std::fabs(ours - gudhi));
+    if (dev > row.deviation) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "pair %zu (%zu and %zu points): sfx %.17g, Hera %.17g, GUDHI %.17g", k,
+                    pa[k].size(), pb[k].size(), ours, hera, gudhi);
+      row.worst = buf;
+    }
+    row.deviation = std::max(row.deviation, dev);
+  }
+  volatile double sink = 0;
+  row.sfx = seconds_per_call([&] {
+    for (std::size_t k = 0; k < pairs; ++k) sink = sink + sfx::matching_distance(a[k], b[k]);
+  }, pairs, min_seconds);
+  row.hera = seconds_per_call([&] {
+    for (std::size_t k = 0; k < pairs; ++k) sink = sink + bench::hera_bottleneck_exact(pa[k], pb[k]);
+  }, pairs, peer_seconds);
+  row.gudhi = seconds_per_call([&] {
+    for (std::size_t k = 0; k < pairs; ++k) sink = sink + bench::gudhi_bottleneck_exact(pa[k], pb[k]);
+  }, pairs, peer_seconds);
+  return row;
+}
+
+void print_matching_header() {
+  std::printf("%-22s %11s %11s %11s %9s %9s %12s\n", "points", "sfx us", "Hera us", "GUDHI us", "Hera/sfx",
+              "GUDHI/sfx", "max |diff|");
+}
+
+// Summary lines for bench/run_all.sh, printed after the tables.
+std::vector<std::string>& summary() {
+  static std::vector<std::string> lines;
+  return lines;
+}
+
+void add_summary(const char* format, ...) __attribute__((format(printf, 1, 2)));
+void add_summary(const char* format, ...) {
+  char buf[512];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(buf, sizeof buf, format, args);
+  va_end(args);
+  summary().push_back(std::string("summary: ") + buf);
+}
+
+bool print_matching_row(const std::string& label, const MatchingRow& r, bool judged) {
+  const bool identical = r.deviation <= 1e-12;
+  std::printf("%-22s %11.3f %11.3f %11.3f %8.1fx %8.1fx %12.1e %s\n", label.c_str(), r.sfx * 1e6, r.hera * 1e6,
+              r.gudhi * 1e6, r.hera / r.sfx, r.gudhi / r.sfx, r.deviation, identical ? "" : "DIFFERENT");
+  if (!identical)
+    std::printf("%22s max |sfx - Hera| %.1e, max |sfx - GUDHI| %.1e; worst %s\n", "", r.deviation_hera,
+                r.deviation_gudhi, r.worst.c_str());
+  if (r.gudhi_overestimates)
+    std::printf("%22s GUDHI exact returned more than sfx = Hera on %zu pairs (by up to %.1e): its known missed-"
+                "augmenting-path bug (GUDHI PR #1367), not counted as a difference\n",
+                "", r.gudhi_overestimates, r.gudhi_overestimate_max);
+  const bool met = identical && r.hera / r.sfx >= 50 && r.gudhi / r.sfx >= 20;
+  add_summary("matching %s: sfx / Hera / GUDHI us per pair | %.3f / %.1f / %.1f (%.0fx, %.0fx), max diff %.0e | %s | %s",
+              label.c_str(), r.sfx * 1e6, r.hera * 1e6, r.gudhi * 1e6, r.hera / r.sfx, r.gudhi / r.sfx, r.deviation,
+              judged ? ">= 50x Hera, >= 20x GUDHI, identical" : "identical",
+              judged ? (met ? "met" : "MISSED") : (identical ? "met" : "MISSED"));
+  return identical;
+}
+
+struct SizeFunctionRow {
+  double sfx = 0, gudhi = 0;
+  bool identical = true;
+};
+
+SizeFunctionRow time_size_functions(const std::vector<bench::SizeGraph>& graphs, double min_seconds) {
+  SizeFunctionRow row;
+  for (const auto& g : graphs)
+    row.identical = row.identical && same_multiset(bench::gudhi_size_function(g.nodes, g.edges, g.phi),
+                                                   sfx::size_function(g.nodes, g.edges, g.phi));
+  volatile std::size_t sink = 0;
+  row.sfx = seconds_per_call([&] {
+    for (const auto& g : graphs) sink = sink + sfx::size_function(g.nodes, g.edges, g.phi).cornerpoints.size();
+  }, graphs.size(), min_seconds);
+  row.gudhi = seconds_per_call([&] {
+    for (const auto& g : graphs) sink = sink + bench::gudhi_size_function(g.nodes, g.edges, g.phi).size();
+  }, graphs.size(), min_seconds);
+  return row;
+}
+
+struct MatrixRow {
+  double one = 0, two = 0;
+  bool identical = true;
+};
+
+MatrixRow time_matrix(const std::vector<sfx::SizeFunction>& fns, bool quick) {
+  sfx::DistanceMatrix m1, m2;
+  MatrixRow row;
+  row.two = seconds_per_call([&] { m2 = sfx::distance_matrix(fns, sfx::matching_distance, 2); }, 1,
+                             quick ? 0.0 : 0.5);
+  row.one = seconds_per_call([&] { m1 = sfx::distance_matrix(fns, sfx::matching_distance, 1); }, 1,
+                             quick ? 0.0 : 0.5);
+  row.identical = m1.values == m2.values;
+  return row;
+}
+
+std::size_t points_of(const sfx::SizeFunction& sf) { return sfx::cornerpoint_count(sf) + sfx::cornerline_count(sf); }
+
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   bool quick = false;
+  std::string dataset = SFX_BENCH_DATASET_DIR;
+  std::size_t mesh_count = 20;
   for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--quick") == 0) {
+    const std::string a = argv[i];
+    if (a == "--quick") {
       quick = true;
+    } else if (a == "--dataset" && i + 1 < argc) {
+      dataset = argv[++i];
+    } else if (a == "--meshes" && i + 1 < argc) {
+      mesh_count = std::max<std::size_t>(2, std::stoul(argv[++i]));
     } else {
-      std::fprintf(stderr, "bench_distances: unknown argument '%s'\nusage: bench_distances [--quick]\n", argv[i]);
+      std::fprintf(stderr,
+                   "bench_distances: unknown or incomplete argument '%s'\n"
+                   "usage: bench_distances [--quick] [--dataset DIR] [--meshes N]\n",
+                   argv[i]);
       return 2;
     }
   }
+  if (quick) mesh_count = std::min<std::size_t>(mesh_count, 3);
   const double min_seconds = quick ? 0.01 : 0.2;
   std::mt19937_64 rng(2024);
   bool all_ok = true;
 
   std::printf("sfx bench_distances%s\n\n", quick ? " (--quick: few repetitions, times are rough)" : "");
-  std::printf("Matching distance, time per pair (random size-function-like diagrams + 1 cornerline)\n");
-  std::printf("%7s %11s %11s %11s %9s %9s %12s\n", "points", "sfx us", "Hera us", "GUDHI us", "Hera/sfx",
-              "GUDHI/sfx", "max |diff|");
+  std::printf("Matching distance, time per pair: random size-function-like diagrams + 1 cornerline\n");
+  print_matching_header();
   for (std::size_t points : {5, 10, 20, 50, 200}) {
     const std::size_t pairs = points >= 200 ? (quick ? 2 : 6) : (quick ? 10 : 40);
     std::vector<sfx::SizeFunction> a, b;
-    std::vector<bench::Diagram> pa, pb;
     for (std::size_t k = 0; k < pairs; ++k) {
       a.push_back(random_diagram(rng, points));
       b.push_back(random_diagram(rng, points));
-      pa.push_back(to_pairs(a.back()));
-      pb.push_back(to_pairs(b.back()));
     }
-    double deviation = 0;
-    for (std::size_t k = 0; k < pairs; ++k) {
-      const double ours = sfx::matching_distance(a[k], b[k]);
-      deviation = std::max({deviation, std::fabs(ours - bench::hera_bottleneck_exact(pa[k], pb[k])),
-                            std::fabs(ours - bench::gudhi_bottleneck_exact(pa[k], pb[k]))});
-    }
-    volatile double sink = 0;
-    const double t_sfx = seconds_per_call([&] {
-      for (std::size_t k = 0; k < pairs; ++k) sink = sink + sfx::matching_distance(a[k], b[k]);
-    }, pairs, min_seconds);
-    const double peer_seconds = points >= 200 ? min_seconds / 4 : min_seconds;
-    const double t_hera = seconds_per_call([&] {
-      for (std::size_t k = 0; k < pairs; ++k) sink = sink + bench::hera_bottleneck_exact(pa[k], pb[k]);
-    }, pairs, peer_seconds);
-    const double t_gudhi = seconds_per_call([&] {
-      for (std::size_t k = 0; k < pairs; ++k) sink = sink + bench::gudhi_bottleneck_exact(pa[k], pb[k]);
-    }, pairs, peer_seconds);
-    const bool identical = deviation <= 1e-12;
-    std::printf("%7zu %11.3f %11.3f %11.3f %8.1fx %8.1fx %12.1e %s\n", points, t_sfx * 1e6, t_hera * 1e6,
-                t_gudhi * 1e6, t_hera / t_sfx, t_gudhi / t_sfx, deviation, identical ? "" : "DIFFERENT");
-    all_ok = all_ok && identical;
-    if (points <= 50 && !quick) all_ok = all_ok && t_hera / t_sfx >= 50 && t_gudhi / t_sfx >= 20;
+    const MatchingRow r = time_matching(a, b, min_seconds, points >= 200 ? min_seconds / 4 : min_seconds);
+    all_ok = print_matching_row(std::to_string(points) + " points", r, points <= 50) && all_ok;
+    if (points <= 50 && !quick) all_ok = all_ok && r.hera / r.sfx >= 50 && r.gudhi / r.sfx >= 20;
   }
+
+  // Real size graphs: meshes spread over the dataset's classes and sizes.
+  const std::vector<bench::DatasetEntry> entries = bench::read_stats(dataset);
+  std::vector<std::string> files;
+  for (std::size_t i : bench::spread(entries.size(), mesh_count)) files.push_back(entries[i].file);
+  const std::vector<std::string> mappings{"barycenter-distance", "integral-geodesic"};
+  const std::vector<std::string> measurings{"area", "radius-avg", "boundary-up-length"};
+  const double t0 = bench::wall_seconds();
+  const std::vector<bench::SizeGraph> graphs = bench::real_size_graphs(dataset, files, mappings, measurings);
+  const double t_graphs = bench::wall_seconds() - t0;
+  // Diagrams per descriptor (mapping/measuring), one per mesh, in mesh order.
+  const std::size_t descriptors = mappings.size() * measurings.size();
+  std::vector<std::vector<sfx::SizeFunction>> by_descriptor(descriptors);
+  std::size_t nodes = 0, arcs = 0, real_points = 0;
+  for (std::size_t k = 0; k < graphs.size(); ++k) {
+    by_descriptor[k % descriptors].push_back(sfx::size_function(graphs[k].nodes, graphs[k].edges, graphs[k].phi));
+    nodes += graphs[k].nodes;
+    arcs += graphs[k].edges.size();
+    real_points += points_of(by_descriptor[k % descriptors].back());
+  }
+  // Pairs of meshes under the same descriptor (the pairs a distance matrix compares).
+  std::vector<sfx::SizeFunction> ra, rb;
+  for (const auto& d : by_descriptor)
+    for (std::size_t x = 0; x < d.size(); ++x)
+      for (std::size_t y = x + 1; y < d.size(); ++y) {
+        ra.push_back(d[x]);
+        rb.push_back(d[y]);
+      }
+  std::printf("%-22s (%zu pairs of %zu meshes x {f1, f3} x {area, radius-avg, boundary-up-length}; %.1f s to "
+              "compute)\n",
+              "real SHREC diagrams", ra.size(), files.size(), t_graphs);
+  const MatchingRow real = time_matching(ra, rb, min_seconds, min_seconds);
+  char label[64];
+  std::snprintf(label, sizeof label, "real, mean %.1f pts", double(real_points) / double(graphs.size()));
+  all_ok = print_matching_row(label, real, true) && all_ok;
   std::printf("targets at 5-50 points: Hera/sfx >= 50x, GUDHI/sfx >= 20x, identical results\n\n");
 
+  std::printf("Size function, time per graph: sfx vs GUDHI (Simplex_tree + Z/2 persistent cohomology, dim 0)\n");
+  std::printf("%-34s %8s %8s %11s %11s %9s %10s\n", "size graphs", "nodes", "arcs", "sfx us", "GUDHI us",
+              "GUDHI/sfx", "identical");
   {
-    const std::size_t nodes = 300, count = quick ? 20 : 100;
-    std::vector<Graph> graphs;
-    for (std::size_t k = 0; k < count; ++k) graphs.push_back(random_size_graph(rng, nodes));
-    bool identical = true;
-    std::size_t entries = 0;
-    for (const auto& g : graphs) {
-      const auto sf = sfx::size_function(g.n, g.edges, g.phi);
-      identical = identical && same_multiset(bench::gudhi_size_function(g.n, g.edges, g.phi), sf);
-      entries += sf.cornerpoints.size();
+    const std::size_t count = quick ? 20 : 100;
+    std::vector<bench::SizeGraph> random;
+    for (std::size_t k = 0; k < count; ++k) {
+      const Graph g = random_size_graph(rng, 300);
+      random.push_back({"random", g.n, g.edges, g.phi});
     }
-    volatile std::size_t sink = 0;
-    const double t_sfx = seconds_per_call([&] {
-      for (const auto& g : graphs) sink = sink + sfx::size_function(g.n, g.edges, g.phi).cornerpoints.size();
-    }, count, min_seconds);
-    const double t_gudhi = seconds_per_call([&] {
-      for (const auto& g : graphs) sink = sink + bench::gudhi_size_function(g.n, g.edges, g.phi).size();
-    }, count, min_seconds);
-    std::printf("Size function of a tree-like size graph (%zu nodes, ~%zu cornerpoints), time per graph\n", nodes,
-                entries / count);
-    std::printf("%11s %11s %9s %10s\n", "sfx us", "GUDHI us", "GUDHI/sfx", "identical");
-    std::printf("%11.2f %11.2f %8.1fx %10s  (target >= 20x: %s)\n\n", t_sfx * 1e6, t_gudhi * 1e6, t_gudhi / t_sfx,
-                identical ? "yes" : "NO", verdict(t_gudhi / t_sfx >= 20));
-    all_ok = all_ok && identical && (quick || t_gudhi / t_sfx >= 20);
+    const SizeFunctionRow r = time_size_functions(random, min_seconds);
+    std::size_t random_arcs = 0;
+    for (const auto& g : random) random_arcs += g.edges.size();
+    std::printf("%-34s %8d %8.1f %11.2f %11.2f %8.1fx %10s\n", "random tree-like (300 nodes)", 300,
+                double(random_arcs) / double(count), r.sfx * 1e6, r.gudhi * 1e6, r.gudhi / r.sfx,
+                r.identical ? "yes" : "NO");
+    all_ok = all_ok && r.identical && (quick || r.gudhi / r.sfx >= 20);
+    add_summary("size function, random 300-node graphs: sfx / GUDHI us | %.2f / %.1f (%.1fx) | >= 20x, identical | %s",
+                r.sfx * 1e6, r.gudhi * 1e6, r.gudhi / r.sfx, r.identical && r.gudhi / r.sfx >= 20 ? "met" : "MISSED");
+    const SizeFunctionRow s = time_size_functions(graphs, min_seconds);
+    std::printf("%-34s %8.1f %8.1f %11.2f %11.2f %8.1fx %10s\n", "real SHREC G^f (mean size)",
+                double(nodes) / double(graphs.size()), double(arcs) / double(graphs.size()), s.sfx * 1e6,
+                s.gudhi * 1e6, s.gudhi / s.sfx, s.identical ? "yes" : "NO");
+    all_ok = all_ok && s.identical && (quick || s.gudhi / s.sfx >= 20);
+    add_summary("size function, real G^f (%.0f nodes): sfx / GUDHI us | %.2f / %.1f (%.1fx) | >= 20x, identical | %s",
+                double(nodes) / double(graphs.size()), s.sfx * 1e6, s.gudhi * 1e6, s.gudhi / s.sfx,
+                s.identical && s.gudhi / s.sfx >= 20 ? "met" : "MISSED");
+    std::printf("target >= 20x GUDHI with identical results: %s\n\n",
+                quick ? "not judged (--quick)"
+                      : verdict(r.identical && s.identical && r.gudhi / r.sfx >= 20 && s.gudhi / s.sfx >= 20));
   }
 
   {
     const std::size_t models = quick ? 100 : 400;
-    std::vector<sfx::SizeFunction> fns;
-    for (std::size_t k = 0; k < models; ++k) fns.push_back(random_diagram(rng, 10 + rng() % 11));
-    sfx::DistanceMatrix m1, m2;
-    const double t2 = seconds_per_call([&] { m2 = sfx::distance_matrix(fns, sfx::matching_distance, 2); }, 1,
-                                       quick ? 0.0 : 0.5);
-    const double t1 = seconds_per_call([&] { m1 = sfx::distance_matrix(fns, sfx::matching_distance, 1); }, 1,
-                                       quick ? 0.0 : 0.5);
-    const bool same = m1.values == m2.values;
-    std::printf("Distance matrix %zu x %zu (matching distance, diagrams of 10-20 points)\n", models, models);
-    std::printf("%12s %12s %12s %10s\n", "1 thread s", "2 threads s", "us / pair", "identical");
-    std::printf("%12.4f %12.4f %12.3f %10s  (target 400x400 < 0.2 s on 2 threads: %s)\n", t1, t2,
-                t2 * 1e6 / double(models * (models - 1) / 2), same ? "yes" : "NO",
-                quick ? "not measured" : verdict(t2 < 0.2));
-    all_ok = all_ok && same && (quick || t2 < 0.2);
+    std::vector<sfx::SizeFunction> random, real_fns;
+    for (std::size_t k = 0; k < models; ++k) random.push_back(random_diagram(rng, 10 + rng() % 11));
+    // Real diagrams of f3/radius-avg (descriptor 4), cycled to `models`.
+    const auto& source = by_descriptor[1 * measurings.size() + 1];
+    for (std::size_t k = 0; k < models; ++k) real_fns.push_back(source[k % source.size()]);
+    std::printf("Distance matrix %zu x %zu (matching distance)\n", models, models);
+    std::printf("%-34s %12s %12s %12s %10s\n", "diagrams", "1 thread s", "2 threads s", "us / pair", "identical");
+    bool met = true;
+    for (int which = 0; which < 2; ++which) {
+      const MatrixRow r = time_matrix(which == 0 ? random : real_fns, quick);
+      std::printf("%-34s %12.4f %12.4f %12.3f %10s\n",
+                  which == 0 ? "random, 10-20 points" : "real f3/radius-avg, cycled", r.one, r.two,
+                  r.two * 1e6 / double(models * (models - 1) / 2), r.identical ? "yes" : "NO");
+      all_ok = all_ok && r.identical && (quick || r.two < 0.2);
+      met = met && r.two < 0.2;
+      add_summary("distance matrix %zu x %zu, %s, 2 threads | %.4f s | < 0.2 s (400 x 400) | %s", models, models,
+                  which == 0 ? "random 10-20 points" : "real f3/radius-avg", r.two,
+                  quick ? "not judged" : (r.two < 0.2 && r.identical ? "met" : "MISSED"));
+    }
+    std::printf("target 400 x 400 < 0.2 s on 2 threads: %s\n", quick ? "not measured (--quick)" : verdict(met));
   }
+  std::printf("peak RSS %.1f MB\n", bench::peak_rss_mb());
+  for (const std::string& line : summary()) std::printf("%s\n", line.c_str());
   if (!all_ok) std::printf("\nsome targets were missed or results differed\n");
   // In quick mode only correctness decides the exit status (timings on a CI runner are noise).
   return all_ok ? 0 : 1;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "bench_distances: %s\n", e.what());
+  return 1;
 }

@@ -144,7 +144,7 @@ int main(int argc, char** argv) try {
 
   std::printf("\n%-14s %-12s %7s %9s | %9s %6s | %9s %6s | %9s %6s | %9s %6s %5s\n", "mesh", "class", "faces",
               "load ms", "f1 ms", "x", "f2 ms", "x", "f3 ms", "x", "f4 ms", "x", "tips");
-  std::vector<double> r1, r2, r3, r4;
+  std::vector<double> r1, r2, r3, r4, ms3, ms4;
   double f3_at_20k = 0;
   for (std::size_t i : pick) {
     const Entry& e = all[i];
@@ -164,6 +164,8 @@ int main(int argc, char** argv) try {
     r2.push_back(t[1] / t_load);
     r3.push_back(t[2] / t_load);
     r4.push_back(t[3] / t_load);
+    ms3.push_back(1e3 * t[2]);
+    ms4.push_back(1e3 * t[3]);
     if (i == twenty_k) f3_at_20k = t[2];
   }
   std::printf("\nmedian ratio to load+validate: f1 %.2f  f2 %.2f  f3 %.1f  f4 %.1f\n", median(r1), median(r2),
@@ -174,6 +176,11 @@ int main(int argc, char** argv) try {
               *std::max_element(r1.begin(), r1.end()), *std::max_element(r2.begin(), r2.end()));
   std::printf("target f3 <= 0.3 s on a 20k-face mesh (%s, %zu faces): %.3f s, %s\n", all[twenty_k].file.c_str(),
               all[twenty_k].faces, f3_at_20k, f3_at_20k <= 0.3 ? "met" : "MISSED");
+
+  std::printf("summary: mapping f3 / f4 CPU ms per model, median of %zu meshes | %.1f / %.1f (%.1fx / %.1fx load) |  | \n",
+              pick.size(), median(ms3), median(ms4), median(r3), median(r4));
+  std::printf("summary: mapping f3 on a 20k-face mesh (%s) | %.3f s | <= 0.3 s | %s\n", all[twenty_k].file.c_str(),
+              f3_at_20k, f3_at_20k <= 0.3 ? "met" : "MISSED");
 
   if (quality) {
     std::printf("\nf3 quality: max |f3(K) - f3(256)| (f3 in [0, 1]) and time\n%-14s", "mesh");

@@ -28,7 +28,7 @@ robustness:
       preprocess: [fill-holes]
     holes-large:
       degrade: [{punch-holes: {count: 3, min_radius: 0.03, max_radius: 0.06}}]
-      preprocess: [fill-holes]
+      preprocess: [{fill-holes: {max_hole_diameter: 0.5}}]   # the default 0.25 leaves ~1 in 13 such holes open
     shells:
       degrade: [{split-components: {count: 2}}]
       preprocess: [{components: {policy: largest}}]

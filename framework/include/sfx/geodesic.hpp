@@ -13,7 +13,9 @@
 
 namespace sfx {
 
-// heat:     CGAL Heat_method_3 on the intrinsic Delaunay triangulation (fast; ~1% mean error),
+// heat:     the heat method on CGAL's intrinsic Delaunay triangulation (fast; ~1% mean error):
+//           the values of CGAL's Heat_method_3 (same matrices, formulas and Eigen factorizations;
+//           tested equal), with the per-query work on flat arrays (2-3x faster per query),
 //           clamped by the Dijkstra edge-path distance, an upper bound of the true distance
 //           (CGAL's heat kernel underflows beyond ~700 mean edge lengths from the source, e.g. on
 //           long springs; there the result is the Dijkstra distance).

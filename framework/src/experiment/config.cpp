@@ -396,7 +396,11 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
       if (ex.distances.size() != 1) P.fail(s, "sweep needs 'distance: <instance>'");
       sw.distance = ex.distances.front().id;
     } else {
-      sw.distance = expand_ids(P, s["distance"], ex.distances, "sweep.distance").at(0);
+      // One distance: an empty list or several (e.g. 'all' over two) would leave it ambiguous.
+      const auto ids = expand_ids(P, s["distance"], ex.distances, "sweep.distance");
+      if (ids.size() != 1)
+        P.fail(s["distance"], "sweep.distance must name one distance instance, found " + std::to_string(ids.size()));
+      sw.distance = ids.front();
     }
     if (const auto t = s["training"]) {
       P.check_keys(t, {"models", "per_class", "seed"}, "sweep.training");

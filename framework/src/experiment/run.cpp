@@ -78,12 +78,26 @@ void check_values(const std::vector<double>& v, std::size_t expected, const std:
   for (std::size_t i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i]))
       throw PluginError(what + " returned a non-finite value (" + std::to_string(v[i]) + ") at " +
-                        unit.substr(0, unit.size() - 1) + " " + std::to_string(i));
+                        (unit == "vertices" ? std::string("vertex") : unit.substr(0, unit.size() - 1)) +
+                        " " + std::to_string(i));
 }
 
 struct Pair {
   std::size_t mapping, measuring;  // indices into the experiment's instance lists
 };
+
+// Calls a plugin; whatever it throws becomes a PluginError that names the plugin, so every
+// failure line says which plugin failed on which model (a plugin's own message rarely does).
+template <class F>
+auto call_plugin(const char* kind, const std::string& plugin, F&& call) -> decltype(call()) {
+  try {
+    return call();
+  } catch (const std::exception& e) {
+    throw PluginError(std::string(kind) + " plugin '" + plugin + "' failed: " + e.what());
+  } catch (...) {
+    throw PluginError(std::string(kind) + " plugin '" + plugin + "' threw an exception that is not a std::exception");
+  }
+}
 
 }  // namespace
 
@@ -407,7 +421,7 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
               if (hit) {
                 f = std::move(*hit);
               } else {
-                f = mappings[m]->evaluate(mesh);
+                f = call_plugin("mapping", mi.plugin, [&] { return mappings[m]->evaluate(mesh); });
                 check_values(f.values, mesh.vertex_count(), "mapping plugin '" + mi.plugin + "'", "vertices");
                 if (cache && ex.cache.fields) new_fields.emplace_back(fkey, encode_field(f));
               }
@@ -457,7 +471,9 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
             for (std::size_t p : todo) {
               const auto& si = ex.measurings[pairs[p].measuring];
               try {
-                auto phi = measurings[pairs[p].measuring]->evaluate({mesh, f, graph, &context});
+                auto phi = call_plugin("measuring", si.plugin, [&] {
+                  return measurings[pairs[p].measuring]->evaluate({mesh, f, graph, &context});
+                });
                 check_values(phi, graph.node_count(), "measuring plugin '" + si.plugin + "'", "nodes");
                 sf[i][p] = size_function(graph, phi);
                 if (cache) new_entries.emplace_back(keys[p], encode_size_function(*sf[i][p]));

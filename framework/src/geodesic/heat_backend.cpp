@@ -1,21 +1,32 @@
-// GeodesicMethod::heat: CGAL's heat method on the intrinsic Delaunay triangulation. The two
-// sparse factorizations happen once in the constructor; each query is two back-substitutions.
+// GeodesicMethod::heat: the heat method of Crane et al. on CGAL's intrinsic Delaunay
+// triangulation, with the arithmetic of CGAL's Surface_mesh_geodesic_distances_3 (same
+// matrices, same per-face formulas in the same order, same Eigen SimplicialLDLT), so the values
+// agree with CGAL's to rounding (tests/plugins/mapping/test_heat_backend.cpp compares them).
+//
+// Why not CGAL's class itself: its per-query work reads every face's corners through the
+// intrinsic triangulation's property maps (halfedge lookups, hash maps for vertex ids) and
+// assembles the right-hand sides as sparse triplet matrices. f3 asks 48 queries per mesh, so that
+// overhead dominated. Here the intrinsic geometry is read once into flat arrays; a query is two
+// back-substitutions and two passes over those arrays.
 //
 // The result is clamped between two rigorous bounds of the geodesic distance to the nearest
 // source: the Euclidean distance (below) and the edge-path (Dijkstra) distance (above). A clamped
 // value is never farther from the truth than the heat value. The upper bound matters on long
-// thin shapes (SHREC springs): with CGAL's fixed time step t = h^2 (h the mean edge length) the
-// heat kernel decays like exp(-d/h) and underflows beyond ~700 edge lengths, after which CGAL
-// returns DBL_MAX or NaN, and before that it runs ~10% long. The lower bound catches some of the
-// shortcuts the method takes on very non-uniform meshes (SHREC cup 22.off: vertex areas differ by
-// 35000x, heat up to 0.38 short of the exact distance). The Dijkstra pass costs about a third of
-// a heat query.
+// thin shapes (SHREC springs): with the fixed time step t = h^2 (h the mean edge length) the
+// heat kernel decays like exp(-d/h) and underflows beyond ~700 edge lengths, after which the
+// method returns DBL_MAX or NaN, and before that it runs ~10% long. The lower bound catches some
+// of the shortcuts the method takes on very non-uniform meshes (SHREC cup 22.off: vertex areas
+// differ by 35000x, heat up to 0.38 short of the exact distance).
 #include <algorithm>
 #include <cmath>
 #include <exception>
 #include <limits>
 
-#include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <CGAL/Heat_method_3/internal/Intrinsic_Delaunay_triangulation_3.h>
+#include <CGAL/Weights/utils.h>
 
 #include "geodesic/backend.hpp"
 #include "geodesic/cgal_mesh.hpp"
@@ -23,18 +34,30 @@
 namespace sfx::detail {
 namespace {
 
-using HeatMethod =
-    CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<CgalMesh, CGAL::Heat_method_3::Intrinsic_Delaunay>;
+using Idt = CGAL::Heat_method_3::Intrinsic_Delaunay_triangulation_3<CgalMesh, CgalKernel>;
+using Point = CgalKernel::Point_3;
+using Vector3 = CgalKernel::Vector_3;
+using SparseMatrix = Eigen::SparseMatrix<double>;
+using Solver = Eigen::SimplicialLDLT<SparseMatrix>;
+
+// One intrinsic triangle: its corners' unknown indices and their positions in the triangle's own
+// 2D layout (z = 0), as CGAL's vertex point map of the triangulation returns them, plus the
+// three cotangents used by the divergence.
+struct Face {
+  int i, j, k;
+  Point pi, pj, pk;
+  double cot_i, cot_j, cot_k;
+};
 
 class HeatBackend final : public GeodesicSolver::Backend {
  public:
   explicit HeatBackend(const TriangleMesh& mesh)
-      : context_(geodesic_context(mesh, GeodesicMethod::heat)),
-        mesh_(to_cgal_mesh(mesh, context_)),
+      : context_(geodesic_context(mesh, GeodesicMethod::heat)), mesh_(mesh),
         upper_bound_(make_dijkstra_backend(mesh)) {
-    distance_ = mesh_.add_property_map<CgalMesh::Vertex_index, double>("v:sfx_geodesic", 0.0).first;
     try {
-      heat_ = std::make_unique<HeatMethod>(mesh_);
+      build();
+    } catch (const MeshError&) {
+      throw;
     } catch (const std::exception& e) {
       throw MeshError(context_ + "the heat-method factorization failed (" + e.what() +
                       "); degenerate or nearly degenerate triangles are the usual cause");
@@ -42,32 +65,169 @@ class HeatBackend final : public GeodesicSolver::Backend {
   }
 
   std::vector<double> distances(const std::vector<VertexId>& sources) override {
-    heat_->clear_sources();
-    for (VertexId s : sources) heat_->add_source(CgalMesh::Vertex_index(s));
-    try {
-      heat_->estimate_geodesic_distances(distance_);
-    } catch (const std::exception& e) {
-      throw MeshError(context_ + "the heat-method solve failed (" + e.what() + ")");
-    }
+    const std::vector<double> heat = heat_distances(sources);
     std::vector<double> out = upper_bound_->distances(sources);
-    for (CgalMesh::Vertex_index v : mesh_.vertices()) {
-      const double d = distance_[v];
-      double& value = out[static_cast<std::size_t>(v)];
+    for (std::size_t v = 0; v < out.size(); ++v) {
+      const double d = heat[v];
+      double& value = out[v];
       if (!(d <= value)) continue;  // above the edge-path bound, or NaN: keep the bound
       double euclidean = std::numeric_limits<double>::infinity();
-      for (VertexId s : sources)
-        euclidean = std::min(euclidean, std::sqrt(CGAL::squared_distance(mesh_.point(v), mesh_.point(CgalMesh::Vertex_index(s)))));
+      for (VertexId s : sources) euclidean = std::min(euclidean, distance(mesh_.vertices[v], mesh_.vertices[s]));
       value = std::max(d, std::min(euclidean, value));
     }
     return out;
   }
 
  private:
+  void build() {
+    const CgalMesh input = to_cgal_mesh(mesh_, context_);
+    const Idt idt(input);  // copies the mesh, flips to intrinsic Delaunay, lays out each face
+    const CgalMesh& tm = idt.triangle_mesh();
+    const auto vpm = idt.vertex_point_map();
+    const int n = static_cast<int>(tm.number_of_vertices());
+    // Unknown index of intrinsic vertex v is v's position (CGAL numbers them in iteration order);
+    // the input vertex it stands for comes from the triangulation's copy map.
+    to_unknown_.assign(mesh_.vertex_count(), -1);
+    for (CgalMesh::Vertex_index v : tm.vertices()) {
+      const auto input_vertex = idt.v2v.at(v);
+      to_unknown_.at(static_cast<std::size_t>(input_vertex)) = static_cast<int>(v.idx());
+    }
+    for (int u : to_unknown_)
+      if (u < 0) throw MeshError(context_ + "the intrinsic triangulation lost a vertex");
+
+    const CgalKernel traits;
+    std::vector<Eigen::Triplet<double>> cotan, mass;
+    cotan.reserve(15 * tm.number_of_faces());
+    mass.reserve(3 * tm.number_of_faces());
+    faces_.reserve(tm.number_of_faces());
+    double edge_sum = 0;
+    for (CgalMesh::Face_index f : tm.faces()) {
+      const auto h = tm.halfedge(f), h2 = tm.next(h), h3 = tm.next(h2);
+      Face face;
+      face.i = static_cast<int>(tm.target(h).idx());
+      face.j = static_cast<int>(tm.target(h2).idx());
+      face.k = static_cast<int>(tm.target(h3).idx());
+      face.pi = get(vpm, Idt::Vertex_descriptor(h));
+      face.pj = get(vpm, Idt::Vertex_descriptor(h2));
+      face.pk = get(vpm, Idt::Vertex_descriptor(h3));
+      const Point &pi = face.pi, &pj = face.pj, &pk = face.pk;
+      const int i = face.i, j = face.j, k = face.k;
+      // Mean edge length (CGAL's summation_of_edges: the face loop starts at the third corner).
+      auto half = [&](CgalMesh::Halfedge_index e) { return tm.is_border(tm.opposite(e)) ? 1.0 : 0.5; };
+      edge_sum += half(h) * std::sqrt(CGAL::squared_distance(pk, pi));
+      edge_sum += half(h2) * std::sqrt(CGAL::squared_distance(pi, pj));
+      edge_sum += half(h3) * std::sqrt(CGAL::squared_distance(pj, pk));
+
+      face.cot_i = CGAL::Weights::cotangent(pk, pi, pj, traits);
+      cotan.emplace_back(j, k, -(1. / 2) * face.cot_i);
+      cotan.emplace_back(k, j, -(1. / 2) * face.cot_i);
+      cotan.emplace_back(j, j, (1. / 2) * face.cot_i);
+      cotan.emplace_back(k, k, (1. / 2) * face.cot_i);
+      face.cot_j = CGAL::Weights::cotangent(pk, pj, pi, traits);
+      cotan.emplace_back(i, k, -(1. / 2) * face.cot_j);
+      cotan.emplace_back(k, i, -(1. / 2) * face.cot_j);
+      cotan.emplace_back(i, i, (1. / 2) * face.cot_j);
+      cotan.emplace_back(k, k, (1. / 2) * face.cot_j);
+      face.cot_k = CGAL::Weights::cotangent(pj, pk, pi, traits);
+      cotan.emplace_back(i, j, -(1. / 2) * face.cot_k);
+      cotan.emplace_back(j, i, -(1. / 2) * face.cot_k);
+      cotan.emplace_back(i, i, (1. / 2) * face.cot_k);
+      cotan.emplace_back(j, j, (1. / 2) * face.cot_k);
+
+      const Vector3 cross = CGAL::cross_product(pj - pi, pk - pi);
+      const double norm_cross = std::sqrt(cross * cross);
+      mass.emplace_back(i, i, (1. / 6.) * norm_cross);
+      mass.emplace_back(j, j, (1. / 6.) * norm_cross);
+      mass.emplace_back(k, k, (1. / 6.) * norm_cross);
+      cotan.emplace_back(i, i, 1e-8);
+      cotan.emplace_back(j, j, 1e-8);
+      cotan.emplace_back(k, k, 1e-8);
+      faces_.push_back(face);
+    }
+    SparseMatrix laplace(n, n), mass_matrix(n, n);
+    laplace.setFromTriplets(cotan.begin(), cotan.end());
+    mass_matrix.setFromTriplets(mass.begin(), mass.end());
+    laplace.makeCompressed();
+    mass_matrix.makeCompressed();
+    double time_step = 1. / static_cast<double>(tm.number_of_edges());
+    time_step = time_step * edge_sum;
+    time_step = time_step * time_step;
+    const SparseMatrix heat_matrix = mass_matrix + SparseMatrix(time_step * laplace);
+    heat_.compute(heat_matrix);
+    if (heat_.info() != Eigen::Success)
+      throw MeshError(context_ + "the heat-method factorization (mass + t * cotan Laplacian) failed; "
+                      "degenerate or nearly degenerate triangles are the usual cause");
+    poisson_.compute(laplace);
+    if (poisson_.info() != Eigen::Success)
+      throw MeshError(context_ + "the heat-method factorization (cotan Laplacian) failed; "
+                      "degenerate or nearly degenerate triangles are the usual cause");
+    gradient_.resize(faces_.size());
+    rhs_.resize(n);
+    divergence_.resize(n);
+  }
+
+  // The heat-method estimate of the distance to the nearest source, per input vertex.
+  std::vector<double> heat_distances(const std::vector<VertexId>& sources) {
+    rhs_.setZero();
+    for (VertexId s : sources) rhs_[to_unknown_[s]] = 1;
+    const Eigen::VectorXd u = heat_.solve(rhs_);
+    for (std::size_t f = 0; f < faces_.size(); ++f) {  // normalized negative gradient of u
+      const Face& t = faces_[f];
+      const Vector3 v_ij = t.pj - t.pi, v_ik = t.pk - t.pi;
+      const Vector3 cross = CGAL::cross_product(v_ij, v_ik);
+      const double n_cross = std::sqrt(cross * cross);
+      const Vector3 unit_cross = cross * (1. / n_cross);
+      const double area_face = n_cross * (1. / 2);
+      double u_i = std::abs(u[t.i]), u_j = std::abs(u[t.j]), u_k = std::abs(u[t.k]);
+      const double r_mag = 1. / std::max(std::max(u_i, u_j), u_k);
+      if (!std::isinf(r_mag)) {  // heat values of roughly unit magnitude
+        u_i = u_i * r_mag;
+        u_j = u_j * r_mag;
+        u_k = u_k * r_mag;
+      }
+      Vector3 edge_sums = CGAL::cross_product(unit_cross, v_ij) * u_k;
+      edge_sums = edge_sums + CGAL::cross_product(unit_cross, t.pk - t.pj) * u_i;
+      edge_sums = edge_sums + CGAL::cross_product(unit_cross, t.pi - t.pk) * u_j;
+      edge_sums = edge_sums * (1. / area_face);
+      const double magnitude = std::sqrt(edge_sums * edge_sums);
+      gradient_[f] = edge_sums * (1. / magnitude);
+    }
+    divergence_.setZero();
+    for (std::size_t f = 0; f < faces_.size(); ++f) {
+      const Face& t = faces_[f];
+      const Vector3& a = gradient_[f];
+      const Vector3 v_ij = t.pj - t.pi, v_ik = t.pk - t.pi, v_ji = t.pi - t.pj, v_jk = t.pk - t.pj,
+                    v_ki = t.pi - t.pk, v_kj = t.pj - t.pk;
+      divergence_[t.i] += (1. / 2) * ((a * v_ij) * t.cot_k + (a * v_ik) * t.cot_j);
+      divergence_[t.j] += (1. / 2) * ((a * v_jk) * t.cot_i + (a * v_ji) * t.cot_k);
+      divergence_[t.k] += (1. / 2) * ((a * v_ki) * t.cot_j + (a * v_kj) * t.cot_i);
+    }
+    const Eigen::VectorXd phi = poisson_.solve(divergence_);
+    if (heat_.info() != Eigen::Success || poisson_.info() != Eigen::Success)
+      throw MeshError(context_ + "the heat-method solve failed");
+    // Shift so that the nearest source is at 0 (CGAL's value_at_source_set).
+    std::vector<double> out(mesh_.vertex_count());
+    for (std::size_t v = 0; v < out.size(); ++v) {
+      const double x = phi[to_unknown_[v]];
+      double best = std::numeric_limits<double>::max();
+      for (VertexId s : sources) {
+        const double at_source = phi[to_unknown_[s]];
+        if (at_source == x) best = 0.;
+        best = std::min(best, std::abs(x - at_source));
+      }
+      out[v] = best;
+    }
+    return out;
+  }
+
   std::string context_;
-  CgalMesh mesh_;
-  CgalMesh::Property_map<CgalMesh::Vertex_index, double> distance_;
-  std::unique_ptr<HeatMethod> heat_;
+  const TriangleMesh& mesh_;
   std::unique_ptr<GeodesicSolver::Backend> upper_bound_;  // Dijkstra
+  std::vector<int> to_unknown_;  // input vertex -> unknown index
+  std::vector<Face> faces_;
+  Solver heat_, poisson_;
+  std::vector<Vector3> gradient_;
+  Eigen::VectorXd rhs_, divergence_;
 };
 
 }  // namespace

@@ -171,9 +171,12 @@ TriangleMesh build_mesh(const PolygonSoup& soup, const MeshLoadOptions& options)
                                                    : " (after triangulating its polygons)")));
   }
   // Closed and consistently oriented: a negative enclosed volume means every face points inward.
+  // (At unit scale: the triple products of far larger or smaller coordinates overflow or vanish.)
+  std::vector<Vec3> scaled;
+  const std::vector<Vec3>& at_unit = detail::at_unit_scale(mesh.vertices, scaled);
   double volume6 = 0;
   for (const Triangle& t : mesh.triangles)
-    volume6 += dot(mesh.vertices[t[0]], cross(mesh.vertices[t[1]], mesh.vertices[t[2]]));
+    volume6 += dot(at_unit[t[0]], cross(at_unit[t[1]], at_unit[t[2]]));
   if (volume6 < 0)
     for (Triangle& t : mesh.triangles) std::swap(t[1], t[2]);
   if (options.normalize) normalize(mesh);

@@ -3,6 +3,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <sfx/mesh_io.hpp>
 
@@ -17,5 +18,15 @@ PolygonSoup parse_ply(const std::string& content, const std::string& source);
 // least `min_bytes` of the remaining content.
 void check_declared_count(std::size_t declared, std::size_t min_bytes, std::size_t available,
                           const char* what, const std::string& where);
+
+// Triple products overflow for coordinates beyond ~1e102, squared lengths beyond ~1e154, and
+// both vanish at the reciprocal scales: a good mesh would be "zero-area", wrongly oriented or
+// collapsed by normalize(). Returns k such that scaling by 2^k (exact: no rounding) brings the largest
+// |coordinate| into [0.5, 1), or 0 when the coordinates are within [2^-300, 2^300] already or
+// some coordinate is not finite (validation reports that on the original values).
+int unit_scale_exponent(const std::vector<Vec3>& vertices);
+
+// `vertices` itself when unit_scale_exponent() is 0, else a copy scaled by 2^k in `storage`.
+const std::vector<Vec3>& at_unit_scale(const std::vector<Vec3>& vertices, std::vector<Vec3>& storage);
 
 }  // namespace sfx::detail

@@ -5,6 +5,8 @@
 
 #include <sfx/mesh_io.hpp>
 
+#include "readers.hpp"
+
 namespace sfx {
 namespace {
 
@@ -19,7 +21,8 @@ std::uint64_t key(VertexId a, VertexId b) { return std::uint64_t(a) << 32 | b; }
 }  // namespace
 
 std::size_t flip_zero_area_caps(TriangleMesh& mesh) {
-  const auto& v = mesh.vertices;
+  std::vector<Vec3> scaled;  // judged at unit scale, like validation
+  const auto& v = detail::at_unit_scale(mesh.vertices, scaled);
   auto& tris = mesh.triangles;
   auto degenerate = [&](const Triangle& t) { return zero_area(v[t[0]], v[t[1]], v[t[2]]); };
   std::vector<std::uint32_t> todo;

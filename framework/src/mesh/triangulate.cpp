@@ -7,6 +7,8 @@
 #include <sfx/error.hpp>
 #include <sfx/mesh_io.hpp>
 
+#include "readers.hpp"
+
 namespace sfx {
 namespace {
 
@@ -105,6 +107,12 @@ Normalization normalize(TriangleMesh& mesh) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       throw MeshError(name + ": cannot normalize: vertex " + std::to_string(v) + " has a non-finite coordinate");
   }
+  // Far outside unit scale squared distances overflow (r = inf would collapse every vertex onto
+  // the centre) or underflow: first scale by a power of two, exactly, and compose it.
+  if (const int k = detail::unit_scale_exponent(mesh.vertices); k != 0) {
+    for (Vec3& p : mesh.vertices) p = {std::ldexp(p.x, k), std::ldexp(p.y, k), std::ldexp(p.z, k)};
+    mesh.normalization.scale = std::ldexp(mesh.normalization.scale, k);
+  }
   const Vec3 c = minimal_enclosing_sphere(mesh.vertices).center;
   // Scale by the farthest vertex from the centre (equal to the sphere radius up to rounding) so
   // that max |v| == 1 holds to the last bits.
@@ -117,6 +125,9 @@ Normalization normalize(TriangleMesh& mesh) {
   Normalization& total = mesh.normalization;
   total.center = total.center + c / total.scale;
   total.scale *= s;
+  if (!std::isfinite(total.scale) || !(total.scale > 0))
+    throw MeshError(name + ": cannot normalize: the mesh is too small or too large for double precision (its "
+                    "scale factor to the unit sphere is " + std::to_string(total.scale) + "); rescale the model");
   return total;
 }
 

@@ -10,7 +10,34 @@
 
 #include <sfx/mesh_io.hpp>
 
+#include "readers.hpp"
+
 namespace sfx {
+namespace detail {
+
+int unit_scale_exponent(const std::vector<Vec3>& vertices) {
+  double m = 0;
+  for (const Vec3& p : vertices) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return 0;
+    m = std::max({m, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  }
+  if (m == 0 || (m >= std::ldexp(1.0, -300) && m <= std::ldexp(1.0, 300))) return 0;
+  int e = 0;
+  std::frexp(m, &e);  // m = f 2^e, f in [0.5, 1)
+  return -e;
+}
+
+const std::vector<Vec3>& at_unit_scale(const std::vector<Vec3>& vertices, std::vector<Vec3>& storage) {
+  const int k = unit_scale_exponent(vertices);
+  if (k == 0) return vertices;
+  storage.resize(vertices.size());
+  for (std::size_t v = 0; v < vertices.size(); ++v)
+    storage[v] = {std::ldexp(vertices[v].x, k), std::ldexp(vertices[v].y, k), std::ldexp(vertices[v].z, k)};
+  return storage;
+}
+
+}  // namespace detail
+
 namespace {
 
 constexpr std::size_t kShown = 3;  // offending elements quoted per problem
@@ -401,7 +428,8 @@ std::string MeshValidation::message(const std::string& source) const {
 }
 
 MeshValidation validate_mesh(const PolygonSoup& soup, const MeshLoadOptions& options) {
-  Input in{soup.vertices, {}, &soup.vertex_lines, &soup.face_lines, options.triangulate,
+  std::vector<Vec3> scaled;
+  Input in{detail::at_unit_scale(soup.vertices, scaled), {}, &soup.vertex_lines, &soup.face_lines, options.triangulate,
            options.repair_zero_area ? ZeroAreaHint::repaired_on_load : ZeroAreaHint::repair_off};
   in.faces.offsets.reserve(soup.faces.size() + 1);
   in.faces.offsets.push_back(0);
@@ -413,7 +441,8 @@ MeshValidation validate_mesh(const PolygonSoup& soup, const MeshLoadOptions& opt
 }
 
 MeshValidation validate_mesh(const TriangleMesh& mesh) {
-  Input in{mesh.vertices, {}, nullptr, nullptr, true, ZeroAreaHint::mesh};
+  std::vector<Vec3> scaled;
+  Input in{detail::at_unit_scale(mesh.vertices, scaled), {}, nullptr, nullptr, true, ZeroAreaHint::mesh};
   in.faces.offsets.resize(mesh.triangles.size() + 1);
   for (std::size_t f = 0; f <= mesh.triangles.size(); ++f) in.faces.offsets[f] = 3 * f;
   in.faces.indices.reserve(3 * mesh.triangles.size());

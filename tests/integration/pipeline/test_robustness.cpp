@@ -114,7 +114,7 @@ std::string body(const fs::path& dir) {
 
 }  // namespace
 
-TEST_CASE("a preprocess block repairs holes, extra shells and soups; without it they fail with a remedy",
+TEST_CASE("a preprocess block repairs holes, extra shells and soups, without it they fail with a remedy",
           "[pipeline][preprocess][dataset]") {
   const auto dir = temp_dir("prep");
   damaged_dataset(dir);

@@ -2,6 +2,10 @@
 sfx_add_test(test_mapping
   SOURCES test_geodesic.cpp test_features.cpp test_mapping_plugins.cpp mapping_support.cpp
   LIBRARIES sfx_builtin_plugins)
+# The heat backend held to CGAL's own Surface_mesh_geodesic_distances_3 (a CGAL-heavy TU of its own).
+sfx_add_test(test_heat_backend
+  SOURCES test_heat_backend.cpp mapping_support.cpp
+  LIBRARIES sfx_builtin_plugins CGAL::CGAL Eigen3::Eigen)
 # The same four functions on all 400 real meshes (one ctest per class).
 sfx_add_test(test_mapping_dataset
   SOURCES test_mapping_dataset.cpp mapping_support.cpp

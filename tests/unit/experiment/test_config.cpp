@@ -174,7 +174,7 @@ TEST_CASE("duplicate keys are refused", "[config]") {
              Contains("duplicate key 'levels' in skeleton"));
 }
 
-TEST_CASE("explicit levels must increase; an absurd sweep is refused before any work", "[config]") {
+TEST_CASE("explicit levels must increase, an absurd sweep is refused before any work", "[config]") {
   CHECK_THAT(error_of(replace(kGood, "levels: 15", "levels: [0.2, 0.1]"), false),
              Contains("skeleton.levels must be strictly increasing"));
   CHECK_THAT(error_of(std::string(kGood) + "limits: {max_descriptors: 1}\n", false),
@@ -263,7 +263,7 @@ TEST_CASE("robustness variants parse, resolve their degrade and repair steps, an
   CHECK_THAT(msg, Contains("unknown key 'degrad' in robustness.variants.simplified; did you mean 'degrade'?"));
 }
 
-TEST_CASE("--preprocess options parse name:param=value lists against the catalogue", "[config][preprocess]") {
+TEST_CASE("command-line preprocess options parse name:param=value lists against the catalogue", "[config][preprocess]") {
   const auto step = sfx::parse_preprocess_option("fill-holes:max_hole_edges=50,fair=false");
   CHECK(step.name == "fill-holes");
   CHECK(step.params.get_int("max_hole_edges") == 50);
@@ -279,4 +279,11 @@ TEST_CASE("the cache section takes booleans and refuses unknown keys", "[config]
   CHECK(ex.cache.fields);
   const auto msg = error_of(std::string(kGood) + "cache: {graphs: false}\n", false);
   CHECK_THAT(msg, Contains("/tmp/exp.yaml:17:9: unknown key 'graphs' in cache"));
+}
+
+TEST_CASE("sweep.distance must name exactly one instance (found while fuzzing the loader)", "[config]") {
+  // An empty list used to escape as std::out_of_range from vector::at, with no file or line.
+  const std::string sweep = "sweep: {mappings: all, measurings: all, distance: []}\n";
+  CHECK_THAT(error_of(std::string(kGood) + sweep, false),
+             Contains("/tmp/exp.yaml:") && Contains("sweep.distance must name one distance instance, found 0"));
 }

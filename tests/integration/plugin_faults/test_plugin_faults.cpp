@@ -1,0 +1,230 @@
+// Faulty plugins loaded from real plugin files by the real `sfx run`: each fault is reported with
+// the plugin and the model, the run finishes for everything else (exit 3) with exactly the
+// results of a healthy run, and --strict stops at the first fault (exit 1).
+//
+// Six models, two classes, distinct vertex counts; each faulty plugin misbehaves on one model
+// only (its `on_vertices` parameter), so every failure has exactly one expected (plugin, model).
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <boost/filesystem.hpp>
+#include <nlohmann/json.hpp>
+
+#include <sfx/mesh_io.hpp>
+
+#include "support/shapes.hpp"
+
+namespace fs = boost::filesystem;
+
+namespace {
+
+struct Result {
+  int status;
+  std::string out, err;
+  double seconds;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p.string(), std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// `sfx run` with SFX_PLUGIN_PATH at the fault fixtures (the built-in plugins come from the
+// folder next to the executable).
+Result sfx_run(const fs::path& dir, const std::string& args) {
+  const std::string cmd = "SFX_PLUGIN_PATH=" + std::string(SFX_FAULT_PLUGIN_DIR) + " " + SFX_EXECUTABLE + " run " +
+                          args + " > " + (dir / "stdout").string() + " 2> " + (dir / "stderr").string() + " < /dev/null";
+  const auto t0 = std::chrono::steady_clock::now();
+  const int raw = std::system(cmd.c_str());
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir / "stdout"), slurp(dir / "stderr"), s};
+}
+
+// Latitude/longitude spheres squashed ("round", a flat spheroid) or stretched ("long") along z,
+// so that no mapping is constant on them;
+// vertex count slices * (stacks - 1) + 2, different for every model.
+struct ModelSpec {
+  const char* name;
+  int slices, stacks;
+  double stretch;
+  int vertices;
+};
+const ModelSpec kModels[] = {{"round-a", 8, 5, 0.6, 34},  {"round-b", 9, 5, 0.6, 38},  {"round-c", 10, 5, 0.6, 42},
+                             {"long-a", 8, 7, 2.0, 50},   {"long-b", 9, 7, 2.0, 56},   {"long-c", 11, 7, 2.0, 68}};
+
+fs::path make_dataset(const std::string& tag) {
+  const fs::path dir = fs::temp_directory_path() / ("sfx-plugin-faults-" + tag + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "data");
+  std::ofstream csv((dir / "data" / "classes.csv").string());
+  csv << "file,class\n";
+  for (const auto& m : kModels) {
+    sfx::TriangleMesh mesh = sfx::testing::uv_sphere(m.slices, m.stacks);
+    for (auto& v : mesh.vertices) v.z *= m.stretch;
+    REQUIRE(static_cast<int>(mesh.vertex_count()) == m.vertices);
+    sfx::write_mesh(mesh, (dir / "data" / (std::string(m.name) + ".off")).string());
+    csv << m.name << ".off," << (m.stretch < 1.0 ? "round" : "long") << "\n";
+  }
+  return dir;
+}
+
+// One faulty plugin per instance, each aimed at one model (or at none when `healthy`).
+struct Fault {
+  const char* instance;
+  const char* kind;  // "mapping" or "measuring"
+  const char* plugin;
+  const char* model;
+  int vertices;
+};
+const Fault kFaults[] = {{"fthrow", "mapping", "fault-throw", "round-a", 34},
+                         {"fint", "mapping", "fault-throw-int", "round-b", 38},
+                         {"fnan", "mapping", "fault-nan", "long-a", 50},
+                         {"fsize", "mapping", "fault-size", "long-b", 56},
+                         {"mnodes", "measuring", "fault-nodes", "round-c", 42},
+                         {"mnan", "measuring", "fault-nan-measure", "long-c", 68}};
+
+std::string experiment(bool healthy, bool with_faulty = true) {
+  auto inst = [&](const Fault& f) {
+    return std::string("  ") + f.instance + ": {plugin: " + f.plugin +
+           ", params: {on_vertices: " + std::to_string(healthy ? 1 : f.vertices) + "}}\n";
+  };
+  std::string maps = "mappings:\n  bary: barycenter-distance\n", meas = "measurings:\n  area: area\n";
+  if (with_faulty)
+    for (const auto& f : kFaults) (std::string(f.kind) == "mapping" ? maps : meas) += inst(f);
+  std::string desc = "descriptors:\n  - {mapping: bary, measuring: area, distance: match}\n";
+  if (with_faulty)
+    desc += "  - {mapping: [fthrow, fint, fnan, fsize], measuring: area, distance: match}\n"
+            "  - {mapping: bary, measuring: [mnodes, mnan], distance: match}\n";
+  return "sfx: 1\nname: faults\ndataset: {root: data, classes: classes.csv}\nskeleton: {levels: 6}\n" + maps + meas +
+         "distances:\n  match: matching\n" + desc + "output: {dir: out, report: false}\n";
+}
+
+fs::path write_experiment(const fs::path& dir, const std::string& name, const std::string& text) {
+  std::ofstream((dir / name).string()) << text;
+  return dir / name;
+}
+
+std::string descriptor_of(const Fault& f) {
+  return std::string(f.kind) == "mapping" ? std::string(f.instance) + "/area/match"
+                                          : std::string("bary/") + f.instance + "/match";
+}
+
+// Every diagram file of an output folder, by "<descriptor folder>/<model>".
+std::map<std::string, std::string> diagrams(const fs::path& out) {
+  std::map<std::string, std::string> d;
+  for (fs::recursive_directory_iterator it(out / "diagrams"), end; it != end; ++it)
+    if (fs::is_regular_file(it->path()))
+      d[it->path().parent_path().filename().string() + "/" + it->path().stem().string()] = slurp(it->path());
+  return d;
+}
+
+}  // namespace
+
+using Catch::Matchers::Contains;
+
+TEST_CASE("faulty plugins are reported with plugin and model, the rest is computed as without them",
+          "[plugin_faults]") {
+  const fs::path dir = make_dataset("run");
+  const auto faulty = write_experiment(dir, "faulty.yaml", experiment(false));
+  const auto healthy = write_experiment(dir, "healthy.yaml", experiment(true));
+
+  const Result r = sfx_run(dir, faulty.string() + " --out " + (dir / "out-faulty").string() + " --quiet -j 2");
+  INFO("stderr:\n" << r.err);
+  REQUIRE(r.status == 3);  // finished, some models failed
+  CHECK_THAT(r.err, !Contains("Segmentation") && !Contains("terminate called"));
+
+  std::ifstream in((dir / "out-faulty" / "results.json").string());
+  REQUIRE(in);
+  const auto json = nlohmann::json::parse(in);
+  REQUIRE(json["failures"].size() == std::size(kFaults));
+
+  // stderr names, for each fault, the model and the plugin on the same line.
+  std::vector<std::string> lines;
+  for (std::istringstream s(r.err); s;) {
+    std::string line;
+    std::getline(s, line);
+    lines.push_back(line);
+  }
+  for (const auto& f : kFaults) {
+    INFO("fault " << f.plugin << " on " << f.model);
+    bool named = false;
+    for (const auto& line : lines)
+      named |= line.find(f.model) != std::string::npos && line.find(std::string("'") + f.plugin + "'") != std::string::npos;
+    CHECK(named);
+    bool in_json = false;
+    for (const auto& j : json["failures"]) {
+      const auto model = j["model"].get<std::string>(), plugin = j["plugin"].get<std::string>(),
+                 message = j["message"].get<std::string>();
+      if (model.find(f.model) == std::string::npos) continue;
+      in_json = true;
+      CHECK(j["stage"] == f.kind);
+      CHECK_THAT(plugin, Contains(f.instance));
+      CHECK_THAT(message, Contains(std::string("'") + f.plugin + "'"));
+    }
+    CHECK(in_json);
+  }
+
+  // Each faulty descriptor misses exactly its model; the healthy one has all six.
+  std::map<std::string, std::size_t> models;
+  for (const auto& d : json["descriptors"]) models[d["id"].get<std::string>()] = d["models"].get<std::size_t>();
+  CHECK(models["bary/area/match"] == 6);
+  for (const auto& f : kFaults) CHECK(models[descriptor_of(f)] == 5);
+
+  // The same experiment with every plugin healthy: every size function the faulty run computed
+  // is identical, byte for byte; the faulty run has exactly the healthy run's files minus one
+  // model per faulty plugin.
+  const Result h = sfx_run(dir, healthy.string() + " --out " + (dir / "out-healthy").string() + " --quiet -j 2");
+  INFO("healthy stderr:\n" << h.err);
+  REQUIRE(h.status == 0);
+  const auto dh = diagrams(dir / "out-healthy"), df = diagrams(dir / "out-faulty");
+  CHECK(dh.size() == 6 * (1 + std::size(kFaults)));
+  CHECK(df.size() == dh.size() - std::size(kFaults));
+  for (const auto& [key, text] : df) {
+    INFO(key);
+    REQUIRE(dh.count(key));
+    CHECK(text == dh.at(key));
+  }
+  // The descriptor no plugin fault touches: same matrix and metrics as in a run without the
+  // faulty plugins at all.
+  const fs::path plain_dir = dir / "plain";
+  fs::create_directories(plain_dir / "data");
+  for (fs::directory_iterator it(dir / "data"), end; it != end; ++it)
+    fs::copy_file(it->path(), plain_dir / "data" / it->path().filename());
+  const auto plain = write_experiment(plain_dir, "plain.yaml", experiment(true, false));
+  const Result p = sfx_run(plain_dir, plain.string() + " --out " + (plain_dir / "out").string() + " --quiet");
+  REQUIRE(p.status == 0);
+  std::ifstream pin((plain_dir / "out" / "results.json").string());
+  const auto pjson = nlohmann::json::parse(pin);
+  CHECK(slurp(plain_dir / "out" / "matrices" / "bary__area__match.txt") ==
+        slurp(dir / "out-faulty" / "matrices" / "bary__area__match.txt"));
+  for (const auto& d : json["descriptors"])
+    if (d["id"] == "bary/area/match") CHECK(d["metrics"] == pjson["descriptors"][0]["metrics"]);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("under --strict the first plugin fault stops the run with exit 1", "[plugin_faults]") {
+  const fs::path dir = make_dataset("strict");
+  const auto faulty = write_experiment(dir, "faulty.yaml", experiment(false));
+  const Result r = sfx_run(dir, faulty.string() + " --out " + (dir / "out").string() + " --quiet --strict -j 1");
+  INFO("stderr:\n" << r.err);
+  CHECK(r.status == 1);
+  CHECK(r.seconds < 20);
+  bool named = false;
+  for (const auto& f : kFaults)
+    named |= r.err.find(f.model) != std::string::npos && r.err.find(std::string("'") + f.plugin + "'") != std::string::npos;
+  CHECK(named);
+  CHECK(!fs::exists(dir / "out" / "results.json"));  // nothing written as if it had succeeded
+  fs::remove_all(dir);
+}

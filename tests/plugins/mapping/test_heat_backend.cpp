@@ -1,0 +1,118 @@
+// The heat backend of GeodesicSolver re-implements the per-query work of CGAL's
+// Surface_mesh_geodesic_distances_3 (intrinsic Delaunay) on flat arrays for speed; these cases
+// hold it to CGAL's own class, clamped the same way, on shapes that exercise every branch:
+// smooth, bumpy (many intrinsic flips), genus 2, a long tube where CGAL's kernel underflows,
+// needle-like triangles (marching tetrahedra) and multi-source queries.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#define CGAL_EIGEN3_ENABLED 1  // the heat method's default sparse solver is Eigen's SimplicialLDLT
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <sfx/geodesic.hpp>
+
+#include "mapping_support.hpp"
+#include "support/shapes.hpp"
+
+using namespace sfx;
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Heat = CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Mesh, CGAL::Heat_method_3::Intrinsic_Delaunay>;
+
+// CGAL's heat method, then the clamp documented in sfx/geodesic.hpp: keep the edge-path
+// (Dijkstra) distance where the heat value is above it or NaN, else raise to the Euclidean
+// distance if below it (but never above the edge-path bound).
+std::vector<double> cgal_reference(const TriangleMesh& tm, const std::vector<VertexId>& sources) {
+  Mesh mesh;
+  for (const Vec3& p : tm.vertices) mesh.add_vertex(Kernel::Point_3(p.x, p.y, p.z));
+  for (const Triangle& t : tm.triangles)
+    REQUIRE(mesh.add_face(Mesh::Vertex_index(t[0]), Mesh::Vertex_index(t[1]), Mesh::Vertex_index(t[2])) !=
+            Mesh::null_face());
+  auto dist = mesh.add_property_map<Mesh::Vertex_index, double>("v:d", 0.0).first;
+  Heat heat(mesh);
+  for (VertexId s : sources) heat.add_source(Mesh::Vertex_index(s));
+  heat.estimate_geodesic_distances(dist);
+  std::vector<double> out = GeodesicSolver(tm, GeodesicMethod::dijkstra).distances_from(sources);
+  for (std::size_t v = 0; v < out.size(); ++v) {
+    const double d = dist[Mesh::Vertex_index(static_cast<Mesh::size_type>(v))];
+    if (!(d <= out[v])) continue;
+    double euclidean = std::numeric_limits<double>::infinity();
+    for (VertexId s : sources) euclidean = std::min(euclidean, distance(tm.vertices[v], tm.vertices[s]));
+    out[v] = std::max(d, std::min(euclidean, out[v]));
+  }
+  return out;
+}
+
+double worst_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  REQUIRE(a.size() == b.size());
+  double worst = 0;
+  for (std::size_t v = 0; v < a.size(); ++v) worst = std::max(worst, std::abs(a[v] - b[v]) / std::max(1.0, b[v]));
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("heat backend agrees with CGAL's heat method to rounding", "[geodesic][heat]") {
+  struct Case {
+    std::string name;
+    TriangleMesh mesh;
+  };
+  std::vector<Case> cases;
+  cases.push_back({"icosphere(4)", sfx::testing::icosphere(4)});
+  cases.push_back({"deformed uv sphere", sfx::testing::deformed(sfx::testing::uv_sphere(40, 20), 0.1)});
+  cases.push_back({"genus 2", sfx::testing::genus_surface(2)});
+  cases.push_back({"star with 5 arms", sfx::testing::star(5)});
+  cases.push_back({"tube 1300 edges long", sfx::testing::capsule(0.05, 60, 8, 2, 1200)});
+  for (const Case& c : cases) {
+    const GeodesicSolver solver(c.mesh, GeodesicMethod::heat);
+    const std::size_t n = c.mesh.vertex_count();
+    const std::vector<std::vector<VertexId>> queries{
+        {0}, {static_cast<VertexId>(n / 2)}, {static_cast<VertexId>(n - 1)}, {1, static_cast<VertexId>(n / 3), static_cast<VertexId>(2 * n / 3)}};
+    for (const auto& sources : queries) {
+      const double worst = worst_difference(solver.distances_from(sources), cgal_reference(c.mesh, sources));
+      INFO(c.name << " (" << n << " vertices), " << sources.size() << " source(s) from " << sources[0]
+                  << ": worst relative difference " << worst);
+      CHECK(worst <= 1e-9);
+    }
+  }
+}
+
+TEST_CASE("heat backend answers repeated queries identically", "[geodesic][heat]") {
+  // The query buffers are reused; an earlier query must not leak into a later one.
+  const TriangleMesh mesh = sfx::testing::deformed(sfx::testing::icosphere(3));
+  const GeodesicSolver solver(mesh, GeodesicMethod::heat);
+  const std::vector<double> first = solver.distances_from(VertexId{7});
+  (void)solver.distances_from(std::vector<VertexId>{1, 2, 3, 400});
+  CHECK(solver.distances_from(VertexId{7}) == first);
+}
+
+TEST_CASE("dijkstra backend equals Bellman-Ford relaxation exactly", "[geodesic][dijkstra]") {
+  // The indexed 4-ary heap must give the fixed point min_u dist(u) + |uv| of the edge graph, which
+  // plain repeated relaxation reaches too, bit for bit. A bumpy star: many near-ties.
+  const TriangleMesh mesh = sfx::testing::deformed(sfx::testing::star(4), 0.05);
+  const std::size_t n = mesh.vertex_count();
+  const std::vector<VertexId> sources{0, static_cast<VertexId>(n / 2)};
+  std::vector<double> relaxed(n, std::numeric_limits<double>::infinity());
+  for (VertexId s : sources) relaxed[s] = 0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const Triangle& t : mesh.triangles)
+      for (int e = 0; e < 3; ++e) {
+        const VertexId a = t[e], b = t[(e + 1) % 3];
+        const double w = distance(mesh.vertices[a], mesh.vertices[b]);
+        if (relaxed[a] + w < relaxed[b]) relaxed[b] = relaxed[a] + w, changed = true;
+        if (relaxed[b] + w < relaxed[a]) relaxed[a] = relaxed[b] + w, changed = true;
+      }
+  }
+  CHECK(GeodesicSolver(mesh, GeodesicMethod::dijkstra).distances_from(sources) == relaxed);
+}
