@@ -33,6 +33,23 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   if (ec) throw Error(path + ": cannot move the finished file into place: " + ec.message());
 }
 
+std::size_t remove_stale_temporaries(const std::string& dir) {
+  std::size_t removed = 0;
+  boost::system::error_code ec;
+  if (!fs::is_directory(dir, ec)) return 0;
+  std::vector<fs::path> stale;
+  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const auto pos = name.rfind(".tmp.");
+    if (pos == std::string::npos || pos + 5 >= name.size()) continue;
+    if (name.find_first_not_of("0123456789", pos + 5) != std::string::npos) continue;
+    if (fs::is_regular_file(it->path(), ec)) stale.push_back(it->path());
+  }
+  for (const auto& p : stale)
+    if (fs::remove(p, ec)) ++removed;
+  return removed;
+}
+
 std::string descriptor_file_stem(const std::string& id) {
   std::string s;
   for (char c : id) s += (c == '/') ? std::string("__") : std::string(1, c);

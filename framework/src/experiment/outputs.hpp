@@ -18,6 +18,10 @@ nlohmann::ordered_json results_json(const Experiment& ex, const RunResult& r,
 
 void write_file_atomic(const std::string& path, const std::string& content);
 
+// Removes the `<file>.tmp.<pid>` files a killed run left behind in `dir` (recursively), so an
+// interrupted run leaves nothing half-written once it is rerun. Returns how many were removed.
+std::size_t remove_stale_temporaries(const std::string& dir);
+
 // "f3/rmin/match" -> "f3__rmin__match": one file name per descriptor.
 std::string descriptor_file_stem(const std::string& id);
 

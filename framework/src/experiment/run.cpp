@@ -302,6 +302,8 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
   const std::string pre_canonical = canonical_steps(ex.preprocess);
 
   fs::create_directories(r.out_dir);
+  if (const std::size_t stale = detail::remove_stale_temporaries(r.out_dir))
+    info("sfx: removed " + std::to_string(stale) + " unfinished output file(s) of an interrupted run");
   std::unique_ptr<DescriptorCache> cache;
   if (options.use_cache) cache = std::make_unique<DescriptorCache>((fs::path(r.out_dir) / "cache.sqlite").string(), log);
 
@@ -534,9 +536,20 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
         res.size_functions.push_back(*sf[i][p]);
       }
     const Distance& dist = *distances[index_of(ex.distances, res.descriptor.distance)];
-    res.matrix = distance_matrix(res.size_functions, [&](const SizeFunction& a, const SizeFunction& b) {
-      return dist.evaluate(a, b);
-    }, options.threads);
+    // A distance is checked like every plugin output: NaN or a negative value would silently
+    // corrupt every ranking, so the run stops with the plugin and the descriptor named.
+    const std::string& dist_plugin = ex.distance(res.descriptor.distance)->plugin;
+    try {
+      res.matrix = distance_matrix(res.size_functions, [&](const SizeFunction& a, const SizeFunction& b) {
+        const double v = call_plugin("distance", dist_plugin, [&] { return dist.evaluate(a, b); });
+        if (std::isnan(v) || v < 0)
+          throw PluginError("distance plugin '" + dist_plugin + "' returned " + std::to_string(v) +
+                            "; a distance must be >= 0 or +inf (incomparable)");
+        return v;
+      }, options.threads);
+    } catch (const std::exception& e) {
+      throw PluginError("descriptor " + res.descriptor.id() + ": " + e.what());
+    }
     const auto te = Clock::now();
     std::vector<std::size_t> local(res.models.size());
     std::iota(local.begin(), local.end(), 0);

@@ -170,6 +170,14 @@ void check_outputs(const fs::path& out) {
     ++matrices;
   }
   CHECK(matrices == 8);  // one per descriptor
+  // No half-written `<file>.tmp.<pid>` of a killed run survives a finished rerun.
+  std::size_t temporaries = 0;
+  for (fs::recursive_directory_iterator it(out), end; it != end; ++it)
+    if (it->path().filename().string().find(".tmp.") != std::string::npos) {
+      INFO("left behind: " << it->path().string());
+      ++temporaries;
+    }
+  CHECK(temporaries == 0);
 }
 
 nlohmann::json comparable(const fs::path& out) {

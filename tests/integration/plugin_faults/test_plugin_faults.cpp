@@ -228,3 +228,23 @@ TEST_CASE("under --strict the first plugin fault stops the run with exit 1", "[p
   CHECK(!fs::exists(dir / "out" / "results.json"));  // nothing written as if it had succeeded
   fs::remove_all(dir);
 }
+
+TEST_CASE("a distance plugin returning NaN, a negative value or throwing stops the run, naming it", "[plugin_faults]") {
+  for (const char* plugin : {"fault-nan-distance", "fault-negative-distance", "fault-throw-distance"}) {
+    INFO(plugin);
+    const fs::path dir = make_dataset(std::string("distance-") + plugin);
+    const std::string text = "sfx: 1\nname: d\ndataset: {root: data, classes: classes.csv}\nskeleton: {levels: 6}\n"
+                             "mappings:\n  bary: barycenter-distance\nmeasurings:\n  area: area\n"
+                             "distances:\n  bad: " + std::string(plugin) + "\n"
+                             "descriptors:\n  - {mapping: bary, measuring: area, distance: bad}\n"
+                             "output: {dir: out, report: false}\n";
+    const auto file = write_experiment(dir, "d.yaml", text);
+    const Result r = sfx_run(dir, file.string() + " --out " + (dir / "out").string() + " --quiet -j 2");
+    INFO("stderr:\n" << r.err);
+    CHECK(r.status == 1);
+    CHECK_THAT(r.err, Contains(std::string("distance plugin '") + plugin + "'"));
+    CHECK_THAT(r.err, Contains("bary/area/bad"));
+    CHECK(!fs::exists(dir / "out" / "results.json"));
+    fs::remove_all(dir);
+  }
+}
