@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <sstream>
 #include <string>
 
@@ -20,6 +19,7 @@ std::string format_double(double v) {
   return out.str();
 }
 
+// Sizes only: finiteness is checked in filtration_order's first pass over φ.
 void check_phi(std::size_t node_count, const std::vector<double>& phi) {
   if (phi.size() != node_count)
     throw Error("size_function: the measuring function gave " + std::to_string(phi.size()) +
@@ -28,13 +28,13 @@ void check_phi(std::size_t node_count, const std::vector<double>& phi) {
   if (node_count > std::numeric_limits<std::uint32_t>::max())
     throw Error("size_function: " + std::to_string(node_count) +
                 " nodes is more than the 2^32-1 node ids can address");
-  bool finite = true;  // one branch-free pass; x − x is NaN for ±inf and NaN
-  for (double x : phi) finite &= x - x == 0;
-  if (finite) return;
-  for (std::size_t i = 0; i < phi.size(); ++i)
-    if (!std::isfinite(phi[i]))
-      throw Error("size_function: φ(node " + std::to_string(i) + ") = " + format_double(phi[i]) +
-                  "; measuring functions must return finite values");
+}
+
+[[noreturn]] void reject_non_finite(const std::vector<double>& phi) {
+  std::size_t i = 0;
+  while (std::isfinite(phi[i])) ++i;
+  throw Error("size_function: φ(node " + std::to_string(i) + ") = " + format_double(phi[i]) +
+              "; measuring functions must return finite values");
 }
 
 std::uint32_t add_multiplicity(std::uint32_t a, std::uint32_t b) {
@@ -57,8 +57,7 @@ struct Workspace {
   };
   std::vector<Entry> sorted;
   std::vector<Edge> edge, grouped;
-  std::vector<std::uint32_t> bucket, rank, start, parent, size, oldest, killed_at;
-  std::vector<Cornerpoint> points;
+  std::vector<std::uint32_t> bucket, rank, start, parent, killed_at;
 };
 
 // Not inlined: the caller then holds a plain reference instead of recomputing the TLS address
@@ -81,12 +80,15 @@ void filtration_order(const std::vector<double>& phi, std::size_t n, Workspace& 
   };
   w.sorted.resize(n);
   double vmin = phi[0], vmax = phi[0];
-  for (std::size_t v = 1; v < n; ++v) {  // branch-free, unlike std::minmax_element
+  bool finite = true;
+  for (std::size_t v = 0; v < n; ++v) {  // branch-free, unlike std::minmax_element
+    finite &= phi[v] - phi[v] == 0;      // NaN for ±inf and NaN
     vmin = std::min(vmin, phi[v]);
     vmax = std::max(vmax, phi[v]);
   }
+  if (!finite) reject_non_finite(phi);
   const double range = vmax - vmin;
-  if (n < 32 || !std::isfinite(range) || range == 0) {
+  if (n < 8 || !std::isfinite(range) || range == 0) {
     for (std::uint32_t v = 0; v < n; ++v) w.sorted[v] = {phi[v], v};
     if (range != 0) std::sort(w.sorted.begin(), w.sorted.end(), before);
     return;
@@ -126,8 +128,12 @@ void filtration_order(const std::vector<double>& phi, std::size_t n, Workspace& 
   }
 }
 
-// Union-find over filtration ranks; each root remembers the oldest rank (its minimum) of its
-// component, which survives a merge (elder rule).
+void canonicalize_trusted(SizeFunction& sf);
+
+// Union-find over filtration ranks with elder linking: the root with the later rank is always
+// linked under the earlier one, so a root is the minimum (oldest vertex) of its component and no
+// size or "oldest" arrays are needed. A root stops being one exactly when its component dies,
+// hence at the end parent[r] == r marks the minima that never died.
 template <class EdgeAt>
 SizeFunction compute(std::size_t n, std::size_t m, const std::vector<double>& phi, EdgeAt edge_at) {
   SizeFunction sf;
@@ -137,7 +143,12 @@ SizeFunction compute(std::size_t n, std::size_t m, const std::vector<double>& ph
   filtration_order(phi, n, w);
   const Workspace::Entry* sorted = w.sorted.data();
   w.rank.resize(n);
-  for (std::uint32_t r = 0; r < n; ++r) w.rank[sorted[r].node] = r;
+  w.parent.resize(n);
+  std::uint32_t* parent = w.parent.data();
+  for (std::uint32_t r = 0; r < n; ++r) {
+    w.rank[sorted[r].node] = r;
+    parent[r] = r;
+  }
   const std::uint32_t* rank = w.rank.data();
 
   // The edges as (rank of the later endpoint, rank of the earlier one), grouped by the rank at
@@ -151,12 +162,20 @@ SizeFunction compute(std::size_t n, std::size_t m, const std::vector<double>& ph
   // Endpoints are checked after the pass (clamped meanwhile) so that the pass has no branch.
   std::uint32_t largest = 0;
   const auto clamp = static_cast<std::uint32_t>(n - 1);
+  // Large graphs only count here and recompute the ranks in the scatter: not writing and
+  // rereading the edges measured 30% faster at 300 nodes, but 5% slower on the ~55-node real
+  // size graphs, which keep the edge array.
+  const bool keep_edges = m < 192;
   for (std::size_t k = 0; k < m; ++k) {
     auto [u, v] = edge_at(k);
     largest = std::max(largest, std::max(u, v));
     const std::uint32_t ru = rank[std::min(u, clamp)], rv = rank[std::min(v, clamp)];
-    edge[k] = {std::max(ru, rv), std::min(ru, rv)};
-    ++start[edge[k].later];
+    if (keep_edges) {
+      edge[k] = {std::max(ru, rv), std::min(ru, rv)};
+      ++start[edge[k].later];
+    } else {
+      ++start[std::max(ru, rv)];
+    }
   }
   if (largest >= n)
     for (std::size_t k = 0; k < m; ++k) {
@@ -173,24 +192,25 @@ SizeFunction compute(std::size_t n, std::size_t m, const std::vector<double>& ph
     sum += c;
   }
   Edge* grouped = w.grouped.data();
-  for (std::size_t k = 0; k < m; ++k) grouped[start[edge[k].later]++] = edge[k];
+  if (keep_edges) {
+    for (std::size_t k = 0; k < m; ++k) grouped[start[edge[k].later]++] = edge[k];
+  } else {
+    for (std::size_t k = 0; k < m; ++k) {
+      auto [u, v] = edge_at(k);  // all < n: checked above
+      const std::uint32_t later = std::max(rank[u], rank[v]);
+      grouped[start[later]++] = {later, std::min(rank[u], rank[v])};
+    }
+  }
 
-  w.parent.resize(n);
-  w.size.assign(n, 1);
-  w.oldest.resize(n);
-  w.killed_at.assign(n, kAlive);
-  std::iota(w.parent.begin(), w.parent.end(), 0u);
-  std::iota(w.oldest.begin(), w.oldest.end(), 0u);
-  std::uint32_t* parent = w.parent.data();
-  std::uint32_t* size = w.size.data();
-  std::uint32_t* oldest = w.oldest.data();
+  // killed_at[r] is only meaningful once r is no longer a root, so it needs no initialisation.
+  w.killed_at.resize(n);
   std::uint32_t* killed_at = w.killed_at.data();
 
   // A component's minimum dies at most once, so each death is recorded at the rank of the
   // minimum (killed_at = rank of the edge's later endpoint): reading them in rank order yields
   // the cornerpoints sorted by birth for free. One flat loop over the edges in entry order, with
   // selects instead of branches where the data would make them unpredictable.
-  std::uint32_t current = kAlive, root = 0;
+  std::uint32_t current = kAlive, root = 0, deaths = 0;
   for (std::size_t e = 0; e < m; ++e) {
     const std::uint32_t r = grouped[e].later;
     root = r != current ? r : root;  // a vertex enters as a singleton
@@ -203,61 +223,42 @@ SizeFunction compute(std::size_t n, std::size_t m, const std::vector<double>& ph
     parent[b0] = b;
     parent[b1] = b;
     if (b == root) continue;  // self-loop, repeated edge or cycle
-    const std::uint32_t young = std::max(oldest[root], oldest[b]);
-    const std::uint32_t old = std::min(oldest[root], oldest[b]);
+    const std::uint32_t young = std::max(root, b), old = std::min(root, b);
     killed_at[young] = r;
-    const bool swap = size[root] < size[b];
-    const std::uint32_t big = swap ? b : root, small = swap ? root : b;
-    parent[small] = big;
-    size[big] += size[small];
-    oldest[big] = old;
-    root = big;
+    parent[young] = old;
+    root = old;
+    ++deaths;
   }
 
-  // Cornerpoints (positive persistence only) in rank order of their birth, compacted without
-  // branching on the data.
-  w.points.resize(n);
-  Cornerpoint* pts = w.points.data();
-  std::size_t count = 0;
-  const auto last = static_cast<std::uint32_t>(n - 1);
-  for (std::uint32_t r = 0; r < n; ++r) {
-    const std::uint32_t k = killed_at[r];
-    const double x = sorted[r].value, y = sorted[std::min(k, last)].value;
-    pts[count] = {x, y, 1};
-    count += (k != kAlive) & (x < y);
-  }
+  // Cornerpoints (positive persistence only) in rank order of their birth, written straight into
+  // the result and compacted without branching on the data.
   auto& points = sf.cornerpoints;
+  points.resize(deaths + 1);  // + 1: the slot a dropped entry is written to
+  Cornerpoint* pts = points.data();
+  std::size_t count = 0;
   bool ties = false;
-  for (std::size_t i = 1; i < count; ++i) ties |= pts[i - 1].x == pts[i].x;
-  if (!ties) {  // the common case: already canonical
-    points.assign(pts, pts + count);
-    count = 0;
-  } else {
-    points.reserve(count);
+  double previous = 0;
+  for (std::uint32_t r = 0; r < n; ++r) {
+    const bool dead = parent[r] != r;
+    const double x = sorted[r].value, y = sorted[dead ? killed_at[r] : r].value;
+    pts[count] = {x, y, 1};
+    const bool keep = dead & (x < y);
+    ties |= keep & (count > 0) & (x == previous);
+    previous = keep ? x : previous;
+    count += keep;
   }
-  for (std::size_t i = 0; i < count; ++i) {
-    const Cornerpoint& p = pts[i];
-    if (points.empty() || points.back().x != p.x) {
-      points.push_back(p);
-      continue;
-    }
-    // Equal births (ties in φ): keep the run sorted by death, merging equal points.
-    auto run = points.end();
-    while (run != points.begin() && (run - 1)->x == p.x && (run - 1)->y > p.y) --run;
-    if (run != points.begin() && (run - 1)->x == p.x && (run - 1)->y == p.y)
-      (run - 1)->multiplicity = add_multiplicity((run - 1)->multiplicity, 1);
-    else
-      points.insert(run, p);
-  }
+  points.resize(count);
   // The minima that never died, in rank order: the cornerlines sorted by x.
   for (std::uint32_t r = 0; r < n; ++r) {
-    if (killed_at[r] != kAlive) continue;
+    if (parent[r] != r) continue;
     const double x = sorted[r].value;
     if (!sf.cornerlines.empty() && sf.cornerlines.back().x == x)
       sf.cornerlines.back().multiplicity = add_multiplicity(sf.cornerlines.back().multiplicity, 1);
     else
       sf.cornerlines.push_back({x, 1});
   }
+  // Equal births (ties in φ): sort each run by death and merge equal points.
+  if (ties) canonicalize_trusted(sf);
   return sf;
 }
 
