@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (g++; -DSFX_SANITIZE=ON adds
 # -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined, so any UB
-# fails its test). Runs every test except those labelled `dataset` (the SHREC meshes are too slow
+# fails its test; optimized at -O1 to keep the CGAL-heavy build short). Runs every test except those labelled `dataset` (the SHREC meshes are too slow
 # under ASan); the labels that run are unit, plugins and integration.
 #
 #   scripts/sanitize.sh                     # build everything, run ctest -LE dataset
@@ -32,7 +32,7 @@ done
 
 start=$(date +%s)
 mkdir -p "$build"
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSFX_SANITIZE=ON -DSFX_WERROR=ON -DSFX_BUILD_BENCH=OFF \
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DSFX_SANITIZE=ON -DSFX_WERROR=ON -DSFX_BUILD_BENCH=OFF \
   ${SFX_CMAKE_ARGS:-} > "$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
 
 # halt_on_error: the first report fails the test; detect_leaks: leaks are reports too.
