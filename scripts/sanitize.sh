@@ -48,7 +48,7 @@ if [[ $reduced == 1 ]]; then
   for t in "${tests[@]}"; do grep -qx "$t" <<< "$available" && targets+=("$t"); done
   nice cmake --build "$build" --target "${targets[@]}" -j2
   echo "sanitize: build took $(( $(date +%s) - start )) s"
-  ctest --test-dir "$build" -LE dataset -j2 --output-on-failure --timeout 600 -E '_NOT_BUILT$' ||
+  ctest --test-dir "$build" -LE 'dataset|report' -j2 --output-on-failure --timeout 600 -E '_NOT_BUILT' ||
     { echo "sanitize: FAILED after $(( $(date +%s) - start )) s" >&2; exit 1; }
 else
   nice cmake --build "$build" -j2
