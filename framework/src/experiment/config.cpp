@@ -145,6 +145,27 @@ class Parser {
   std::string file_;
 };
 
+// `{name: value, ...}` as written, with locations, before any schema check (plugins and steps).
+std::vector<RawParam> raw_params(const Parser& P, const YAML::Node& params) {
+  std::vector<RawParam> out;
+  std::set<std::string> seen;
+  for (const auto& pkv : params) {
+    RawParam rp;
+    rp.name = P.name(pkv.first, "parameter name");
+    if (!seen.insert(rp.name).second) P.fail(pkv.first, "duplicate parameter '" + rp.name + "'");
+    rp.where = P.at(pkv.second);
+    rp.key_where = P.at(pkv.first);
+    rp.is_scalar = pkv.second.IsScalar();
+    if (rp.is_scalar) {
+      rp.text = pkv.second.Scalar();
+      rp.quoted = pkv.second.Tag() == "!";
+    }
+    if (pkv.second.IsNull()) rp.where = P.at(pkv.first);
+    out.push_back(std::move(rp));
+  }
+  return out;
+}
+
 void parse_instances(const Parser& P, const YAML::Node& section, PluginKind kind, const std::string& key,
                      std::vector<PluginInstance>& out) {
   if (!section.IsMap()) P.fail(section, "'" + key + "' must map instance names to plugins, found " + Parser::kind_of(section));
@@ -168,23 +189,7 @@ void parse_instances(const Parser& P, const YAML::Node& section, PluginKind kind
       if (const auto params = v["params"]) {
         if (!params.IsMap() && !params.IsNull())
           P.fail(params, key + "." + inst.id + ".params must be a mapping of parameter: value");
-        if (params.IsMap()) {
-          std::set<std::string> pseen;
-          for (const auto& pkv : params) {
-            RawParam rp;
-            rp.name = P.name(pkv.first, "parameter name");
-            if (!pseen.insert(rp.name).second) P.fail(pkv.first, "duplicate parameter '" + rp.name + "'");
-            rp.where = P.at(pkv.second);
-            rp.key_where = P.at(pkv.first);
-            rp.is_scalar = pkv.second.IsScalar();
-            if (rp.is_scalar) {
-              rp.text = pkv.second.Scalar();
-              rp.quoted = pkv.second.Tag() == "!";
-            }
-            if (pkv.second.IsNull()) rp.where = P.at(pkv.first);
-            inst.raw_params.push_back(std::move(rp));
-          }
-        }
+        if (params.IsMap()) inst.raw_params = raw_params(P, params);
       }
     }
     out.push_back(std::move(inst));
@@ -243,23 +248,7 @@ std::vector<StepConfig> parse_steps(const Parser& P, const YAML::Node& n, const 
     } else {
       P.fail(item, what + " entries are a step name or `name: {param: value}` (one step per list entry)");
     }
-    if (params && params.IsMap()) {
-      std::set<std::string> pseen;
-      for (const auto& pkv : params) {
-        RawParam rp;
-        rp.name = P.name(pkv.first, "parameter name");
-        if (!pseen.insert(rp.name).second) P.fail(pkv.first, "duplicate parameter '" + rp.name + "'");
-        rp.where = P.at(pkv.second);
-        rp.key_where = P.at(pkv.first);
-        rp.is_scalar = pkv.second.IsScalar();
-        if (rp.is_scalar) {
-          rp.text = pkv.second.Scalar();
-          rp.quoted = pkv.second.Tag() == "!";
-        }
-        if (pkv.second.IsNull()) rp.where = P.at(pkv.first);
-        step.raw_params.push_back(std::move(rp));
-      }
-    }
+    if (params && params.IsMap()) step.raw_params = raw_params(P, params);
     out.push_back(std::move(step));
   }
   return out;
