@@ -18,7 +18,7 @@ std::string show(double v) {
 }
 }  // namespace
 
-void collect_points(const SizeFunction& sf, const char* context, PointSet& out) {
+void collect_points(const SizeFunction& sf, const char* distance, const char* which, PointSet& out) {
   out.clear();
   const std::size_t n = sf.cornerpoints.size();
   out.x.reserve(n);
@@ -29,7 +29,7 @@ void collect_points(const SizeFunction& sf, const char* context, PointSet& out) 
     const Cornerpoint& p = sf.cornerpoints[i];
     // Written so that NaN fails too.
     if (!(std::isfinite(p.x) && std::isfinite(p.y) && p.x <= p.y))
-      throw Error(std::string(context) + ": cornerpoint " + std::to_string(i) + " is (" + show(p.x) + ", " +
+      throw Error(std::string(distance) + " (" + which + " size function): cornerpoint " + std::to_string(i) + " is (" + show(p.x) + ", " +
                   show(p.y) + "); cornerpoints need finite coordinates with x <= y");
     if (p.x == p.y || p.multiplicity == 0) continue;
     out.x.push_back(p.x);
@@ -40,10 +40,10 @@ void collect_points(const SizeFunction& sf, const char* context, PointSet& out) 
   }
 }
 
-void check_lines(const SizeFunction& sf, const char* context) {
+void check_lines(const SizeFunction& sf, const char* distance, const char* which) {
   for (std::size_t i = 0; i < sf.cornerlines.size(); ++i)
     if (!std::isfinite(sf.cornerlines[i].x))
-      throw Error(std::string(context) + ": cornerline " + std::to_string(i) + " is at x = " +
+      throw Error(std::string(distance) + " (" + which + " size function): cornerline " + std::to_string(i) + " is at x = " +
                   show(sf.cornerlines[i].x) + "; cornerlines need a finite abscissa");
 }
 
@@ -77,6 +77,15 @@ double line_matching_cost(const std::vector<Cornerline>& a, const std::vector<Co
     if (left_b == 0 && ++j < b.size()) left_b = b[j].multiplicity;
   }
   return result;
+}
+
+void load_pair(const SizeFunction& first, const SizeFunction& second, const char* distance, DiagramPair& out) {
+  collect_points(first, distance, "first", out.a);
+  collect_points(second, distance, "second", out.b);
+  check_lines(first, distance, "first");
+  check_lines(second, distance, "second");
+  sorted_lines(first, out.la);
+  sorted_lines(second, out.lb);
 }
 
 }  // namespace sfx::detail

@@ -24,11 +24,12 @@ struct PointSet {
   }
 };
 
-// Validates `sf` (throws sfx::Error naming `context`) and fills `out`.
-void collect_points(const SizeFunction& sf, const char* context, PointSet& out);
+// Validates `sf` (throws sfx::Error naming the distance and which argument: "first"/"second";
+// the message is built only on error, this runs once per pair) and fills `out`.
+void collect_points(const SizeFunction& sf, const char* distance, const char* which, PointSet& out);
 
 // Validates the cornerlines of `sf` (finite x).
-void check_lines(const SizeFunction& sf, const char* context);
+void check_lines(const SizeFunction& sf, const char* distance, const char* which);
 
 // Cornerlines as a sorted sequence of (x, multiplicity) without zero multiplicities.
 void sorted_lines(const SizeFunction& sf, std::vector<Cornerline>& out);
@@ -36,5 +37,14 @@ void sorted_lines(const SizeFunction& sf, std::vector<Cornerline>& out);
 // Matching of two sorted cornerline sequences in order: max |a_i − b_i| (power < 0) or
 // Σ |a_i − b_i|^power. +inf if the counts (with multiplicity) differ.
 double line_matching_cost(const std::vector<Cornerline>& a, const std::vector<Cornerline>& b, double power);
+
+// Both size functions of a distance, validated and flattened: points and sorted cornerlines.
+struct DiagramPair {
+  PointSet a, b;
+  std::vector<Cornerline> la, lb;
+};
+
+// Fills `out` from (first, second); errors name `distance` and which argument is wrong.
+void load_pair(const SizeFunction& first, const SizeFunction& second, const char* distance, DiagramPair& out);
 
 }  // namespace sfx::detail

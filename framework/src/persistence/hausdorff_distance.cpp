@@ -10,9 +10,7 @@ namespace sfx {
 
 namespace {
 
-struct Scratch {
-  detail::PointSet a, b;
-  std::vector<Cornerline> la, lb;
+struct Scratch : detail::DiagramPair {
   std::vector<double> colmin;
 };
 
@@ -39,12 +37,7 @@ double directed_lines(const std::vector<Cornerline>& from, const std::vector<Cor
 
 double hausdorff_distance(const SizeFunction& a, const SizeFunction& b) {
   Scratch& s = scratch();
-  detail::collect_points(a, "hausdorff_distance (first size function)", s.a);
-  detail::collect_points(b, "hausdorff_distance (second size function)", s.b);
-  detail::check_lines(a, "hausdorff_distance (first size function)");
-  detail::check_lines(b, "hausdorff_distance (second size function)");
-  detail::sorted_lines(a, s.la);
-  detail::sorted_lines(b, s.lb);
+  detail::load_pair(a, b, "hausdorff_distance", s);
 
   double result = 0;
   if (s.la.empty() != s.lb.empty()) return std::numeric_limits<double>::infinity();

@@ -119,9 +119,7 @@ class Cover {
   std::uint32_t stamp_ = 0;
 };
 
-struct Scratch {
-  detail::PointSet a, b;
-  std::vector<Cornerline> la, lb;
+struct Scratch : detail::DiagramPair {
   std::vector<double> d, dt, candidates;
   Cover cover_a, cover_b;
 };
@@ -200,12 +198,7 @@ double finite_bottleneck(Scratch& s) {
 
 double matching_distance(const SizeFunction& a, const SizeFunction& b) {
   Scratch& s = scratch();
-  detail::collect_points(a, "matching_distance (first size function)", s.a);
-  detail::collect_points(b, "matching_distance (second size function)", s.b);
-  detail::check_lines(a, "matching_distance (first size function)");
-  detail::check_lines(b, "matching_distance (second size function)");
-  detail::sorted_lines(a, s.la);
-  detail::sorted_lines(b, s.lb);
+  detail::load_pair(a, b, "matching_distance", s);
   const double lines = detail::line_matching_cost(s.la, s.lb, -1);
   if (lines == std::numeric_limits<double>::infinity()) return lines;
   return std::max(lines, finite_bottleneck(s));

@@ -16,9 +16,7 @@ namespace sfx {
 
 namespace {
 
-struct Scratch {
-  detail::PointSet a, b;
-  std::vector<Cornerline> la, lb;
+struct Scratch : detail::DiagramPair {
   std::vector<double> ax, ay, adiag, bx, by, bdiag, cost, u, v, minv;
   std::vector<int> match, way;
   std::vector<char> used;
@@ -142,12 +140,7 @@ double wasserstein_distance(const SizeFunction& a, const SizeFunction& b, double
     throw Error("wasserstein_distance: auction_relative_error must be > 0");
 
   Scratch& s = scratch();
-  detail::collect_points(a, "wasserstein_distance (first size function)", s.a);
-  detail::collect_points(b, "wasserstein_distance (second size function)", s.b);
-  detail::check_lines(a, "wasserstein_distance (first size function)");
-  detail::check_lines(b, "wasserstein_distance (second size function)");
-  detail::sorted_lines(a, s.la);
-  detail::sorted_lines(b, s.lb);
+  detail::load_pair(a, b, "wasserstein_distance", s);
   const double lines = detail::line_matching_cost(s.la, s.lb, p);
   if (std::isinf(lines)) return lines;
 
