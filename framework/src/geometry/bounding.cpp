@@ -12,25 +12,18 @@
 
 #include <sfx/error.hpp>
 
+#include "geometry/point_checks.hpp"
+
 namespace sfx {
 namespace {
 
 using Kernel = CGAL::Simple_cartesian<double>;
 using Point = Kernel::Point_3;
 
-void require_finite(const std::vector<Vec3>& points, const char* what) {
-  if (points.empty()) throw Error(std::string(what) + ": the point set is empty");
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Vec3& p = points[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw Error(std::string(what) + ": point " + std::to_string(i) + " has a non-finite coordinate");
-  }
-}
-
 }  // namespace
 
 Sphere minimal_enclosing_sphere(const std::vector<Vec3>& points) {
-  require_finite(points, "minimal_enclosing_sphere");
+  detail::require_finite(points, "minimal_enclosing_sphere");
   // Points are spheres of radius 0; Tag_true lets the double result be read directly.
   using Traits = CGAL::Min_sphere_of_spheres_d_traits_3<Kernel, double, CGAL::Tag_true>;
   std::vector<Traits::Sphere> spheres;

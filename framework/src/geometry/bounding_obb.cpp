@@ -14,6 +14,8 @@
 
 #include <sfx/error.hpp>
 
+#include "geometry/point_checks.hpp"
+
 namespace sfx {
 namespace {
 
@@ -21,15 +23,6 @@ namespace {
 // points with a non-robust kernel (seen on 17 SHREC meshes with Simple_cartesian).
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
-
-void require_finite(const std::vector<Vec3>& points, const char* what) {
-  if (points.empty()) throw Error(std::string(what) + ": the point set is empty");
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Vec3& p = points[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw Error(std::string(what) + ": point " + std::to_string(i) + " has a non-finite coordinate");
-  }
-}
 
 Vec3 normalized(const Vec3& v) { return v / norm(v); }
 
@@ -81,7 +74,7 @@ std::array<Vec3, 3> small_set_frame(const std::vector<Vec3>& points) {
 }  // namespace
 
 OrientedBox oriented_bounding_box(const std::vector<Vec3>& points) {
-  require_finite(points, "oriented_bounding_box");
+  detail::require_finite(points, "oriented_bounding_box");
   if (points.size() < 4) return box_in_frame(points, small_set_frame(points));
 
   std::vector<Point> pts;
