@@ -14,6 +14,7 @@
 // their retrieval evaluation (every model a query). CPU seconds for the per-model stages (one
 // thread: immune to other jobs on the machine), wall seconds for the matrices. Prints the time
 // per stage, per model and the throughput, bytes per descriptor and the peak RSS.
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <map>
@@ -21,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include <sfx/diagram_io.hpp>
 #include <sfx/distances.hpp>
 #include <sfx/retrieval.hpp>
 
@@ -122,6 +124,7 @@ int main(int argc, char** argv) try {
   double t_matrix = 0, t_eval = 0, pr_best = -1;
   std::string best;
   std::size_t bytes = 0, bytes_max = 0, descriptor_count = 0;
+  std::vector<std::size_t> stored;  // the stable binary form (sfx::encode_size_function), per descriptor
   for (std::size_t d = 0; d < descriptors.size(); ++d) {
     double t0 = bench::wall_seconds();
     const sfx::DistanceMatrix m = sfx::distance_matrix(descriptors[d], sfx::matching_distance, 2);
@@ -148,6 +151,7 @@ int main(int argc, char** argv) try {
                             sf.cornerlines.size() * sizeof(sfx::Cornerline);
       bytes += b;
       bytes_max = std::max(bytes_max, b);
+      stored.push_back(sfx::encode_size_function(sf).size());
       ++descriptor_count;
     }
   }
@@ -182,12 +186,22 @@ int main(int argc, char** argv) try {
               1e3 * per_model / n, per_model / t_load);
   std::printf("\nbytes per descriptor (in memory): mean %.0f, max %zu (target <= 1024)\n",
               double(bytes) / double(descriptor_count), bytes_max);
+  std::sort(stored.begin(), stored.end());
+  const auto stored_at = [&](double q) { return stored[std::min(stored.size() - 1, std::size_t(q * double(stored.size())))]; };
+  const std::size_t over = static_cast<std::size_t>(stored.end() - std::upper_bound(stored.begin(), stored.end(), 1024));
+  double stored_mean = 0;
+  for (std::size_t b : stored) stored_mean += double(b) / double(stored.size());
+  std::printf("bytes per descriptor (stored binary): mean %.0f, median %zu, p99 %zu, max %zu; %zu of %zu over 1 KB\n",
+              stored_mean, stored_at(0.5), stored_at(0.99), stored.back(), over, stored.size());
   std::printf("best descriptor by PR area: %s (%.3f)\n", best.c_str(), pr_best);
   std::printf("peak RSS %.1f MB\n", bench::peak_rss_mb());
   // One line per figure for bench/run_all.sh's summary table.
   for (const std::string& line : summary) std::printf("%s\n", line.c_str());
   std::printf("summary: bytes per descriptor (mean / max) | %.0f / %zu B | <= 1024 B | %s\n",
               double(bytes) / double(descriptor_count), bytes_max, bytes_max <= 1024 ? "met" : "MISSED");
+  std::printf("summary: bytes per descriptor, stored binary (mean / p99 / max) | %.0f / %zu / %zu B, %zu of %zu over 1 KB"
+              " | <= 1024 B | %s\n",
+              stored_mean, stored_at(0.99), stored.back(), over, stored.size(), stored.back() <= 1024 ? "met" : "MISSED");
   std::printf("summary: bench_stages peak RSS | %.1f MB |  | \n", bench::peak_rss_mb());
   return 0;
 } catch (const std::exception& e) {
