@@ -6,23 +6,12 @@
 #include <filesystem>
 #include <string>
 
+#include "support/temp_dir.hpp"
+
 namespace sfx_cache_test {
 
-// A fresh directory under the system temp dir, removed with everything in it.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
-
-std::string read_bytes(const std::string& path);
+using sfx::testing::TempDir;
+using sfx::testing::read_bytes;
 void write_bytes(const std::string& path, const std::string& bytes);
 
 // Raw SQLite, bypassing sfx::DescriptorCache. Throws std::runtime_error on any SQLite error.

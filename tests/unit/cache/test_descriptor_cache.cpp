@@ -189,7 +189,7 @@ TEST_CASE("paths that cannot hold a cache give a clear error", "[cache][errors]"
   TempDir dir;
   const std::string missing_dir = dir.file("no/such/dir/c.sqlite");
   require_data_error([&] { DescriptorCache cache(missing_dir); }, {missing_dir, "directory"});
-  const std::string a_dir = dir.path().string();
+  const std::string a_dir = dir.path();
   require_data_error([&] { DescriptorCache cache(a_dir); }, {a_dir});
 }
 

@@ -1,15 +1,11 @@
 #include "mesh_test_support.hpp"
 
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-
-#include <unistd.h>
 
 #include <boost/iostreams/copy.hpp>
 #include <boost/iostreams/device/array.hpp>
@@ -17,35 +13,10 @@
 #include <boost/iostreams/filter/gzip.hpp>
 #include <boost/iostreams/filtering_stream.hpp>
 
-namespace fs = std::filesystem;
-
 namespace sfx_test {
 
-TempDir::TempDir() {
-  static std::atomic<int> counter{0};
-  const fs::path p = fs::temp_directory_path() /
-                     ("sfx_mesh_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-  fs::create_directories(p);
-  dir_ = p.string();
-}
-
-TempDir::~TempDir() {
-  std::error_code ec;
-  fs::remove_all(dir_, ec);
-}
-
-std::string TempDir::path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
-
-std::string TempDir::write(const std::string& name, const std::string& content) const {
-  const std::string p = path(name);
-  std::ofstream out(p, std::ios::binary);
-  out.write(content.data(), static_cast<std::streamsize>(content.size()));
-  if (!out) throw std::runtime_error("cannot write " + p);
-  return p;
-}
-
-std::string TempDir::write_gz(const std::string& name, const std::string& content) const {
-  return write(name, gzip(content));
+std::string write_gz(const TempDir& dir, const std::string& name, const std::string& content) {
+  return dir.write(name, gzip(content));
 }
 
 std::string read_text(const std::string& path) {

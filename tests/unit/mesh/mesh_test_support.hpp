@@ -7,22 +7,14 @@
 
 #include <sfx/mesh.hpp>
 
+#include "support/temp_dir.hpp"
+
 namespace sfx_test {
 
-// A fresh directory under the system temp dir, removed when the object dies.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string path(const std::string& name) const;
-  std::string write(const std::string& name, const std::string& content) const;     // returns the path
-  std::string write_gz(const std::string& name, const std::string& content) const;  // gzip-compressed
+using sfx::testing::TempDir;
 
- private:
-  std::string dir_;
-};
+// Writes gzip-compressed `content` to `name` in `dir`; returns its path.
+std::string write_gz(const TempDir& dir, const std::string& name, const std::string& content);
 
 std::string read_text(const std::string& path);
 std::string gzip(const std::string& content);

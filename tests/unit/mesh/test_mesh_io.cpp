@@ -139,8 +139,8 @@ TEST_CASE("gzip-compressed files read like the plain ones", "[mesh_io]") {
   TempDir dir;
   const sfx::TriangleMesh cube = sfx_test::cube();
   const std::string plain = dir.write("cube.off", sfx_test::to_off(cube));
-  const std::string packed = dir.write_gz("cube.off.gz", sfx_test::to_off(cube));
-  const std::string ply = dir.write_gz("cube.ply.gz", sfx_test::to_binary_ply(cube, false));
+  const std::string packed = sfx_test::write_gz(dir, "cube.off.gz", sfx_test::to_off(cube));
+  const std::string ply = sfx_test::write_gz(dir, "cube.ply.gz", sfx_test::to_binary_ply(cube, false));
   require_same(sfx::load_mesh(packed, raw()), cube, 0.0);
   require_same(sfx::load_mesh(ply, raw()), cube, 0.0);
   // Detected by magic bytes even without the .gz suffix.
@@ -170,32 +170,32 @@ TEST_CASE("write then read gives the same mesh", "[mesh_io]") {
   SECTION("OFF and OBJ are exact") {
     for (const char* name : {"out.off", "out.obj"}) {
       INFO(name);
-      sfx::write_mesh(m, dir.path(name));
-      require_same(sfx::load_mesh(dir.path(name), raw()), m, 0.0);
+      sfx::write_mesh(m, dir.file(name));
+      require_same(sfx::load_mesh(dir.file(name), raw()), m, 0.0);
     }
   }
   SECTION("PLY is read through OpenMesh, which keeps float precision") {
-    sfx::write_mesh(m, dir.path("out.ply"));
-    require_same(sfx::load_mesh(dir.path("out.ply"), raw()), m, 2e-3);  // 12345.67 in float: ulp ~ 1e-3
+    sfx::write_mesh(m, dir.file("out.ply"));
+    require_same(sfx::load_mesh(dir.file("out.ply"), raw()), m, 2e-3);  // 12345.67 in float: ulp ~ 1e-3
   }
   SECTION("coloured PLY") {
     std::vector<std::array<std::uint8_t, 3>> colors(m.triangles.size(), {255, 0, 0});
     colors[3] = {0, 128, 255};
-    sfx::write_ply(m, colors, dir.path("colored.ply"));
-    const std::string text = sfx_test::read_text(dir.path("colored.ply"));
+    sfx::write_ply(m, colors, dir.file("colored.ply"));
+    const std::string text = sfx_test::read_text(dir.file("colored.ply"));
     CHECK_THAT(text, Contains("property uchar red") && Contains("3 5 7 6 0 128 255\n"));
-    const sfx::PolygonSoup soup = sfx::read_polygon_soup(dir.path("colored.ply"));
+    const sfx::PolygonSoup soup = sfx::read_polygon_soup(dir.file("colored.ply"));
     CHECK(soup.faces.size() == m.triangles.size());
     colors.pop_back();
-    CHECK_THROWS_WITH(sfx::write_ply(m, colors, dir.path("x.ply")),
+    CHECK_THROWS_WITH(sfx::write_ply(m, colors, dir.file("x.ply")),
                       Contains("11 face colours given for 12 faces"));
   }
   SECTION("bad requests are refused") {
-    CHECK_THROWS_WITH(sfx::write_mesh(m, dir.path("out.xyz")), Contains("use .off, .obj or .ply"));
-    CHECK_THROWS_WITH(sfx::write_mesh(m, dir.path("missing/dir/out.off")), Contains("cannot open"));
+    CHECK_THROWS_WITH(sfx::write_mesh(m, dir.file("out.xyz")), Contains("use .off, .obj or .ply"));
+    CHECK_THROWS_WITH(sfx::write_mesh(m, dir.file("missing/dir/out.off")), Contains("cannot open"));
     sfx::TriangleMesh broken = m;
     broken.triangles.push_back({0, 1, 99});
-    CHECK_THROWS_WITH(sfx::write_mesh(broken, dir.path("b.off")), Contains("face 12"));
+    CHECK_THROWS_WITH(sfx::write_mesh(broken, dir.file("b.off")), Contains("face 12"));
   }
 }
 
@@ -204,12 +204,12 @@ TEST_CASE("content hash is FNV-1a 64 of the decompressed bytes", "[mesh_io]") {
   // Reference values of 64-bit FNV-1a: "" -> cbf29ce484222325, "a" -> af63dc4c8601ec8c.
   CHECK(sfx::file_content_hash(dir.write("empty.off", "")) == "cbf29ce484222325");
   CHECK(sfx::file_content_hash(dir.write("a.off", "a")) == "af63dc4c8601ec8c");
-  CHECK(sfx::file_content_hash(dir.write_gz("a.off.gz", "a")) == "af63dc4c8601ec8c");
+  CHECK(sfx::file_content_hash(sfx_test::write_gz(dir, "a.off.gz", "a")) == "af63dc4c8601ec8c");
   const std::string off = sfx_test::to_off(sfx_test::cube());
   std::string changed = off;
   changed[changed.size() - 2] = '4';
   CHECK(sfx::file_content_hash(dir.write("x.off", off)) != sfx::file_content_hash(dir.write("y.off", changed)));
-  CHECK_THROWS_AS(sfx::file_content_hash(dir.path("nope.off")), sfx::MeshError);
+  CHECK_THROWS_AS(sfx::file_content_hash(dir.file("nope.off")), sfx::MeshError);
 }
 
 TEST_CASE("max_faces refuses larger meshes", "[mesh_io]") {

@@ -31,8 +31,8 @@ std::string error_for(const TempDir& dir, const std::string& name, const std::st
 
 TEST_CASE("files that cannot be read at all", "[mesh_io][errors]") {
   TempDir dir;
-  CHECK_THROWS_WITH(sfx::read_polygon_soup(dir.path("missing.off")), Contains("missing.off: no such file"));
-  CHECK_THROWS_WITH(sfx::read_polygon_soup(dir.path("")), Contains("not a regular file"));
+  CHECK_THROWS_WITH(sfx::read_polygon_soup(dir.file("missing.off")), Contains("missing.off: no such file"));
+  CHECK_THROWS_WITH(sfx::read_polygon_soup(dir.file("")), Contains("not a regular file"));
   CHECK_THROWS_WITH(sfx::read_polygon_soup(dir.write("m.xyz", "OFF\n")),
                     Contains("unknown mesh format '.xyz'") && Contains(".off, .obj, .ply, .stl"));
   CHECK_THROWS_WITH(sfx::read_polygon_soup(dir.write("noext", "OFF\n")), Contains("(no extension)"));

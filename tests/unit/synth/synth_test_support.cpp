@@ -1,12 +1,9 @@
 #include "synth_test_support.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <numeric>
-#include <random>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -72,19 +69,5 @@ std::string read_file(const std::string& path) {
   return s.str();
 }
 
-ScratchDir::ScratchDir() {
-  static std::atomic<unsigned> counter{0};
-  std::random_device rd;
-  const auto base = std::filesystem::temp_directory_path();
-  do {
-    dir_ = (base / ("sfx-synth-test-" + std::to_string(rd()) + "-" + std::to_string(counter++))).string();
-  } while (std::filesystem::exists(dir_));
-  std::filesystem::create_directories(dir_);
-}
-
-ScratchDir::~ScratchDir() {
-  std::error_code ec;
-  std::filesystem::remove_all(dir_, ec);
-}
 
 }  // namespace synth_test

@@ -6,6 +6,8 @@
 
 #include <sfx/mesh.hpp>
 
+#include "support/temp_dir.hpp"
+
 namespace synth_test {
 
 // V - E + F, counting each undirected edge once.
@@ -30,17 +32,6 @@ std::string message_of(F&& f) {
   return "<no exception>";
 }
 
-// A fresh folder under the system temp dir, removed (with its content) on destruction.
-class ScratchDir {
- public:
-  ScratchDir();
-  ~ScratchDir();
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  const std::string& path() const { return dir_; }
-
- private:
-  std::string dir_;
-};
+using ScratchDir = sfx::testing::TempDir;
 
 }  // namespace synth_test
