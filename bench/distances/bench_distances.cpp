@@ -8,8 +8,9 @@
 // Targets: matching >= 20x faster than GUDHI exact and >= 50x faster than Hera exact at 5-50
 // points with identical results; size functions >= 20x faster than GUDHI (simplex tree +
 // persistence, the same work); a 400 x 400 matrix of diagrams in < 0.2 s on 2 threads. Times are
-// the best of 3 batches. Every comparison is also a differential check: the results must be
-// identical, and the exit status is 1 if any differs (or, without --quick, a target is missed).
+// the best of 3 batches (size functions: of 5, alternating sfx and GUDHI). Every comparison is
+// also a differential check: the results must be identical, and the exit status is 1 if any
+// differs (or, without --quick, a target is missed).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -19,6 +20,7 @@
 #include <functional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <sfx/distances.hpp>
@@ -47,6 +49,30 @@ double seconds_per_call(const std::function<void()>& batch, std::size_t calls, d
     best = std::min(best, elapsed / double(repeats * calls));
   }
   return best;
+}
+
+// Seconds per call of `a` and of `b` (each performs `calls` calls), best of `rounds` runs of at
+// least `min_seconds` each, alternating a and b: on a shared machine the load changes from one
+// second to the next, and a ratio of two times is only fair if both saw the same load.
+std::pair<double, double> seconds_per_call_alternating(const std::function<void()>& a, const std::function<void()>& b,
+                                                       std::size_t calls, double min_seconds, int rounds) {
+  auto run = [&](const std::function<void()>& batch) {
+    std::size_t repeats = 0;
+    const auto start = Clock::now();
+    double elapsed = 0;
+    do {
+      batch();
+      ++repeats;
+      elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    } while (elapsed < min_seconds);
+    return elapsed / double(repeats * calls);
+  };
+  double best_a = 1e300, best_b = 1e300;
+  for (int round = 0; round < rounds; ++round) {
+    best_a = std::min(best_a, run(a));
+    best_b = std::min(best_b, run(b));
+  }
+  return {best_a, best_b};
 }
 
 // A size-function-like diagram: births spread over [0, 1], persistence mostly small with a few
@@ -209,13 +235,18 @@ SizeFunctionRow time_size_functions(const std::vector<bench::SizeGraph>& graphs,
   for (const auto& g : graphs)
     row.identical = row.identical && same_multiset(bench::gudhi_size_function(g.nodes, g.edges, g.phi),
                                                    sfx::size_function(g.nodes, g.edges, g.phi));
+  // One timer read per batch of all graphs (100-120 calls): its cost is far below the calls'.
   volatile std::size_t sink = 0;
-  row.sfx = seconds_per_call([&] {
-    for (const auto& g : graphs) sink = sink + sfx::size_function(g.nodes, g.edges, g.phi).cornerpoints.size();
-  }, graphs.size(), min_seconds);
-  row.gudhi = seconds_per_call([&] {
-    for (const auto& g : graphs) sink = sink + bench::gudhi_size_function(g.nodes, g.edges, g.phi).size();
-  }, graphs.size(), min_seconds);
+  const auto [ours, peer] = seconds_per_call_alternating(
+      [&] {
+        for (const auto& g : graphs) sink = sink + sfx::size_function(g.nodes, g.edges, g.phi).cornerpoints.size();
+      },
+      [&] {
+        for (const auto& g : graphs) sink = sink + bench::gudhi_size_function(g.nodes, g.edges, g.phi).size();
+      },
+      graphs.size(), min_seconds, 5);
+  row.sfx = ours;
+  row.gudhi = peer;
   return row;
 }
 

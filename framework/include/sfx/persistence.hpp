@@ -20,9 +20,10 @@ namespace sfx {
 // components, the younger one (later minimum) dies: a cornerpoint (φ(its minimum), φ(edge)).
 // Zero-persistence points are dropped; every connected component left gives one cornerline at
 // φ of its minimum. Self-loops and repeated edges are allowed (they change nothing).
-// O(n log n + m log n) (a bucket sort of φ, linear for spread-out values; a counting sort of the
-// edges; union-find linking the later minimum under the earlier, with path halving). The result
-// is canonical (see size_function.hpp).
+// O(n log n + m log n) (a bucket sort of φ, linear for spread-out values; only the edges that
+// can merge two components, or on larger graphs all of them, ordered by entry; union-find
+// linking the later minimum under the earlier, with path halving). The result is canonical
+// (see size_function.hpp).
 // Thread-safe (per-thread scratch buffers).
 //
 // Throws sfx::Error if phi.size() != node_count, a φ value is NaN or infinite, or an edge
