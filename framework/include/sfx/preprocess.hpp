@@ -9,7 +9,9 @@
 //                degenerate and duplicate faces removed, CGAL orient_polygon_soup
 //   stitch       merges boundary edges that coincide (CGAL stitch_borders)
 //   fill-holes   triangulates, refines and fairs each boundary loop up to a size limit
-//   components   several connected components: keep the largest, or refuse
+//   components   several connected components: keep the largest, refuse, or merge them into one
+//                solid (merge-by-hull: inner shells dropped, intersecting ones united, disjoint
+//                ones bridged by convex hulls)
 //   remesh       isotropic remeshing to a target edge length or face count (CGAL PMP)
 //   simplify     quadric edge collapse to a vertex fraction or face budget (OpenMesh decimater)
 // "from-soup" is an alias of "orient".

@@ -1,9 +1,12 @@
 # Preprocessing steps and degradations. One translation unit per heavy CGAL component (soup
-# orientation, stitching, hole filling, remeshing, Poisson) and one for the OpenMesh decimater.
+# orientation, stitching, hole filling, corefinement, remeshing, Poisson) and one for the
+# OpenMesh decimater.
 target_sources(sfx PRIVATE
   preprocess.cpp
   point_cloud_io.cpp
   components.cpp
+  merge_components.cpp
+  merge_bridge.cpp
   degrade.cpp
   cgal_soup.cpp
   orient.cpp

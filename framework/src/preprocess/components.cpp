@@ -1,8 +1,9 @@
 // `components`: connected components through shared vertices (the definition validate_mesh
 // uses). policy largest keeps the component with the largest area (or face count) and drops the
-// rest; policy error refuses the model with the component sizes. A real merge of shells (e.g.
-// a boolean union, or joining them through their hull) is not implemented: it changes the shape
-// more than dropping small debris, which is what several components usually are in practice.
+// rest; policy error refuses the model with the component sizes; policy merge-by-hull joins
+// closed components into one solid (merge_components.cpp: internal shells dropped, intersecting
+// ones united, disjoint ones bridged by convex hulls). largest stays the default: several
+// components are usually debris, and any merge changes the shape more than dropping it.
 #include <algorithm>
 #include <cstdint>
 #include <numeric>
@@ -65,7 +66,22 @@ PolygonSoup keep_components_soup(PolygonSoup soup, const Params& params, StepRep
     sizes += (i ? ", " : "") + std::to_string(static_cast<std::size_t>(faces[order[i]])) + " faces (area " +
              format_param_value(area[order[i]]) + ")";
   if (count > 5) sizes += ", ...";
-  if (params.get_string("policy") == "error")
+  const std::string policy = params.get_string("policy");
+  if (policy == "merge-by-hull") {
+    soup = merge_components_soup(std::move(soup), face_component, count, params, report);
+    // One solid by construction; a second component here would be a bug, refused not passed on.
+    std::vector<std::size_t> after(soup.vertices.size());
+    std::iota(after.begin(), after.end(), std::size_t(0));
+    for (const auto& f : soup.faces)
+      for (std::size_t i = 1; i < f.size(); ++i) after[find(after, f[i])] = find(after, f[0]);
+    std::size_t roots = 0;
+    for (std::size_t v = 0; v < after.size(); ++v) roots += find(after, v) == v;
+    if (roots != 1)
+      throw MeshError(context + "merge-by-hull left " + std::to_string(roots) +
+                      " components; use policy largest and report this model");
+    return soup;
+  }
+  if (policy == "error")
     throw MeshError(context + std::to_string(count) + " connected components (" + sizes +
                     "); policy is error: use policy largest to keep the largest, or split the file");
 

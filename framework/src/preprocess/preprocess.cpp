@@ -54,11 +54,23 @@ std::vector<PreprocessStepInfo> make_steps() {
         Spec::integer("fairing_continuity", 1, 0, 2, "0: C0 (membrane), 1: C1 (tangent), 2: C2 (curvature)"),
         Spec::real("density", std::sqrt(2.0), 0.1, 10.0,
                    "refinement density factor: larger values give more (smaller) patch triangles")}});
-  steps.push_back({"components",
-                   "several connected components (through shared vertices): keep the largest, or refuse the model",
-                   {Spec::choice("policy", "largest", {"largest", "error"},
-                                 "largest: drop all but the largest component; error: refuse the model"),
-                    Spec::choice("by", "area", {"area", "faces"}, "what 'largest' measures")}});
+  steps.push_back(
+      {"components",
+       "several connected components (through shared vertices): keep the largest, refuse the model, or merge "
+       "them into one solid (merge-by-hull: every component must be closed; shells inside another component are "
+       "dropped, components whose surfaces intersect are united by CGAL corefinement, and the remaining ones are "
+       "joined along the minimum spanning tree of their closest-vertex gaps by the convex hull of the vertices "
+       "near each gap; a hull that spans a loop of the surface changes the genus, which the report says)",
+       {Spec::choice("policy", "largest", {"largest", "merge-by-hull", "error"},
+                     "largest: drop all but the largest component; merge-by-hull: one solid from all of them; "
+                     "error: refuse the model"),
+        Spec::choice("by", "area", {"area", "faces"}, "what 'largest' measures"),
+        Spec::real("bridge_radius", 0.02, 0.0, 1.0,
+                   "merge-by-hull: a bridge takes the vertices of both sides within max(gap, bridge_radius) of "
+                   "the gap's end points (at least the 10 nearest per side); fraction of the bounding-box diagonal"),
+        Spec::real("max_gap", 0.1, 0.0, 10.0,
+                   "merge-by-hull: components farther apart than this fraction of the bounding-box diagonal are "
+                   "refused (use policy largest)")}});
   steps.push_back(
       {"remesh",
        "isotropic remeshing (CGAL PMP) to a target edge length or face count",
@@ -88,6 +100,29 @@ Params complete(const PreprocessStepInfo& info, const Params& given, const std::
                         "' (parameters: " + (known.empty() ? std::string("none") : known) + ")");
     }
     out.set(name, value);
+  }
+  // The YAML/CLI reader checks these too; direct callers of preprocess() get the same guarantee
+  // (an unknown choice would otherwise fall through to some default branch silently).
+  for (const ParamSpec& spec : info.schema) {
+    const ParamValue& value = out.values().at(spec.name);
+    const std::string where = context + "parameter '" + spec.name + "' = " + format_param_value(value);
+    if (spec.type == ParamType::real || spec.type == ParamType::integer) {
+      const double* real = std::get_if<double>(&value);
+      const std::int64_t* integer = std::get_if<std::int64_t>(&value);
+      if (!integer && !(real && spec.type == ParamType::real))
+        throw ConfigError(where + ": expected " + to_string(spec.type));
+      const double v = real ? *real : static_cast<double>(*integer);
+      if (!std::isfinite(v) || (spec.min && v < *spec.min) || (spec.max && v > *spec.max))
+        throw ConfigError(where + ": outside [" + (spec.min ? format_param_value(*spec.min) : std::string("-inf")) +
+                          ", " + (spec.max ? format_param_value(*spec.max) : std::string("inf")) + "]");
+    } else if (spec.type == ParamType::choice) {
+      const std::string* choice = std::get_if<std::string>(&value);
+      if (!choice || std::find(spec.choices.begin(), spec.choices.end(), *choice) == spec.choices.end()) {
+        std::string known;
+        for (const std::string& c : spec.choices) known += (known.empty() ? "" : ", ") + c;
+        throw ConfigError(where + ": expected one of " + known);
+      }
+    }
   }
   return out;
 }

@@ -30,6 +30,10 @@ PolygonSoup orient_soup(PolygonSoup soup, const Params& params, StepReport& repo
 PolygonSoup stitch_soup(PolygonSoup soup, const Params& params, StepReport& report);           // stitch.cpp
 PolygonSoup fill_holes_soup(PolygonSoup soup, const Params& params, StepReport& report);       // fill_holes.cpp
 PolygonSoup keep_components_soup(PolygonSoup soup, const Params& params, StepReport& report);  // components.cpp
+// components' policy merge-by-hull (merge_components.cpp): face f belongs to component
+// face_component[f] < count; the result is one closed, outward-oriented component.
+PolygonSoup merge_components_soup(PolygonSoup soup, const std::vector<std::size_t>& face_component,
+                                  std::size_t count, const Params& params, StepReport& report);
 PolygonSoup remesh_soup(PolygonSoup soup, const Params& params, StepReport& report);           // remesh.cpp
 PolygonSoup simplify_soup(PolygonSoup soup, const Params& params, StepReport& report);         // simplify.cpp
 PolygonSoup points_to_surface(PolygonSoup soup, const Params& params, StepReport& report);     // poisson.cpp
