@@ -2,7 +2,6 @@
 // invalidation, dataset faults, determinism.
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
 
 #include <fstream>
 #include <map>
@@ -15,6 +14,8 @@
 #include <sfx/pipeline.hpp>
 #include <sfx/registry.hpp>
 
+#include "support/temp_dir.hpp"
+
 namespace sfx::testing {
 void register_builtin_plugins(sfx::Registrar& registrar);
 }
@@ -22,13 +23,6 @@ void register_builtin_plugins(sfx::Registrar& registrar);
 namespace fs = boost::filesystem;
 
 namespace {
-
-fs::path temp_dir(const std::string& tag) {
-  fs::path d = fs::temp_directory_path() / ("sfx-pipeline-" + tag + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 std::string real_mesh(int id) { return std::string(SFX_DATASET_DIR) + "/meshes/" + std::to_string(id) + ".off.gz"; }
 
@@ -85,7 +79,8 @@ const sfx::DescriptorResult& descriptor(const sfx::RunResult& r, const std::stri
 
 TEST_CASE("a run writes every output, a rerun computes nothing, a changed parameter recomputes only its part",
           "[pipeline]") {
-  const auto dir = temp_dir("cache");
+  const sfx::testing::TempDir dir_scratch("pipeline-cache");
+  const fs::path dir = dir_scratch.path();
   small_classes(dir);
   auto first = run(experiment_text(dir), dir);
   REQUIRE(first.result.exit_code == 0);
@@ -157,7 +152,8 @@ TEST_CASE("a run writes every output, a rerun computes nothing, a changed parame
   CHECK(fourth.result.computed == 12 * 2);
   CHECK(fourth.result.graphs_built == 0);
   CHECK(fourth.result.graphs_cached == 12 * 2);
-  const auto fresh_dir = temp_dir("cache-fresh");
+  const sfx::testing::TempDir fresh_dir_scratch("pipeline-cache-fresh");
+  const fs::path fresh_dir = fresh_dir_scratch.path();
   small_classes(fresh_dir);
   std::string fresh_text = more;
   for (auto pos = fresh_text.find(dir.string()); pos != std::string::npos; pos = fresh_text.find(dir.string()))
@@ -179,7 +175,8 @@ TEST_CASE("a run writes every output, a rerun computes nothing, a changed parame
 
 TEST_CASE("a dataset with broken models completes for the good ones, lists each failure, and exits 3",
           "[pipeline][faults]") {
-  const auto dir = temp_dir("faults");
+  const sfx::testing::TempDir dir_scratch("pipeline-faults");
+  const fs::path dir = dir_scratch.path();
   std::ofstream((dir / "empty.off").string()) << "";
   std::ofstream((dir / "truncated.off").string()) << "OFF\n4 4 0\n0 0 0\n1 0 0\n";
   std::ofstream((dir / "nan.off").string()) << "OFF\n4 4 0\n0 0 0\n1 0 0\n0 nan 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
@@ -199,7 +196,8 @@ TEST_CASE("a dataset with broken models completes for the good ones, lists each 
   REQUIRE(bad.json["failures"].size() == 5);
 
   // The good models' results equal those of a run without the bad ones.
-  const auto clean_dir = temp_dir("clean");
+  const sfx::testing::TempDir clean_dir_scratch("pipeline-clean");
+  const fs::path clean_dir = clean_dir_scratch.path();
   small_classes(clean_dir);
   auto clean = run(experiment_text(clean_dir), clean_dir);
   REQUIRE(clean.result.exit_code == 0);
@@ -220,7 +218,8 @@ TEST_CASE("a dataset with broken models completes for the good ones, lists each 
 }
 
 TEST_CASE("results do not depend on the thread count", "[pipeline][determinism]") {
-  const auto dir1 = temp_dir("j1"), dir2 = temp_dir("j2");
+  const sfx::testing::TempDir dir1_scratch("pipeline-j1"), dir2_scratch("pipeline-j2");
+  const fs::path dir1 = dir1_scratch.path(), dir2 = dir2_scratch.path();
   small_classes(dir1);
   small_classes(dir2);
   auto a = run(experiment_text(dir1), dir1, 1);

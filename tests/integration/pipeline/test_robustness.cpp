@@ -2,7 +2,6 @@
 // (paper §7.2, Table 1) are retrieved against the clean collection.
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
@@ -17,6 +16,8 @@
 #include <sfx/pipeline.hpp>
 #include <sfx/registry.hpp>
 
+#include "support/temp_dir.hpp"
+
 namespace sfx::testing {
 void register_builtin_plugins(sfx::Registrar& registrar);
 }
@@ -25,13 +26,6 @@ namespace fs = boost::filesystem;
 using Catch::Matchers::Contains;
 
 namespace {
-
-fs::path temp_dir(const std::string& tag) {
-  fs::path d = fs::temp_directory_path() / ("sfx-robust-" + tag + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 std::string real_mesh(int id) { return std::string(SFX_DATASET_DIR) + "/meshes/" + std::to_string(id) + ".off.gz"; }
 
@@ -116,7 +110,8 @@ std::string body(const fs::path& dir) {
 
 TEST_CASE("a preprocess block repairs holes, extra shells and soups, without it they fail with a remedy",
           "[pipeline][preprocess][dataset]") {
-  const auto dir = temp_dir("prep");
+  const sfx::testing::TempDir dir_scratch("robust-prep");
+  const fs::path dir = dir_scratch.path();
   damaged_dataset(dir);
 
   auto strict = run(kHead + body(dir), dir);
@@ -153,7 +148,8 @@ TEST_CASE("a preprocess block repairs holes, extra shells and soups, without it 
 
 TEST_CASE("robustness variants query the clean collection in place of their originals",
           "[pipeline][robustness][dataset]") {
-  const auto dir = temp_dir("rob");
+  const sfx::testing::TempDir dir_scratch("robust-rob");
+  const fs::path dir = dir_scratch.path();
   std::ostringstream csv;
   csv << "file,class\n";
   for (int base : {1, 21, 121})

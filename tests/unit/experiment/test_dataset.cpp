@@ -1,25 +1,18 @@
 // Class files: CSV and Princeton Shape Benchmark .cla, filters, distractors, errors with lines.
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
 #include <fstream>
 
 #include <boost/filesystem.hpp>
 
 #include <sfx/dataset.hpp>
 
+#include "support/temp_dir.hpp"
+
 namespace fs = boost::filesystem;
 using Catch::Matchers::Contains;
 
 namespace {
-
-fs::path make_dir(const std::string& tag) {
-  fs::path d = fs::temp_directory_path() / ("sfx-dataset-" + tag + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 sfx::DatasetConfig config_for(const fs::path& dir, const std::string& classes) {
   sfx::DatasetConfig c;
@@ -40,7 +33,8 @@ std::string error_of(const sfx::DatasetConfig& c) {
 }  // namespace
 
 TEST_CASE("CSV class files: order, classes, distractors, filters", "[classes]") {
-  const auto dir = make_dir("csv");
+  const sfx::testing::TempDir dir_scratch("dataset-csv");
+  const fs::path dir = dir_scratch.path();
   std::ofstream(dir.string() + "/c.csv") << "file,class\n# comment\na.off,cat\nb.off,dog\nc.off,cat\nd.off,\ne.off,dog\nf.off,cat\n";
   auto c = config_for(dir, "c.csv");
   auto ds = sfx::load_dataset(c);
@@ -69,7 +63,8 @@ TEST_CASE("CSV class files: order, classes, distractors, filters", "[classes]") 
 }
 
 TEST_CASE("CSV errors name the file and line", "[classes]") {
-  const auto dir = make_dir("csv-bad");
+  const sfx::testing::TempDir dir_scratch("dataset-csv-bad");
+  const fs::path dir = dir_scratch.path();
   std::ofstream(dir.string() + "/c.csv") << "file,class\na.off,cat\nb.off\n";
   CHECK_THAT(error_of(config_for(dir, "c.csv")), Contains("c.csv:3: expected 'file,class', found 'b.off'"));
   std::ofstream(dir.string() + "/d.csv") << "file,class\na.off,cat\na.off,dog\n";
@@ -83,7 +78,8 @@ TEST_CASE("CSV errors name the file and line", "[classes]") {
 }
 
 TEST_CASE("PSB .cla files resolve model ids to files under the root", "[classes]") {
-  const auto dir = make_dir("cla");
+  const sfx::testing::TempDir dir_scratch("dataset-cla");
+  const fs::path dir = dir_scratch.path();
   fs::create_directories(dir / "db" / "0" / "m7");
   std::ofstream((dir / "db" / "0" / "m7" / "m7.off").string()) << "OFF\n";
   std::ofstream((dir / "12.off.gz").string()) << "";
