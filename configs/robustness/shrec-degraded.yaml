@@ -32,6 +32,9 @@ robustness:
     shells:
       degrade: [{split-components: {count: 2}}]
       preprocess: [{components: {policy: largest}}]
+    shells-merged:   # the same debris kept and bridged to the model: shows why `largest` suits debris
+      degrade: [{split-components: {count: 2, distance: 0.05}}]
+      preprocess: [{components: {policy: merge-by-hull, max_gap: 0.5}}]   # shells sit 0.05 from the box, farther from the surface
     soup:
       degrade: [{flip-faces: {fraction: 0.3}}, {to-soup: {duplicate_fraction: 0.05}}]
       preprocess: [orient]

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "preprocess/cgal_soup.hpp"
@@ -32,5 +33,13 @@ std::vector<PmpPoint> points_near(const std::vector<PmpPoint>& points, const Pmp
 // Convex hull of the points as a closed triangle mesh; an empty mesh when the points are
 // coplanar (no volume to bridge with).
 PmpMesh hull_of(const std::vector<PmpPoint>& points);
+
+// The connected sum of two disjoint closed triangle meshes through a thin tube: the face of `a`
+// at vertex p that looks most towards q and the face of `b` at q that looks most towards p are
+// removed and their boundaries joined by six triangles (the three vertex pairings tried, the
+// shortest kept). No boolean operation, so self-intersecting inputs are fine; genus(a) + genus(b)
+// is kept. The fallback bridge when a hull cannot be united. p and q must be vertices.
+PmpMesh tube_join(const PmpMesh& a, const PmpPoint& p, const PmpMesh& b, const PmpPoint& q,
+                  const std::string& context);
 
 }  // namespace sfx::detail

@@ -135,6 +135,11 @@ std::size_t component_count(const PmpMesh& mesh) {
   return roots;
 }
 
+// unite() could not start because an operand intersects itself: the bridge loop falls back to a tube.
+struct SelfIntersectionError : MeshError {
+  using MeshError::MeshError;
+};
+
 // a := a ∪ b (b is corefined, then no longer needed); the names are for the errors. The callers
 // unite solids that overlap, so the union must be one component. Returns the number of short
 // edges collapsed afterwards.
@@ -149,9 +154,10 @@ std::size_t unite(PmpMesh& a, const std::string& a_name, PmpMesh& b, const std::
     std::string culprit;
     if (PMP::does_self_intersect(a)) culprit = a_name;
     if (PMP::does_self_intersect(b)) culprit += (culprit.empty() ? "" : " and ") + b_name;
-    throw MeshError(context + "cannot unite " + what + ": " + (culprit.empty() ? what : culprit) +
-                    " intersects itself where they meet, which blocks the boolean union (CGAL corefinement); "
-                    "repair the self-intersections (e.g. `remesh`, or fix the model), or use policy largest");
+    throw SelfIntersectionError(context + "cannot unite " + what + ": " + (culprit.empty() ? what : culprit) +
+                                " intersects itself, which blocks the boolean union (CGAL corefinement); "
+                                "repair the self-intersections (e.g. `remesh`, or fix the model), or use policy "
+                                "largest");
   } catch (const CGAL::Failure_exception& e) {
     throw MeshError(context + "cannot unite " + what + ": CGAL corefinement refused the input (" + e.message() +
                     "); use policy largest");
@@ -330,7 +336,8 @@ PolygonSoup merge_components_soup(PolygonSoup soup, const std::vector<std::size_
   }
 
   // 3. Bridges along the minimum spanning tree of the closest-vertex gaps (Kruskal).
-  std::size_t bridges = 0;
+  std::size_t bridges = 0, tubes = 0;
+  const bool tube_only = params.get_string("bridge") == "tube";
   double widest = 0;
   if (solids.size() > 1) {
     std::vector<std::vector<PmpPoint>> points(solids.size());
@@ -360,26 +367,46 @@ PolygonSoup merge_components_soup(PolygonSoup soup, const std::vector<std::size_
       const std::vector<PmpPoint> near_b = points_near(points[e.b], e.q, radius, kMinBridgeSide);
       hull_points.insert(hull_points.end(), near_b.begin(), near_b.end());
       const std::string what = label[solids[e.a]] + " and " + label[solids[e.b]];
-      PmpMesh bridge = hull_of(hull_points);
-      if (bridge.is_empty())
-        throw MeshError(context + "the bridge between " + what +
-                        " is flat (the vertices near their gap are coplanar); use policy largest");
       const std::size_t root_a = find(tree, e.a), root_b = find(tree, e.b);
       PmpMesh& side_a = parts[solids[root_a]].mesh;
       PmpMesh& side_b = parts[solids[root_b]].mesh;
       const long genus_sides = genus_of(side_a) + genus_of(side_b);
-      const std::string hull_name = "the bridge between " + what;
-      collapsed += unite(bridge, hull_name, side_a, label[solids[e.a]], context, min_edge);
-      collapsed += unite(bridge, hull_name, side_b, label[solids[e.b]], context, min_edge);
+      const std::string gap_text = "gap " + ratio(e.gap, diagonal) + " of the diagonal";
+      PmpMesh bridge;
+      std::string note;
+      if (!tube_only) {
+        bridge = hull_of(hull_points);
+        if (bridge.is_empty())
+          throw MeshError(context + "the bridge between " + what +
+                          " is flat (the vertices near their gap are coplanar); use policy largest");
+        // Corefinement changes its operands even when it then gives up: keep them for the tube.
+        const PmpMesh original_a = side_a, original_b = side_b;
+        const std::string hull_name = "the bridge between " + what;
+        try {
+          collapsed += unite(bridge, hull_name, side_a, label[solids[e.a]], context, min_edge);
+          collapsed += unite(bridge, hull_name, side_b, label[solids[e.b]], context, min_edge);
+          note = "bridged " + what + ": " + gap_text + ", convex hull of " + std::to_string(from_a) + " + " +
+                 std::to_string(near_b.size()) + " vertices within " + ratio(radius, diagonal) +
+                 " of the diagonal (at least " + std::to_string(kMinBridgeSide) + " per side)";
+        } catch (const SelfIntersectionError& error) {
+          side_a = original_a;
+          side_b = original_b;
+          bridge.clear();
+          note = std::string(error.what()).substr(context.size()) + "; joined by a tube instead";
+        }
+      }
+      if (bridge.is_empty()) {
+        bridge = tube_join(side_a, e.p, side_b, e.q, context + "the tube between " + what + ": ");
+        ++tubes;
+        note = (note.empty() ? "" : note + ": ") + "bridged " + what + " by a tube between their nearest triangles (" +
+               gap_text + "; a connected sum, genus kept)";
+      }
       const auto [kept, absorbed] = join(tree, e.a, e.b);
       parts[solids[absorbed]].mesh.clear();
       parts[solids[kept]].mesh = std::move(bridge);
       ++bridges;
       widest = std::max(widest, e.gap);
-      report.notes.push_back("bridged " + what + ": gap " + ratio(e.gap, diagonal) +
-                             " of the diagonal, convex hull of " + std::to_string(from_a) + " + " +
-                             std::to_string(near_b.size()) + " vertices within " + ratio(radius, diagonal) +
-                             " of the diagonal (at least " + std::to_string(kMinBridgeSide) + " per side)");
+      report.notes.push_back(note);
       // A hull glued to both sides adds no handle; one that spans a loop of the surface (between
       // two fingers, across a cup's handle) does, or fills one: say so, the size functions see it.
       if (const long genus = genus_of(parts[solids[kept]].mesh); genus != genus_sides)
@@ -400,6 +427,7 @@ PolygonSoup merge_components_soup(PolygonSoup soup, const std::vector<std::size_
   report.changes["components_reoriented"] = static_cast<double>(reoriented);
   report.changes["unions"] = static_cast<double>(unions);
   report.changes["bridges"] = static_cast<double>(bridges);
+  report.changes["tubes"] = static_cast<double>(tubes);  // bridges made as tubes (included in bridges)
   report.changes["widest_gap_bridged"] = diagonal > 0 ? widest / diagonal : 0.0;
   report.changes["short_edges_collapsed"] = static_cast<double>(collapsed);
   report.changes["genus_before"] = static_cast<double>(genus_before);  // sum over the kept components

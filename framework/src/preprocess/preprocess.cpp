@@ -68,6 +68,10 @@ std::vector<PreprocessStepInfo> make_steps() {
         Spec::real("bridge_radius", 0.02, 0.0, 1.0,
                    "merge-by-hull: a bridge takes the vertices of both sides within max(gap, bridge_radius) of "
                    "the gap's end points (at least the 10 nearest per side); fraction of the bounding-box diagonal"),
+        Spec::choice("bridge", "hull", {"hull", "tube"},
+                     "merge-by-hull: hull = the convex hull of the vertices near the gap, united with both sides "
+                     "(falls back to a tube when a side intersects itself, which blocks the union); tube = a thin "
+                     "tube between the two nearest triangles (a connected sum: no boolean operation, genus kept)"),
         Spec::real("max_gap", 0.1, 0.0, 10.0,
                    "merge-by-hull: components farther apart than this fraction of the bounding-box diagonal are "
                    "refused (use policy largest)")}});

@@ -144,6 +144,26 @@ TEST_CASE("a preprocess block repairs holes, extra shells and soups, without it 
   auto again = run(kHead + prep + body(dir), dir);
   CHECK(again.result.computed == 0);
   CHECK(again.json["dataset"]["models"] == fixed.json["dataset"]["models"]);
+
+  // merge-by-hull keeps the split-off shell: joined to the cup by a bridge (or united where they touch).
+  fs::remove_all(dir / "out");
+  const std::string merge =
+      "preprocess:\n  - orient\n  - fill-holes\n  - components: {policy: merge-by-hull, max_gap: 1}\n";
+  auto merged = run(kHead + merge + body(dir), dir);
+  for (const auto& f : merged.result.failures) UNSCOPED_INFO(f.model << ": " << f.message);
+  CHECK(merged.result.exit_code == 0);
+  CHECK(merged.result.failures.empty());
+  for (const auto& d : merged.result.descriptors) CHECK(d.models.size() == 12);
+  by_name.clear();
+  for (const auto& m : merged.json["dataset"]["models"]) by_name[m["name"]] = m;
+  const auto& shells = by_name["broken-21.off"]["preprocess"][2];
+  CHECK(shells["step"] == "components");
+  CHECK(shells["changes"]["components_found"].get<double>() >= 2);
+  CHECK(shells["changes"]["components_dropped"].get<double>() == 0);
+  CHECK(shells["changes"]["bridges"].get<double>() + shells["changes"]["unions"].get<double>() >= 1);
+  // SHREC cup 21 intersects itself, which blocks the hull's boolean union: a tube joins instead.
+  CHECK(shells["changes"]["tubes"].get<double>() == 1);
+  CHECK(merged.json["preprocess"][2]["params"]["policy"] == "merge-by-hull");
 }
 
 TEST_CASE("robustness variants query the clean collection in place of their originals",

@@ -212,6 +212,17 @@ TEST_CASE("preprocess steps parse in order with typed parameters and enter cache
   CHECK_THAT(key, Contains("orient{"));
   CHECK_THAT(key, Contains("max_hole_edges=200"));
   CHECK(key.find("orient") < key.find("fill-holes"));
+
+  // merge-by-hull's parameters are typed and keyed like the others.
+  auto merge = sfx::parse_experiment_text(
+      std::string(kGood) + "preprocess:\n  - components: {policy: merge-by-hull, max_gap: 0.2, bridge: tube}\n",
+      "/tmp/exp.yaml");
+  sfx::resolve_experiment(merge, registry);
+  REQUIRE(merge.preprocess.size() == 1);
+  CHECK(merge.preprocess[0].params.get_string("policy") == "merge-by-hull");
+  CHECK(merge.preprocess[0].params.get_real("max_gap") == 0.2);
+  CHECK(merge.preprocess[0].params.get_real("bridge_radius") == 0.02);  // default filled in
+  CHECK_THAT(sfx::canonical_steps(merge.preprocess), Contains("bridge=tube"));
 }
 
 TEST_CASE("preprocess errors: unknown step, unknown parameter, bad value, bad shape", "[config][preprocess]") {
@@ -223,6 +234,8 @@ TEST_CASE("preprocess errors: unknown step, unknown parameter, bad value, bad sh
   CHECK_THAT(msg, Contains("did you mean 'max_hole_edges'?"));
   msg = error_of(std::string(kGood) + "preprocess:\n  - components: {policy: biggest}\n");
   CHECK_THAT(msg, Contains("preprocess step 'components', parameter 'policy': expected one of"));
+  msg = error_of(std::string(kGood) + "preprocess:\n  - components: {policy: merge-by-hull, max_gap: 20}\n");
+  CHECK_THAT(msg, Contains("/tmp/exp.yaml:18:50: preprocess step 'components', parameter 'max_gap': expected a value in [0, 10]"));
   msg = error_of(std::string(kGood) + "preprocess:\n  - fill-holes: 3\n", false);
   CHECK_THAT(msg, Contains("/tmp/exp.yaml:18:17: preprocess step 'fill-holes' takes a mapping"));
   msg = error_of(std::string(kGood) + "preprocess: orient\n", false);

@@ -179,6 +179,37 @@ TEST_CASE("merge-by-hull: disjoint spheres are bridged into one solid, untouched
     if (distance(v, p) > 2 * reach && distance(v, Vec3{1 + gap, 0, 0}) > 2 * reach) REQUIRE(out.count({v.x, v.y, v.z}));
 }
 
+TEST_CASE("merge-by-hull with bridge tube: a connected sum through the nearest triangles, genus added") {
+  const double gap = 0.1;
+  const TriangleMesh a = icosphere(3);
+  const TriangleMesh b = moved(icosphere(3), {2 + gap, 0, 0});
+  Params tube;
+  tube.set("bridge", std::string("tube"));
+  PreprocessReport report;
+  const TriangleMesh u = build_preprocessed(joined({a, b}), {merge(tube)}, raw(), &report);
+  CHECK(manifold_problem(u).empty());
+  CHECK(connected_component_count(u) == 1);
+  CHECK(mesh_genus(u) == 0);
+  CHECK(change(report, 0, "bridges") == 1);
+  CHECK(change(report, 0, "tubes") == 1);
+  // Two faces removed, six added; no vertex added or moved.
+  CHECK(u.face_count() == a.face_count() + b.face_count() + 4);
+  CHECK(point_set(u.vertices) == point_set(joined({a, b}).vertices));
+  // The tube is thin: the volume grows by less than a prism over one triangle along the gap.
+  const double sum = signed_volume(a) + signed_volume(b);
+  CHECK(signed_volume(u) == Approx(sum).epsilon(1e-3));
+  CHECK(noted(report, "by a tube"));
+
+  // A torus beside a sphere: genus 1 + 0 = 1 (a hull may fill or add handles, a tube never does).
+  const TriangleMesh ring = moved(torus(1.0, 0.3, 48, 16), {0, 0, 1.5});  // gap ~0.5, 0.11 of the diagonal
+  tube.set("max_gap", 0.5);
+  PreprocessReport ring_report;
+  const TriangleMesh v = build_preprocessed(joined({icosphere(3), ring}), {merge(tube)}, raw(), &ring_report);
+  CHECK(manifold_problem(v).empty());
+  CHECK(connected_component_count(v) == 1);
+  CHECK(mesh_genus(v) == 1);
+}
+
 TEST_CASE("merge-by-hull: a chain of spheres out of index order is bridged along its spanning tree") {
   // Components 1, 2, 3 at x = 0, 4.25, 2.1: the tree's edges are 1-3 (gap 0.1), then 3-2 (gap
   // 0.15); 1-2 (gap 2.25) is not used.
