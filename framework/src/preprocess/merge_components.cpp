@@ -5,7 +5,10 @@
 //   2. components whose surfaces intersect are united (CGAL corefine_and_compute_union);
 //   3. the remaining disjoint solids are joined along the minimum spanning tree of their gaps
 //      (closest vertex pairs): a bridge is the convex hull of the vertices of both sides within
-//      max(gap, bridge_radius x diagonal) of the pair's end points, united with both sides.
+//      max(gap, bridge_radius x diagonal) of the pair's end points, united with both sides; when
+//      a side intersects itself (corefinement refuses it; common in real meshes) or with
+//      bridge: tube, a thin tube between the nearest triangles instead (tube_join: a connected
+//      sum, no boolean operation, genus kept).
 // Gaps above max_gap x diagonal are refused: a bridge that long invents shape. A bridge that
 // changes the genus (its hull spans a loop of the surface) is reported. The steps run in
 // component order and the output soup is put in a canonical order (CGAL's own output order
