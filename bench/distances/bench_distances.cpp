@@ -33,21 +33,24 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Seconds per call of `batch` (which performs `calls` calls), best of 3 runs of at least
-// `min_seconds` each.
+// Seconds per call of one run of `batch` (which performs `calls` calls), repeated for at least
+// `min_seconds`.
+double one_run(const std::function<void()>& batch, std::size_t calls, double min_seconds) {
+  std::size_t repeats = 0;
+  const auto start = Clock::now();
+  double elapsed = 0;
+  do {
+    batch();
+    ++repeats;
+    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  } while (elapsed < min_seconds);
+  return elapsed / double(repeats * calls);
+}
+
+// Seconds per call of `batch`, best of 3 runs of at least `min_seconds` each.
 double seconds_per_call(const std::function<void()>& batch, std::size_t calls, double min_seconds) {
   double best = 1e300;
-  for (int run = 0; run < 3; ++run) {
-    std::size_t repeats = 0;
-    const auto start = Clock::now();
-    double elapsed = 0;
-    do {
-      batch();
-      ++repeats;
-      elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    } while (elapsed < min_seconds);
-    best = std::min(best, elapsed / double(repeats * calls));
-  }
+  for (int run = 0; run < 3; ++run) best = std::min(best, one_run(batch, calls, min_seconds));
   return best;
 }
 
@@ -56,21 +59,10 @@ double seconds_per_call(const std::function<void()>& batch, std::size_t calls, d
 // second to the next, and a ratio of two times is only fair if both saw the same load.
 std::pair<double, double> seconds_per_call_alternating(const std::function<void()>& a, const std::function<void()>& b,
                                                        std::size_t calls, double min_seconds, int rounds) {
-  auto run = [&](const std::function<void()>& batch) {
-    std::size_t repeats = 0;
-    const auto start = Clock::now();
-    double elapsed = 0;
-    do {
-      batch();
-      ++repeats;
-      elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    } while (elapsed < min_seconds);
-    return elapsed / double(repeats * calls);
-  };
   double best_a = 1e300, best_b = 1e300;
   for (int round = 0; round < rounds; ++round) {
-    best_a = std::min(best_a, run(a));
-    best_b = std::min(best_b, run(b));
+    best_a = std::min(best_a, one_run(a, calls, min_seconds));
+    best_b = std::min(best_b, one_run(b, calls, min_seconds));
   }
   return {best_a, best_b};
 }
