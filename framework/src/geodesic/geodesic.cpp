@@ -11,6 +11,7 @@
 #include <sfx/mesh_geometry.hpp>
 #include <sfx/text.hpp>
 
+#include "core/union_find.hpp"
 #include "geodesic/backend.hpp"
 
 namespace sfx {
@@ -45,11 +46,6 @@ std::string geodesic_context(const TriangleMesh& mesh, GeodesicMethod method) {
 
 namespace {
 
-std::size_t find_root(std::vector<std::size_t>& parent, std::size_t v) {
-  while (parent[v] != v) v = parent[v] = parent[parent[v]];
-  return v;
-}
-
 // The engines assume what the framework's validation guarantees; check it again here because the
 // solver is also called directly (tests, other framework code), and a violation would otherwise
 // give infinite or meaningless distances.
@@ -60,8 +56,7 @@ void check_mesh(const TriangleMesh& mesh, GeodesicMethod method) {
     throw MeshError(context + "the mesh has " + std::to_string(n) + " vertices and " +
                     std::to_string(mesh.face_count()) + " triangles; geodesics need a non-empty surface");
   std::vector<char> used(n, 0);
-  std::vector<std::size_t> parent(n);
-  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  detail::UnionFind parts(n);
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     const Triangle& t = mesh.triangles[f];
     for (VertexId v : t)
@@ -71,16 +66,15 @@ void check_mesh(const TriangleMesh& mesh, GeodesicMethod method) {
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
       throw MeshError(context + "triangle " + std::to_string(f) + " repeats a vertex; remove degenerate triangles");
     for (VertexId v : t) used[v] = 1;
-    parent[find_root(parent, t[1])] = find_root(parent, t[0]);
-    parent[find_root(parent, t[2])] = find_root(parent, t[0]);
+    parts.unite(t[1], t[0]);
+    parts.unite(t[2], t[0]);
   }
   for (std::size_t v = 0; v < n; ++v)
     if (!used[v])
       throw MeshError(context + "vertex " + std::to_string(v) +
                       " belongs to no triangle; remove unreferenced vertices first");
-  const std::size_t root = find_root(parent, 0);
   for (std::size_t v = 1; v < n; ++v)
-    if (find_root(parent, v) != root)
+    if (parts.find(v) != parts.find(0))
       throw MeshError(context + "vertex " + std::to_string(v) +
                       " is not connected to vertex 0: the surface has several components, so some "
                       "geodesic distances would be infinite; keep one component");

@@ -10,6 +10,7 @@
 
 #include <sfx/mesh_io.hpp>
 
+#include "core/union_find.hpp"
 #include "readers.hpp"
 
 namespace sfx {
@@ -40,6 +41,8 @@ const std::vector<Vec3>& at_unit_scale(const std::vector<Vec3>& vertices, std::v
 
 namespace {
 
+using detail::UnionFind;
+
 constexpr std::size_t kShown = 3;  // offending elements quoted per problem
 // A face is degenerate when twice its area is below this fraction of its longest edge squared,
 // i.e. its height is a rounding error relative to its size.
@@ -63,23 +66,6 @@ struct Input {
   const std::vector<std::size_t>* face_lines;
   bool triangulate;
   ZeroAreaHint zero_area_hint;
-};
-
-class UnionFind {
- public:
-  explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), std::size_t(0)); }
-  std::size_t find(std::size_t x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  void unite(std::size_t a, std::size_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-
- private:
-  std::vector<std::size_t> parent_;
 };
 
 std::string plural(std::size_t n, const std::string& one, const std::string& many) {

@@ -2,6 +2,7 @@
 # orientation, stitching, hole filling, corefinement, remeshing, Poisson) and one for the
 # OpenMesh decimater.
 target_sources(sfx PRIVATE
+  catalogue.cpp
   preprocess.cpp
   point_cloud_io.cpp
   components.cpp

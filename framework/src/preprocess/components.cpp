@@ -9,15 +9,11 @@
 #include <numeric>
 #include <sfx/error.hpp>
 
+#include "core/union_find.hpp"
 #include "preprocess/steps.hpp"
 
 namespace sfx::detail {
 namespace {
-
-std::size_t find(std::vector<std::size_t>& parent, std::size_t x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
 
 double polygon_area(const PolygonSoup& soup, const std::vector<VertexId>& face) {
   Vec3 n{0, 0, 0};
@@ -31,17 +27,16 @@ double polygon_area(const PolygonSoup& soup, const std::vector<VertexId>& face) 
 PolygonSoup keep_components_soup(PolygonSoup soup, const Params& params, StepReport& report) {
   const std::string context = step_context(soup, "components");
   require_mesh_soup(soup, context);
-  std::vector<std::size_t> parent(soup.vertices.size());
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  UnionFind parts(soup.vertices.size());
   for (const auto& f : soup.faces)
-    for (std::size_t i = 1; i < f.size(); ++i) parent[find(parent, f[i])] = find(parent, f[0]);
+    for (std::size_t i = 1; i < f.size(); ++i) parts.unite(f[i], f[0]);
 
   // Component id per root, in order of first appearance (deterministic).
   std::vector<std::size_t> id(soup.vertices.size(), SIZE_MAX);
   std::vector<std::size_t> face_component(soup.faces.size());
   std::vector<double> area, faces;
   for (std::size_t f = 0; f < soup.faces.size(); ++f) {
-    const std::size_t root = find(parent, soup.faces[f][0]);
+    const std::size_t root = parts.find(soup.faces[f][0]);
     if (id[root] == SIZE_MAX) {
       id[root] = area.size();
       area.push_back(0);
@@ -70,12 +65,11 @@ PolygonSoup keep_components_soup(PolygonSoup soup, const Params& params, StepRep
   if (policy == "merge-by-hull") {
     soup = merge_components_soup(std::move(soup), face_component, count, params, report);
     // One solid by construction; a second component here would be a bug, refused not passed on.
-    std::vector<std::size_t> after(soup.vertices.size());
-    std::iota(after.begin(), after.end(), std::size_t(0));
+    UnionFind after(soup.vertices.size());
     for (const auto& f : soup.faces)
-      for (std::size_t i = 1; i < f.size(); ++i) after[find(after, f[i])] = find(after, f[0]);
+      for (std::size_t i = 1; i < f.size(); ++i) after.unite(f[i], f[0]);
     std::size_t roots = 0;
-    for (std::size_t v = 0; v < after.size(); ++v) roots += find(after, v) == v;
+    for (std::size_t v = 0; v < after.size(); ++v) roots += after.is_root(v);
     if (roots != 1)
       throw MeshError(context + "merge-by-hull left " + std::to_string(roots) +
                       " components; use policy largest and report this model");

@@ -9,62 +9,16 @@
 #include <sfx/preprocess.hpp>
 #include <unordered_map>
 
+#include "core/union_find.hpp"
 #include "preprocess/steps.hpp"
 #include "synth/random.hpp"
 
 namespace sfx {
 namespace {
 
-using Spec = ParamSpec;
+using detail::UnionFind;
+
 using synth::Random;
-
-Spec seed_spec() { return Spec::integer("seed", 1, 0, 9007199254740991.0, "random seed (same seed, same damage)"); }
-
-std::vector<DegradeStepInfo> make_steps() {
-  std::vector<DegradeStepInfo> steps;
-  steps.push_back(
-      {"punch-holes",
-       "removes the faces around `count` random vertices: all faces touching the vertices within a Euclidean "
-       "radius that are connected to the centre through such vertices (so a hole never jumps to a nearby sheet); "
-       "radii spread evenly over [min_radius, max_radius]; faces are also removed where a vertex would be pinched, "
-       "so that every hole is bounded by simple loops. A hole that would cut off a part or cut through a handle "
-       "(components or genus change) is drawn again at another centre, up to 20 times, then skipped",
-       {Spec::integer("count", 3, 1, 1000, "number of holes"),
-        Spec::real("min_radius", 0.01, 0.0, 1.0, "radius of the smallest hole, fraction of the bounding-box diagonal"),
-        Spec::real("max_radius", 0.04, 0.0, 1.0, "radius of the largest hole, fraction of the bounding-box diagonal"),
-        seed_spec()}});
-  steps.push_back(
-      {"split-components",
-       "adds `count` small closed octahedra far from the mesh (extra shells, as debris in scanned or modelled "
-       "files): centred at distance (0.5 + distance) x diagonal from the bounding-box centre along +x, +y, +z, "
-       "-x, ... in turn",
-       {Spec::integer("count", 1, 1, 100, "number of extra shells"),
-        Spec::real("size", 0.05, 1e-6, 1.0, "octahedron radius, fraction of the bounding-box diagonal"),
-        Spec::real("distance", 0.5, 0.0, 100.0, "gap to the bounding box, fraction of its diagonal")}});
-  steps.push_back({"flip-faces",
-                   "reverses the vertex order of round(fraction x faces) faces chosen at random",
-                   {Spec::real("fraction", 0.1, 0.0, 1.0, "fraction of the faces flipped"), seed_spec()}});
-  steps.push_back(
-      {"to-soup",
-       "one vertex copy per face corner (no shared vertices), optionally jittered, faces shuffled and some faces "
-       "repeated: what STL and many exporters produce",
-       {Spec::boolean("shuffle", true, "shuffle the face order"),
-        Spec::real("duplicate_fraction", 0.0, 0.0, 1.0, "fraction of the faces written twice"),
-        Spec::real("jitter", 0.0, 0.0, 0.01,
-                   "each copy moves by up to this fraction of the bounding-box diagonal per coordinate"),
-        seed_spec()}});
-  steps.push_back({"sample-points",
-                   "`count` points sampled uniformly by area on the surface, each with its face's unit normal "
-                   "(a point cloud: the result has no faces, so this must be the last step)",
-                   {Spec::integer("count", 10000, 10, 100000000, "number of points"), seed_spec()}});
-  const PreprocessStepInfo* simplify = find_preprocess_step("simplify");
-  steps.push_back({"simplify", simplify->doc, simplify->schema});
-  steps.push_back({"noise",
-                   "moves every vertex along its (area-weighted) normal by a uniform amount in "
-                   "[-amplitude, amplitude] x bounding-box diagonal",
-                   {Spec::real("amplitude", 0.001, 0.0, 0.1, "fraction of the bounding-box diagonal"), seed_spec()}});
-  return steps;
-}
 
 std::uint64_t seed_of(const Params& p) { return static_cast<std::uint64_t>(p.get_int("seed")); }
 
@@ -81,15 +35,9 @@ struct Topology {
   bool operator==(const Topology& o) const { return components == o.components && genus == o.genus; }
 };
 
-std::size_t find_root(std::vector<std::size_t>& parent, std::size_t x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
-
 Topology topology(const PolygonSoup& soup, const std::vector<char>& keep) {
   const std::size_t n = soup.vertices.size();
-  std::vector<std::size_t> parent(n);
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  UnionFind parts(n);
   std::vector<char> used(n, 0);
   std::unordered_map<std::uint64_t, int> uses;
   long faces = 0;
@@ -99,26 +47,25 @@ Topology topology(const PolygonSoup& soup, const std::vector<char>& keep) {
     const auto& face = soup.faces[f];
     for (std::size_t i = 0; i < face.size(); ++i) {
       used[face[i]] = 1;
-      parent[find_root(parent, face[i])] = find_root(parent, face[0]);
+      parts.unite(face[i], face[0]);
       ++uses[edge_key(face[i], face[(i + 1) % face.size()])];
     }
   }
   // Boundary loops: components of the graph of boundary edges.
-  std::vector<std::size_t> loop(n);
-  std::iota(loop.begin(), loop.end(), std::size_t(0));
+  UnionFind loop(n);
   std::vector<char> on_boundary(n, 0);
   for (const auto& [key, k] : uses)
     if (k == 1) {
       const auto a = static_cast<std::size_t>(key >> 32), b = static_cast<std::size_t>(key & 0xffffffffu);
-      loop[find_root(loop, a)] = find_root(loop, b);
+      loop.unite(a, b);
       on_boundary[a] = on_boundary[b] = 1;
     }
   long vertices = 0, components = 0, loops = 0;
   for (std::size_t v = 0; v < n; ++v) {
     if (!used[v]) continue;
     ++vertices;
-    components += find_root(parent, v) == v;
-    loops += on_boundary[v] && find_root(loop, v) == v;
+    components += parts.find(v) == v;
+    loops += on_boundary[v] && loop.find(v) == v;
   }
   const long chi = vertices - static_cast<long>(uses.size()) + faces;
   return {static_cast<std::size_t>(components), (2 * components - loops - chi) / 2};
@@ -327,17 +274,6 @@ Params complete(const DegradeStepInfo& info, const Params& given, const std::str
 }
 
 }  // namespace
-
-const std::vector<DegradeStepInfo>& degrade_steps() {
-  static const std::vector<DegradeStepInfo> steps = make_steps();
-  return steps;
-}
-
-const DegradeStepInfo* find_degrade_step(const std::string& name) {
-  for (const auto& info : degrade_steps())
-    if (info.name == name) return &info;
-  return nullptr;
-}
 
 PolygonSoup degrade(const TriangleMesh& mesh, const std::vector<DegradeStep>& steps) {
   PolygonSoup soup;

@@ -34,6 +34,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "core/union_find.hpp"
 #include "preprocess/merge_bridge.hpp"
 #include "preprocess/steps.hpp"
 
@@ -57,20 +58,6 @@ struct Part {
   double volume6 = 0;  // six times the enclosed signed volume
   bool dropped = false;
 };
-
-std::size_t find(std::vector<std::size_t>& parent, std::size_t x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
-
-// Joins the sets of a and b under the smaller root, so that every root is its set's smallest
-// member: the first one met in index order. Returns {kept root, absorbed root}.
-std::pair<std::size_t, std::size_t> join(std::vector<std::size_t>& parent, std::size_t a, std::size_t b) {
-  const std::size_t ra = find(parent, a), rb = find(parent, b);
-  const std::size_t keep = std::min(ra, rb), gone = std::max(ra, rb);
-  parent[gone] = keep;
-  return {keep, gone};
-}
 
 // Six times the signed volume, about the first vertex (closed surfaces: any origin gives the
 // same value, a near one loses less to cancellation).
@@ -127,14 +114,13 @@ std::size_t collapse_short_edges(PmpMesh& mesh, double min_length) {
 
 // Connected components of a halfedge mesh (through its edges).
 std::size_t component_count(const PmpMesh& mesh) {
-  std::vector<std::size_t> parent(mesh.num_vertices());
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  UnionFind parts(mesh.num_vertices());
   for (const auto e : mesh.edges()) {
     const auto h = mesh.halfedge(e);
-    parent[find(parent, mesh.source(h))] = find(parent, mesh.target(h));
+    parts.unite(mesh.source(h), mesh.target(h));
   }
   std::size_t roots = 0;
-  for (const auto v : mesh.vertices()) roots += find(parent, v) == v;
+  for (const auto v : mesh.vertices()) roots += parts.find(v) == v;
   return roots;
 }
 
@@ -306,17 +292,16 @@ PolygonSoup merge_components_soup(PolygonSoup soup, const std::vector<std::size_
     if (!part.dropped) genus_before += genus_of(part.mesh);
 
   // 2. Unions of the components whose surfaces intersect, group by group in index order.
-  std::vector<std::size_t> group(count);
-  std::iota(group.begin(), group.end(), std::size_t(0));
+  UnionFind group(count);
   for (std::size_t a = 0; a < count; ++a)
     for (std::size_t b = a + 1; b < count; ++b)
-      if (meet[a][b] && !parts[a].dropped && !parts[b].dropped) join(group, a, b);
+      if (meet[a][b] && !parts[a].dropped && !parts[b].dropped) group.unite(a, b);
   std::vector<std::size_t> solids;  // root part of each solid after the unions
   std::vector<std::string> label(count);
   std::size_t unions = 0, collapsed = 0;
   const double min_edge = kShortEdge * diagonal;
   for (std::size_t root = 0; root < count; ++root) {
-    if (parts[root].dropped || find(group, root) != root) continue;
+    if (parts[root].dropped || group.find(root) != root) continue;
     solids.push_back(root);
     label[root] = parts[root].name;
     // Breadth first from the root (neighbours in index order): each member added meets the
@@ -346,12 +331,11 @@ PolygonSoup merge_components_soup(PolygonSoup soup, const std::vector<std::size_
     std::vector<std::vector<PmpPoint>> points(solids.size());
     for (std::size_t s = 0; s < solids.size(); ++s)
       for (const auto v : parts[solids[s]].mesh.vertices()) points[s].push_back(parts[solids[s]].mesh.point(v));
-    std::vector<std::size_t> tree(solids.size());
-    std::iota(tree.begin(), tree.end(), std::size_t(0));
+    UnionFind spanning(solids.size());
     std::vector<ClosestPair> edges;
     for (const ClosestPair& pair : closest_vertex_pairs(points)) {
-      if (find(tree, pair.a) == find(tree, pair.b)) continue;
-      join(tree, pair.a, pair.b);
+      if (spanning.find(pair.a) == spanning.find(pair.b)) continue;
+      spanning.unite(pair.a, pair.b);
       edges.push_back(pair);
     }
     for (const ClosestPair& e : edges)  // refuse before any boolean work
@@ -361,8 +345,8 @@ PolygonSoup merge_components_soup(PolygonSoup soup, const std::vector<std::size_
                         " of the bounding-box diagonal), above max_gap=" + format_param_value(max_gap) +
                         ": bridging objects that far apart changes the shape too much; use policy largest (or raise "
                         "max_gap)");
-    // Solid s's current mesh lives in parts[solids[find(tree, s)]]; in the end all in solids[0].
-    std::iota(tree.begin(), tree.end(), std::size_t(0));
+    // Solid s's current mesh lives in parts[solids[tree.find(s)]]; in the end all in solids[0].
+    UnionFind tree(solids.size());
     for (const ClosestPair& e : edges) {
       const double radius = std::max(e.gap, bridge_radius);
       std::vector<PmpPoint> hull_points = points_near(points[e.a], e.p, radius, kMinBridgeSide);
@@ -370,7 +354,7 @@ PolygonSoup merge_components_soup(PolygonSoup soup, const std::vector<std::size_
       const std::vector<PmpPoint> near_b = points_near(points[e.b], e.q, radius, kMinBridgeSide);
       hull_points.insert(hull_points.end(), near_b.begin(), near_b.end());
       const std::string what = label[solids[e.a]] + " and " + label[solids[e.b]];
-      const std::size_t root_a = find(tree, e.a), root_b = find(tree, e.b);
+      const std::size_t root_a = tree.find(e.a), root_b = tree.find(e.b);
       PmpMesh& side_a = parts[solids[root_a]].mesh;
       PmpMesh& side_b = parts[solids[root_b]].mesh;
       const long genus_sides = genus_of(side_a) + genus_of(side_b);
@@ -404,7 +388,7 @@ PolygonSoup merge_components_soup(PolygonSoup soup, const std::vector<std::size_
         note = (note.empty() ? "" : note + ": ") + "bridged " + what + " by a tube between their nearest triangles (" +
                gap_text + "; a connected sum, genus kept)";
       }
-      const auto [kept, absorbed] = join(tree, e.a, e.b);
+      const auto [kept, absorbed] = tree.unite(e.a, e.b);
       parts[solids[absorbed]].mesh.clear();
       parts[solids[kept]].mesh = std::move(bridge);
       ++bridges;

@@ -21,6 +21,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/union_find.hpp"
 #include "preprocess/steps.hpp"
 
 namespace sfx::detail {
@@ -89,19 +90,6 @@ std::vector<VertexId> merge_map(const std::vector<Vec3>& vertices, double tolera
   }
   return rep;
 }
-
-class UnionFind {
- public:
-  explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), std::size_t(0)); }
-  std::size_t find(std::size_t x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  void unite(std::size_t a, std::size_t b) { parent_[find(a)] = find(b); }
-
- private:
-  std::vector<std::size_t> parent_;
-};
 
 // True if `after` (same vertex cycle up to rotation or reversal) runs the other way round.
 bool reversed(const std::vector<VertexId>& before, const std::vector<VertexId>& after) {

@@ -1,5 +1,6 @@
-// The step registry (names, docs, schemas), the driver that runs the steps in order with a report
+// The driver that runs the steps in order with a report
 // per step, and the load/build wrappers whose validation errors name the step that could help.
+// The step catalogue (names, docs, schemas) is in catalogue.cpp.
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -13,85 +14,6 @@
 
 namespace sfx {
 namespace {
-
-using Spec = ParamSpec;
-
-std::vector<PreprocessStepInfo> make_steps() {
-  std::vector<PreprocessStepInfo> steps;
-  steps.push_back(
-      {"from-points",
-       "oriented point cloud (x y z nx ny nz) -> closed surface by CGAL's Poisson surface reconstruction; the "
-       "largest connected component of the result is kept",
-       {Spec::integer("spacing_neighbors", 6, 1, 100,
-                      "neighbours used for the average point spacing, the unit of radius and distance"),
-        Spec::real("angle", 20.0, 1.0, 30.0, "surface mesher: minimum triangle angle, degrees"),
-        Spec::real("radius", 30.0, 0.1, 1000.0, "surface mesher: maximum triangle size, in average spacings"),
-        Spec::real("distance", 0.375, 0.01, 10.0,
-                   "surface mesher: maximum distance to the implicit surface, in average spacings"),
-        Spec::boolean("keep_largest", true, "keep only the largest connected component of the reconstruction")}});
-  steps.push_back(
-      {"orient",
-       "polygon soup -> consistently oriented manifold soup: merges vertices closer than merge_tolerance, removes "
-       "degenerate and duplicate faces and unused vertices, orients with CGAL's orient_polygon_soup (vertices on "
-       "non-manifold edges are duplicated) and turns every closed component outward. Alias: from-soup",
-       {Spec::real("merge_tolerance", 1e-6, 0.0, 0.1,
-                   "vertices closer than this fraction of the bounding-box diagonal are merged; 0 (or below "
-                   "1e-15) merges only identical coordinates"),
-        Spec::boolean("remove_duplicate_faces", true, "faces over the same vertex set as an earlier face are removed"),
-        Spec::boolean("outward", true, "flip every component whose enclosed signed volume is negative")}});
-  steps.push_back({"stitch",
-                   "merges boundary edges whose end points coincide (CGAL stitch_borders), e.g. seams of separately "
-                   "modelled patches",
-                   {}});
-  steps.push_back(
-      {"fill-holes",
-       "triangulates, refines and fairs every boundary loop within both limits (CGAL "
-       "triangulate_refine_and_fair_hole); larger holes are left open and reported",
-       {Spec::integer("max_hole_edges", 1000, 3, 1000000, "holes with more boundary edges are left open"),
-        Spec::real("max_hole_diameter", 0.25, 0.0, 10.0,
-                   "holes whose loop bounding-box diagonal exceeds this fraction of the mesh's are left open"),
-        Spec::boolean("fair", true, "fair the patch (smooth continuation of the surround); off: flat refined patch"),
-        Spec::integer("fairing_continuity", 1, 0, 2, "0: C0 (membrane), 1: C1 (tangent), 2: C2 (curvature)"),
-        Spec::real("density", std::sqrt(2.0), 0.1, 10.0,
-                   "refinement density factor: larger values give more (smaller) patch triangles")}});
-  steps.push_back(
-      {"components",
-       "several connected components (through shared vertices): keep the largest, refuse the model, or merge "
-       "them into one solid (merge-by-hull: every component must be closed; shells inside another component are "
-       "dropped, components whose surfaces intersect are united by CGAL corefinement, and the remaining ones are "
-       "joined along the minimum spanning tree of their closest-vertex gaps by the convex hull of the vertices "
-       "near each gap; a hull that spans a loop of the surface changes the genus, which the report says)",
-       {Spec::choice("policy", "largest", {"largest", "merge-by-hull", "error"},
-                     "largest: drop all but the largest component; merge-by-hull: one solid from all of them; "
-                     "error: refuse the model"),
-        Spec::choice("by", "area", {"area", "faces"}, "what 'largest' measures"),
-        Spec::real("bridge_radius", 0.02, 0.0, 1.0,
-                   "merge-by-hull: a bridge takes the vertices of both sides within max(gap, bridge_radius) of "
-                   "the gap's end points (at least the 10 nearest per side); fraction of the bounding-box diagonal"),
-        Spec::choice("bridge", "hull", {"hull", "tube"},
-                     "merge-by-hull: hull = the convex hull of the vertices near the gap, united with both sides "
-                     "(falls back to a tube when a side intersects itself, which blocks the union); tube = a thin "
-                     "tube between the two nearest triangles (a connected sum: no boolean operation, genus kept)"),
-        Spec::real("max_gap", 0.1, 0.0, 10.0,
-                   "merge-by-hull: components farther apart than this fraction of the bounding-box diagonal are "
-                   "refused (use policy largest)")}});
-  steps.push_back(
-      {"remesh",
-       "isotropic remeshing (CGAL PMP) to a target edge length or face count",
-       {Spec::real("target_edge_length", 0.0, 0.0, 1.0,
-                   "target edge length as a fraction of the bounding-box diagonal; 0: from target_faces, or the "
-                   "current mean edge length"),
-        Spec::integer("target_faces", 0, 0, 100000000,
-                      "approximate face count wanted (used when target_edge_length is 0); 0: keep the resolution"),
-        Spec::integer("iterations", 3, 1, 50, "remeshing iterations")}});
-  steps.push_back(
-      {"simplify",
-       "quadric edge collapse (OpenMesh decimater, normal flips refused) to a vertex fraction or a face budget; "
-       "the paper's robustness test (§7.2) keeps 10% of the vertices",
-       {Spec::real("vertex_fraction", 0.1, 0.0, 1.0, "fraction of the vertices kept (used when target_faces is 0)"),
-        Spec::integer("target_faces", 0, 0, 100000000, "face budget; 0: use vertex_fraction")}});
-  return steps;
-}
 
 // Fills parameters the caller left out with the schema's defaults; refuses undeclared ones.
 Params complete(const PreprocessStepInfo& info, const Params& given, const std::string& context) {
@@ -199,18 +121,6 @@ std::string remedies(const MeshValidation& check, const std::vector<PreprocessSt
 }
 
 }  // namespace
-
-const std::vector<PreprocessStepInfo>& preprocess_steps() {
-  static const std::vector<PreprocessStepInfo> steps = make_steps();
-  return steps;
-}
-
-const PreprocessStepInfo* find_preprocess_step(const std::string& name) {
-  const std::string key = name == "from-soup" ? std::string("orient") : name;
-  for (const auto& info : preprocess_steps())
-    if (info.name == key) return &info;
-  return nullptr;
-}
 
 PolygonSoup preprocess(PolygonSoup soup, const std::vector<PreprocessStep>& steps, PreprocessReport* report) {
   for (std::size_t i = 0; i < steps.size(); ++i) {
