@@ -3,6 +3,7 @@
 
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
 #include <sfx/error.hpp>
 
@@ -19,6 +20,12 @@ PmpMesh soup_to_cgal(const PolygonSoup& soup, const std::string& context) {
   for (const Vec3& p : soup.vertices) points.emplace_back(p.x, p.y, p.z);
   PmpMesh mesh;
   PMP::polygon_soup_to_polygon_mesh(points, soup.faces, mesh);
+  return mesh;
+}
+
+PmpMesh soup_to_triangle_mesh(const PolygonSoup& soup, const std::string& context) {
+  PmpMesh mesh = soup_to_cgal(soup, context);
+  if (!CGAL::is_triangle_mesh(mesh)) CGAL::Polygon_mesh_processing::triangulate_faces(mesh);
   return mesh;
 }
 

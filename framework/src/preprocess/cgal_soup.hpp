@@ -17,6 +17,9 @@ using PmpMesh = CGAL::Surface_mesh<PmpKernel::Point_3>;
 // is not an oriented polygon mesh (non-manifold or inconsistently oriented): `orient` fixes that.
 PmpMesh soup_to_cgal(const PolygonSoup& soup, const std::string& context);
 
+// soup_to_cgal, then polygons split into triangles (what the PMP steps work on).
+PmpMesh soup_to_triangle_mesh(const PolygonSoup& soup, const std::string& context);
+
 // Back to a soup (removed elements skipped, vertices renumbered); source kept, line numbers dropped.
 PolygonSoup cgal_to_soup(const PmpMesh& mesh, const std::string& source);
 

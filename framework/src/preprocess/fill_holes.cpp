@@ -7,7 +7,6 @@
 #define CGAL_EIGEN3_ENABLED 1  // fairing's default sparse solver is Eigen (linked by libsfx)
 
 #include <CGAL/Polygon_mesh_processing/border.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 
 #include <algorithm>
@@ -25,8 +24,7 @@ PolygonSoup fill_holes_soup(PolygonSoup soup, const Params& params, StepReport& 
   namespace PMP = CGAL::Polygon_mesh_processing;
   const std::string context = step_context(soup, "fill-holes");
   require_mesh_soup(soup, context);
-  PmpMesh mesh = soup_to_cgal(soup, context);
-  if (!CGAL::is_triangle_mesh(mesh)) PMP::triangulate_faces(mesh);
+  PmpMesh mesh = soup_to_triangle_mesh(soup, context);
   const double diagonal = bbox_diagonal(soup.vertices);
   const auto max_edges = static_cast<std::size_t>(params.get_int("max_hole_edges"));
   const double max_diameter = params.get_real("max_hole_diameter") * diagonal;

@@ -20,7 +20,6 @@
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/intersection.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 
@@ -241,12 +240,11 @@ PolygonSoup merge_components_soup(PolygonSoup soup, const std::vector<std::size_
     part.name = "component " + std::to_string(c + 1) + " (" + std::to_string(part.piece.faces.size()) +
                 " faces from face " + std::to_string(first_face[c]) + ")";
     part.piece.source = soup.source;
-    part.mesh = soup_to_cgal(part.piece, context + part.name + ": ");
+    part.mesh = soup_to_triangle_mesh(part.piece, context + part.name + ": ");
     if (const std::size_t borders = border_edge_count(part.mesh))
       throw MeshError(context + part.name + " is not closed (" + std::to_string(borders) +
                       " boundary edges): policy merge-by-hull unites solids, so every component must be closed; run "
                       "fill-holes before components (or use policy largest)");
-    if (!CGAL::is_triangle_mesh(part.mesh)) PMP::triangulate_faces(part.mesh);
     part.volume6 = signed_volume6(part.piece);
     const double extent = bbox_diagonal(part.piece.vertices);
     if (!(std::abs(part.volume6) > 1e-12 * extent * extent * extent))
@@ -281,8 +279,7 @@ PolygonSoup merge_components_soup(PolygonSoup soup, const std::vector<std::size_
   for (Part& part : parts) {
     if (part.dropped || part.volume6 > 0) continue;
     for (auto& face : part.piece.faces) std::reverse(face.begin(), face.end());
-    part.mesh = soup_to_cgal(part.piece, context + part.name + ": ");
-    if (!CGAL::is_triangle_mesh(part.mesh)) PMP::triangulate_faces(part.mesh);
+    part.mesh = soup_to_triangle_mesh(part.piece, context + part.name + ": ");
     ++reoriented;
     report.notes.push_back(part.name + " was oriented inward: reversed");
   }

@@ -4,7 +4,6 @@
 // area with target_faces faces (F ~ area / (sqrt(3)/4 L^2)), else the current mean edge length.
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
 #include <cmath>
 #include <sfx/error.hpp>
@@ -18,8 +17,7 @@ PolygonSoup remesh_soup(PolygonSoup soup, const Params& params, StepReport& repo
   namespace PMP = CGAL::Polygon_mesh_processing;
   const std::string context = step_context(soup, "remesh");
   require_mesh_soup(soup, context);
-  PmpMesh mesh = soup_to_cgal(soup, context);
-  if (!CGAL::is_triangle_mesh(mesh)) PMP::triangulate_faces(mesh);
+  PmpMesh mesh = soup_to_triangle_mesh(soup, context);
   const double diagonal = bbox_diagonal(soup.vertices);
   double length = params.get_real("target_edge_length") * diagonal;
   const auto target_faces = params.get_int("target_faces");
