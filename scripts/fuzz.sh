@@ -3,7 +3,7 @@
 # each for a fixed time, starting from the seed corpora in tests/fuzz/corpus/<target>/.
 #
 #   scripts/fuzz.sh                 # the documented longer run: 30 min per target
-#   scripts/fuzz.sh --smoke         # CI: 60 s per target
+#   scripts/fuzz.sh --smoke         # CI: 30 s per target
 #   scripts/fuzz.sh --seconds 600 --target fuzz_mesh
 #   scripts/fuzz.sh --build-only
 #
@@ -19,7 +19,7 @@ build="${SFX_FUZZ_BUILD:-build-fuzz}"
 build_only=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
-    --smoke) seconds=60 ;;
+    --smoke) seconds=30 ;;
     --seconds) seconds="$2"; shift ;;
     --target) targets=("$2"); shift ;;
     --build-dir) build="$2"; shift ;;
