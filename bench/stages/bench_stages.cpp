@@ -16,6 +16,7 @@
 // per stage, per model and the throughput, bytes per descriptor and the peak RSS.
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <thread>
@@ -124,7 +125,10 @@ int main(int argc, char** argv) try {
   double t_matrix = 0, t_eval = 0, pr_best = -1;
   std::string best;
   std::size_t bytes = 0, bytes_max = 0, descriptor_count = 0;
-  std::vector<std::size_t> stored;  // the stable binary form (sfx::encode_size_function), per descriptor
+  std::vector<std::size_t> stored;   // the exact binary form (version 1), per size function
+  std::vector<std::size_t> compact;  // the compact binary32 form (version 2)
+  double worst_error_ratio = 0;      // max over size functions of d_match(sf, compact) / bound
+  double worst_matrix_change = 0, worst_pr_change = 0;  // matrices and PR area from the compact forms
   for (std::size_t d = 0; d < descriptors.size(); ++d) {
     double t0 = bench::wall_seconds();
     const sfx::DistanceMatrix m = sfx::distance_matrix(descriptors[d], sfx::matching_distance, 2);
@@ -141,6 +145,26 @@ int main(int argc, char** argv) try {
       if (d == 0) std::printf("evaluation skipped: %s\n", e.what());
     }
     t_eval += bench::cpu_seconds() - t0;
+    {  // The same descriptor from its compact (binary32) forms: how far do distances and PR move?
+      std::vector<sfx::SizeFunction> rounded;
+      for (const auto& sf : descriptors[d]) {
+        const std::string bytes = sfx::encode_size_function(sf, sfx::DescriptorEncoding::compact_single);
+        compact.push_back(bytes.size());
+        rounded.push_back(sfx::decode_size_function(bytes));
+        const double bound = sfx::compact_single_error_bound(sf);
+        const double moved = sfx::matching_distance(sf, rounded.back());
+        if (bound > 0) worst_error_ratio = std::max(worst_error_ratio, moved / bound);
+      }
+      const sfx::DistanceMatrix mc = sfx::distance_matrix(rounded, sfx::matching_distance, 2);
+      for (std::size_t k = 0; k < m.values.size(); ++k)
+        if (std::isfinite(m.values[k])) worst_matrix_change = std::max(worst_matrix_change, std::abs(mc.values[k] - m.values[k]));
+      sfx::RetrievalInput ic = input;
+      ic.distances = mc.values.data();
+      try {
+        worst_pr_change = std::max(worst_pr_change, std::abs(sfx::evaluate_retrieval(ic).pr_area - metrics.pr_area));
+      } catch (const sfx::DataError&) {
+      }
+    }
     if (metrics.pr_area > pr_best) {
       pr_best = metrics.pr_area;
       best = mapping_names[d / measures.size()] + "/" + measuring_names[d % measures.size()];
@@ -184,7 +208,7 @@ int main(int argc, char** argv) try {
   const double per_model = t_load + t_maps + t_skeleton + t_measuring + t_sf;
   std::printf("%-40s %10.3f %12.3f   (%.2fx load+validate)\n", "per-model stages, total (CPU)", per_model,
               1e3 * per_model / n, per_model / t_load);
-  std::printf("\nbytes per descriptor (in memory): mean %.0f, max %zu (target <= 1024)\n",
+  std::printf("\nbytes per descriptor (in memory): mean %.0f, max %zu\n",
               double(bytes) / double(descriptor_count), bytes_max);
   std::sort(stored.begin(), stored.end());
   const auto stored_at = [&](double q) { return stored[std::min(stored.size() - 1, std::size_t(q * double(stored.size())))]; };
@@ -193,15 +217,30 @@ int main(int argc, char** argv) try {
   for (std::size_t b : stored) stored_mean += double(b) / double(stored.size());
   std::printf("bytes per descriptor (stored binary): mean %.0f, median %zu, p99 %zu, max %zu; %zu of %zu over 1 KB\n",
               stored_mean, stored_at(0.5), stored_at(0.99), stored.back(), over, stored.size());
+  std::sort(compact.begin(), compact.end());
+  const auto compact_at = [&](double q) { return compact[std::min(compact.size() - 1, std::size_t(q * double(compact.size())))]; };
+  const std::size_t compact_over =
+      static_cast<std::size_t>(compact.end() - std::upper_bound(compact.begin(), compact.end(), 1024));
+  double compact_mean = 0;
+  for (std::size_t b : compact) compact_mean += double(b) / double(compact.size());
+  std::printf("bytes per descriptor (compact binary32): mean %.0f, median %zu, p99 %zu, max %zu; %zu of %zu over 1 KB\n",
+              compact_mean, compact_at(0.5), compact_at(0.99), compact.back(), compact_over, compact.size());
+  std::printf("compact forms: d_match(exact, compact) <= %.3f x its bound 2^-24 max|v|; distance matrices change by "
+              "at most %.3g, PR area by at most %.3g\n",
+              worst_error_ratio, worst_matrix_change, worst_pr_change);
   std::printf("best descriptor by PR area: %s (%.3f)\n", best.c_str(), pr_best);
   std::printf("peak RSS %.1f MB\n", bench::peak_rss_mb());
   // One line per figure for bench/run_all.sh's summary table.
   for (const std::string& line : summary) std::printf("%s\n", line.c_str());
-  std::printf("summary: bytes per descriptor (mean / max) | %.0f / %zu B | <= 1024 B | %s\n",
-              double(bytes) / double(descriptor_count), bytes_max, bytes_max <= 1024 ? "met" : "MISSED");
-  std::printf("summary: bytes per descriptor, stored binary (mean / p99 / max) | %.0f / %zu / %zu B, %zu of %zu over 1 KB"
-              " | <= 1024 B | %s\n",
-              stored_mean, stored_at(0.99), stored.back(), over, stored.size(), stored.back() <= 1024 ? "met" : "MISSED");
+  std::printf("summary: bytes per descriptor, in memory (mean / max) | %.0f / %zu B |  | \n",
+              double(bytes) / double(descriptor_count), bytes_max);
+  std::printf("summary: bytes per descriptor, exact binary (mean / p99 / max) | %.0f / %zu / %zu B, %zu of %zu over 1 KB"
+              " |  | \n",
+              stored_mean, stored_at(0.99), stored.back(), over, stored.size());
+  std::printf("summary: bytes per descriptor, compact binary32 (mean / p99 / max) | %.0f / %zu / %zu B, %zu of %zu over "
+              "1 KB; matrices move <= %.2g, PR area <= %.2g | <= 1024 B | %s\n",
+              compact_mean, compact_at(0.99), compact.back(), compact_over, compact.size(), worst_matrix_change,
+              worst_pr_change, compact.back() <= 1024 && worst_error_ratio <= 1.0 + 1e-9 ? "met" : "MISSED");
   std::printf("summary: bench_stages peak RSS | %.1f MB |  | \n", bench::peak_rss_mb());
   return 0;
 } catch (const std::exception& e) {

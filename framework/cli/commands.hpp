@@ -17,5 +17,6 @@ int plugins_command(const std::vector<std::string>& args);
 int skeleton_command(const std::vector<std::string>& args);
 int synth_command(const std::vector<std::string>& args);
 int preprocess_command(const std::vector<std::string>& args);
+int diagram_command(const std::vector<std::string>& args);
 
 }  // namespace sfx::cli

@@ -29,6 +29,8 @@ const char* const kUsage =
     "                           repair a mesh, polygon soup or point cloud into a closed 2-manifold\n"
     "  synth --out DIR [--per-class N] [--seed S] [--faces F]\n"
     "                           generate the project's own classed shapes (closed manifolds)\n"
+    "  diagram FILE [--to text|exact|compact] [--out FILE] [--info]\n"
+    "                           show a size function (text or .sfxd) or convert it between forms\n"
     "  help [COMMAND]           show help for a command\n"
     "\n"
     "options:\n"
@@ -73,6 +75,7 @@ int main(int argc, char** argv) {
     if (command == "skeleton") return sfx::cli::skeleton_command(rest);
     if (command == "synth") return sfx::cli::synth_command(rest);
     if (command == "preprocess") return sfx::cli::preprocess_command(rest);
+    if (command == "diagram") return sfx::cli::diagram_command(rest);
     std::cerr << "sfx: unknown command '" << command << "' (try `sfx help`)\n";
     return 2;
   } catch (const po::error& e) {

@@ -60,6 +60,16 @@ std::string command_help(const std::string& command) {
     }
     return out;
   }
+  if (command == "diagram")
+    return "usage: sfx diagram FILE [--to text|exact|compact|compact-exact] [--out FILE] [--info]\n"
+           "  Reads a size function, as diagram text (`birth death` per line, `inf` for cornerlines; what\n"
+           "  output.diagrams writes, GUDHI and Hera read) or as an .sfxd binary descriptor (output.binary_diagrams),\n"
+           "  and prints it as text, or writes it to --out in the form --to names:\n"
+           "    exact          binary version 1, binary64, lossless (20 bytes per cornerpoint)\n"
+           "    compact-exact  binary version 2, binary64, lossless (17 bytes per cornerpoint)\n"
+           "    compact        binary version 2, binary32 (9 bytes per cornerpoint); every value rounded to the\n"
+           "                   nearest float, so no point moves more than 2^-24 of the largest value\n"
+           "  --info prints the form found, the counts, the sizes of both binary forms and that bound.\n";
   if (command == "synth")
     return "usage: sfx synth --out DIR [--per-class N] [--seed S] [--faces F]\n"
            "  Generates closed 2-manifold meshes in classes (biped, fourleg, cup, glasses, teddy, part) with\n"

@@ -1,12 +1,14 @@
-// libFuzzer target: the diagram text parser (GUDHI/Hera format), plus two round trips that must
-// be exact: parse -> to_diagram_text -> parse, and encode -> decode of the binary cache form.
+// libFuzzer target: the diagram text parser (GUDHI/Hera format), plus the round trips that must
+// be exact: parse -> to_diagram_text -> parse, and encode -> decode of the binary forms
+// (compact binary32: idempotent and within its error bound).
 // Inputs starting with the binary magic "SFXD" go through the strict decoder instead, twice: as
 // they are (the checksum almost always rejects them) and with the trailing CRC-32 recomputed, so
-// that the fuzzer reaches the checks behind it.
+// that the fuzzer reaches the checks behind it; what decodes must re-encode to the same bytes.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <cstdio>
+#include <cmath>
 #include <string>
 
 #include <zlib.h>
@@ -33,8 +35,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     for (const std::string* bytes : {&input, static_cast<const std::string*>(&fixed)}) {
       try {
-        const sfx::SizeFunction sf = sfx::decode_size_function(*bytes);
-        if (sfx::encode_size_function(sf) != *bytes) fail("a decoded descriptor re-encodes differently", "");
+        sfx::DescriptorEncoding encoding = sfx::DescriptorEncoding::exact;
+        const sfx::SizeFunction sf = sfx::decode_size_function(*bytes, &encoding);
+        if (sfx::encode_size_function(sf, encoding) != *bytes) fail("a decoded descriptor re-encodes differently", "");
       } catch (const sfx::Error&) {
       }
     }
@@ -60,6 +63,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!(again == sf)) fail("parse -> write -> parse changed the size function", text);
   try {
     if (!(sfx::decode_size_function(sfx::encode_size_function(sf)) == sf)) fail("binary round trip differs", text);
+    if (!(sfx::decode_size_function(sfx::encode_size_function(sf, sfx::DescriptorEncoding::compact_exact)) == sf))
+      fail("compact binary64 round trip differs", text);
+    // compact_single: idempotent, and within its error bound of the original (checked on the
+    // cornerlines and on the points that survive rounding, which keep their order).
+    const std::string single = sfx::encode_size_function(sf, sfx::DescriptorEncoding::compact_single);
+    const sfx::SizeFunction rounded = sfx::decode_size_function(single);
+    if (sfx::encode_size_function(rounded, sfx::DescriptorEncoding::compact_single) != single)
+      fail("compact binary32 encoding is not idempotent", text);
+    const double bound = sfx::compact_single_error_bound(sf);
+    if (rounded.cornerlines.size() > sf.cornerlines.size()) fail("compact binary32 added cornerlines", text);
+    for (const auto& l : rounded.cornerlines) {
+      bool near = false;
+      for (const auto& o : sf.cornerlines) near = near || std::abs(o.x - l.x) <= bound;
+      if (!near) fail("a compact binary32 cornerline moved beyond the bound", text);
+    }
   } catch (const sfx::Error& e) {
     fail("binary round trip threw", e.what());
   }

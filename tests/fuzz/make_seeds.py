@@ -229,6 +229,14 @@ def main():
     import zlib
     body = b"SFXD" + struct.pack("<HHII", 1, 0, 1, 1) + struct.pack("<ddI", 0.0, 1.0, 2) + struct.pack("<dI", 0.0, 1)
     write("fuzz_diagram", "binary.sfxd", body + struct.pack("<I", zlib.crc32(body)))
+    # The same in version 2, binary32 (flag 1) and binary64 (flag 0); multiplicity 300 takes a
+    # two-byte varint.
+    body = b"SFXD" + struct.pack("<HH", 2, 1) + bytes([1, 1]) + struct.pack("<ff", 0.0, 1.0) + bytes([0xAC, 0x02]) \
+        + struct.pack("<f", 0.0) + bytes([1])
+    write("fuzz_diagram", "compact-single.sfxd", body + struct.pack("<I", zlib.crc32(body)))
+    body = b"SFXD" + struct.pack("<HH", 2, 0) + bytes([1, 1]) + struct.pack("<dd", 0.0, 1.0) + bytes([2]) \
+        + struct.pack("<d", 0.0) + bytes([1])
+    write("fuzz_diagram", "compact-exact.sfxd", body + struct.pack("<I", zlib.crc32(body)))
 
 
 if __name__ == "__main__":

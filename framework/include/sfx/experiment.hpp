@@ -100,6 +100,9 @@ struct OutputConfig {
   bool report = true;
   bool matrices = true;
   bool diagrams = true;
+  // diagrams/<descriptor>/<model>.sfxd in this binary form (sfx/diagram_io.hpp): "exact"
+  // (version 1), "compact" (version 2, binary32, within compact_single_error_bound) or "" (none).
+  std::string binary_diagrams;
 };
 
 // What the descriptor cache keeps besides size functions (always kept). A skeletal graph of a

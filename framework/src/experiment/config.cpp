@@ -436,11 +436,22 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
   {
     ex.output.dir = (base / "results" / ex.name).lexically_normal().string();
     if (const auto o = root["output"]) {
-      P.check_keys(o, {"dir", "report", "matrices", "diagrams"}, "output");
+      P.check_keys(o, {"dir", "report", "matrices", "diagrams", "binary_diagrams"}, "output");
       if (o["dir"]) ex.output.dir = P.path(o["dir"], "output.dir", base);
       if (o["report"]) ex.output.report = P.boolean(o["report"], "output.report");
       if (o["matrices"]) ex.output.matrices = P.boolean(o["matrices"], "output.matrices");
       if (o["diagrams"]) ex.output.diagrams = P.boolean(o["diagrams"], "output.diagrams");
+      if (const auto b = o["binary_diagrams"]) {
+        static const std::vector<std::string> forms = {"exact", "compact", "none"};
+        const std::string form = P.name(b, "output.binary_diagrams");
+        if (std::find(forms.begin(), forms.end(), form) == forms.end()) {
+          auto close = closest_names(form, forms);
+          P.fail(b, "unknown output.binary_diagrams '" + form + "'" +
+                        (close.empty() ? "" : "; did you mean '" + close.front() + "'?") +
+                        " (valid: exact = lossless binary64, compact = binary32 under 1 KB, none)");
+        }
+        ex.output.binary_diagrams = form == "none" ? "" : form;
+      }
     }
   }
 

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -205,11 +206,16 @@ ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<s
 
   ojson descriptors = ojson::array();
   for (const auto& d : r.descriptors) {
-    std::size_t points = 0, lines = 0, bytes = 0;
+    std::size_t points = 0, lines = 0, bytes = 0, max_bytes = 0, compact = 0, max_compact = 0;
     for (const auto& sf : d.size_functions) {
       for (const auto& p : sf.cornerpoints) points += p.multiplicity;
       for (const auto& l : sf.cornerlines) lines += l.multiplicity;
-      bytes += encode_size_function(sf).size();
+      const std::size_t exact_size = encode_size_function(sf).size();
+      const std::size_t compact_size = encode_size_function(sf, DescriptorEncoding::compact_single).size();
+      bytes += exact_size;
+      compact += compact_size;
+      max_bytes = std::max(max_bytes, exact_size);
+      max_compact = std::max(max_compact, compact_size);
     }
     const double nm = d.size_functions.empty() ? 1.0 : static_cast<double>(d.size_functions.size());
     descriptors.push_back({{"id", d.descriptor.id()},
@@ -220,6 +226,9 @@ ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<s
                            {"mean_cornerpoints", points / nm},
                            {"mean_cornerlines", lines / nm},
                            {"mean_descriptor_bytes", bytes / nm},
+                           {"max_descriptor_bytes", max_bytes},
+                           {"mean_compact_descriptor_bytes", compact / nm},
+                           {"max_compact_descriptor_bytes", max_compact},
                            {"metrics", metrics_json(d.metrics, ds)}});
   }
   j["descriptors"] = descriptors;
@@ -378,6 +387,19 @@ void write_outputs(const Experiment& ex, const RunResult& r, const std::vector<s
         std::string name = fs::path(ds.models[d.models[k]].name).filename().string();
         name = name.substr(0, name.find('.'));
         write_file_atomic((out / "diagrams" / stem / (name + ".txt")).string(), to_diagram_text(d.size_functions[k]));
+      }
+    }
+  }
+  if (!ex.output.binary_diagrams.empty()) {
+    const auto encoding = ex.output.binary_diagrams == "compact" ? DescriptorEncoding::compact_single
+                                                                 : DescriptorEncoding::exact;
+    for (const auto& d : r.descriptors) {
+      const std::string stem = descriptor_file_stem(d.descriptor.id());
+      for (std::size_t k = 0; k < d.models.size(); ++k) {
+        std::string name = fs::path(ds.models[d.models[k]].name).filename().string();
+        name = name.substr(0, name.find('.'));
+        write_file_atomic((out / "diagrams" / stem / (name + ".sfxd")).string(),
+                          encode_size_function(d.size_functions[k], encoding));
       }
     }
   }

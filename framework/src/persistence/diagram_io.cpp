@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <vector>
 
@@ -13,6 +15,8 @@
 
 #include <sfx/error.hpp>
 #include <sfx/persistence.hpp>
+
+#include "experiment/outputs.hpp"  // write_file_atomic
 
 namespace sfx {
 
@@ -110,12 +114,242 @@ std::uint32_t crc32_of(const std::string& bytes, std::size_t length) {
   return static_cast<std::uint32_t>(crc);
 }
 
+void put_f32(std::string& out, float f) {
+  std::uint32_t v;
+  std::memcpy(&v, &f, sizeof v);
+  put_u32(out, v);
+}
+float get_f32(const std::string& in, std::size_t at) {
+  const auto v = static_cast<std::uint32_t>(get_le(in, at, 4));
+  float f;
+  std::memcpy(&f, &v, sizeof f);
+  return f;
+}
+
+// Unsigned LEB128, at most 5 bytes for a u32; the decoder accepts only the shortest form, so
+// that a valid descriptor has exactly one byte sequence.
+void put_varint(std::string& out, std::uint32_t v) {
+  while (v >= 0x80) {
+    out.push_back(static_cast<char>((v & 0x7F) | 0x80));
+    v >>= 7;
+  }
+  out.push_back(static_cast<char>(v));
+}
+
 constexpr char kMagic[4] = {'S', 'F', 'X', 'D'};
-constexpr std::uint16_t kVersion = 1;
-constexpr std::size_t kHeader = 16, kPoint = 20, kLine = 12, kTrailer = 4;
+constexpr std::uint16_t kFixedVersion = 1, kCompactVersion = 2, kNewestVersion = 2;
+constexpr std::uint16_t kBinary32 = 1;  // version 2 flag: values are IEEE binary32
+constexpr std::size_t kHeader = 16, kPoint = 20, kLine = 12, kTrailer = 4, kCompactHeader = 8;
 
 [[noreturn]] void corrupt(const std::string& what) {
   throw DataError("size function descriptor: " + what);
+}
+
+// The nearest binary32 value, as a double. Through a volatile: GCC 12.2 at -O2 deletes the loop
+// `for (auto& p : points) p.x = static_cast<float>(p.x);` as if the conversion were exact.
+double to_binary32(double v) {
+  volatile float f = static_cast<float>(v);
+  return f;
+}
+
+// A value is stored as binary32 only when rounding keeps it a normal float (or zero): then the
+// rounding error is at most 2^-24 |v|. Anything else keeps the whole descriptor in binary64.
+bool fits_binary32(double v) {
+  if (v == 0) return true;
+  const double a = std::abs(v);
+  return a >= static_cast<double>(std::numeric_limits<float>::min()) && std::isfinite(to_binary32(v));
+}
+
+bool all_fit_binary32(const SizeFunction& sf) {
+  for (const auto& p : sf.cornerpoints)
+    if (!fits_binary32(p.x) || !fits_binary32(p.y)) return false;
+  for (const auto& l : sf.cornerlines)
+    if (!fits_binary32(l.x)) return false;
+  return true;
+}
+
+std::string encode_fixed(const SizeFunction& sf) {
+  std::string out;
+  out.reserve(kHeader + kPoint * sf.cornerpoints.size() + kLine * sf.cornerlines.size() + kTrailer);
+  out.append(kMagic, 4);
+  put_u16(out, kFixedVersion);
+  put_u16(out, 0);
+  put_u32(out, static_cast<std::uint32_t>(sf.cornerpoints.size()));
+  put_u32(out, static_cast<std::uint32_t>(sf.cornerlines.size()));
+  for (const auto& p : sf.cornerpoints) {
+    put_f64(out, p.x);
+    put_f64(out, p.y);
+    put_u32(out, p.multiplicity);
+  }
+  for (const auto& l : sf.cornerlines) {
+    put_f64(out, l.x);
+    put_u32(out, l.multiplicity);
+  }
+  put_u32(out, crc32_of(out, out.size()));
+  return out;
+}
+
+std::string encode_compact(const SizeFunction& sf, bool binary32) {
+  const std::size_t width = binary32 ? 4 : 8;
+  std::string out;
+  out.reserve(kCompactHeader + 10 + (2 * width + 1) * sf.cornerpoints.size() + (width + 1) * sf.cornerlines.size() +
+              kTrailer);
+  out.append(kMagic, 4);
+  put_u16(out, kCompactVersion);
+  put_u16(out, binary32 ? kBinary32 : 0);
+  put_varint(out, static_cast<std::uint32_t>(sf.cornerpoints.size()));
+  put_varint(out, static_cast<std::uint32_t>(sf.cornerlines.size()));
+  auto value = [&](double v) { binary32 ? put_f32(out, static_cast<float>(v)) : put_f64(out, v); };
+  for (const auto& p : sf.cornerpoints) {
+    value(p.x);
+    value(p.y);
+    put_varint(out, p.multiplicity);
+  }
+  for (const auto& l : sf.cornerlines) {
+    value(l.x);
+    put_varint(out, l.multiplicity);
+  }
+  put_u32(out, crc32_of(out, out.size()));
+  return out;
+}
+
+// Reads the fields of a version-2 body between kCompactHeader and the trailer; `end` is where
+// the trailer starts. Running out of bytes is reported as truncation.
+class CompactReader {
+ public:
+  CompactReader(const std::string& bytes, std::size_t end, bool binary32)
+      : bytes_(bytes), end_(end), binary32_(binary32) {}
+  std::size_t position() const { return at_; }
+
+  std::uint32_t varint(const char* what) {
+    std::uint64_t v = 0;
+    for (int shift = 0;; shift += 7) {
+      need(1, what);
+      const auto byte = static_cast<unsigned char>(bytes_[at_++]);
+      v |= std::uint64_t(byte & 0x7F) << shift;
+      if (!(byte & 0x80)) {
+        if (shift > 0 && byte == 0) corrupt(std::string(what) + " is not in its shortest encoding");
+        break;
+      }
+      if (shift == 28) corrupt(std::string(what) + " does not fit 32 bits");
+    }
+    if (v > std::numeric_limits<std::uint32_t>::max()) corrupt(std::string(what) + " does not fit 32 bits");
+    return static_cast<std::uint32_t>(v);
+  }
+
+  double value(const char* what) {
+    if (!binary32_) {
+      need(8, what);
+      const double d = get_f64(bytes_, at_);
+      at_ += 8;
+      return d;
+    }
+    need(4, what);
+    const float f = get_f32(bytes_, at_);
+    at_ += 4;
+    if (std::fpclassify(f) == FP_SUBNORMAL)
+      corrupt(std::string(what) + " is a subnormal binary32 value (the encoder stores such descriptors in binary64)");
+    return static_cast<double>(f);
+  }
+
+ private:
+  void need(std::size_t n, const char* what) {
+    if (end_ - at_ < n) corrupt(std::string("truncated in ") + what);
+  }
+  const std::string& bytes_;
+  std::size_t end_, at_ = kCompactHeader;
+  bool binary32_;
+};
+
+// The checks every decoded descriptor passes, whatever its version.
+void check_canonical(const SizeFunction& sf) {
+  for (std::size_t i = 0; i < sf.cornerpoints.size(); ++i) {
+    const Cornerpoint& p = sf.cornerpoints[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !(p.x < p.y))
+      corrupt("cornerpoint " + std::to_string(i) + " is (" + show(p.x) + ", " + show(p.y) +
+              "), expected finite x < y");
+    if (p.multiplicity == 0) corrupt("cornerpoint " + std::to_string(i) + " has multiplicity 0");
+    if (i > 0) {
+      const auto& q = sf.cornerpoints[i - 1];
+      if (!(q.x < p.x || (q.x == p.x && q.y < p.y)))
+        corrupt("cornerpoint " + std::to_string(i) + " is out of canonical order");
+    }
+  }
+  for (std::size_t i = 0; i < sf.cornerlines.size(); ++i) {
+    const Cornerline& l = sf.cornerlines[i];
+    if (!std::isfinite(l.x)) corrupt("cornerline " + std::to_string(i) + " is at x = " + show(l.x));
+    if (l.multiplicity == 0) corrupt("cornerline " + std::to_string(i) + " has multiplicity 0");
+    if (i > 0 && !(sf.cornerlines[i - 1].x < l.x))
+      corrupt("cornerline " + std::to_string(i) + " is out of canonical order");
+  }
+}
+
+SizeFunction decode_fixed(const std::string& bytes) {
+  const auto flags = static_cast<std::uint16_t>(get_le(bytes, 6, 2));
+  if (flags != 0) corrupt("unknown flags " + std::to_string(flags) + " (expected 0)");
+  if (bytes.size() < kHeader + kTrailer)
+    corrupt("truncated: " + std::to_string(bytes.size()) + " bytes, the smallest valid version-1 descriptor has " +
+            std::to_string(kHeader + kTrailer));
+  const std::uint64_t points = get_le(bytes, 8, 4), lines = get_le(bytes, 12, 4);
+  const std::uint64_t expected = kHeader + kPoint * points + kLine * lines + kTrailer;
+  if (bytes.size() != expected)
+    corrupt(std::string(bytes.size() < expected ? "truncated" : "trailing bytes") + ": header announces " +
+            std::to_string(points) + " cornerpoints and " + std::to_string(lines) + " cornerlines (" +
+            std::to_string(expected) + " bytes), found " + std::to_string(bytes.size()) + " bytes");
+  const std::size_t crc_at = bytes.size() - kTrailer;
+  const auto stored_crc = static_cast<std::uint32_t>(get_le(bytes, crc_at, 4));
+  if (stored_crc != crc32_of(bytes, crc_at)) corrupt("checksum mismatch: the data is corrupt");
+
+  SizeFunction sf;
+  sf.cornerpoints.resize(points);
+  sf.cornerlines.resize(lines);
+  std::size_t at = kHeader;
+  for (std::size_t i = 0; i < points; ++i, at += kPoint)
+    sf.cornerpoints[i] = {get_f64(bytes, at), get_f64(bytes, at + 8),
+                          static_cast<std::uint32_t>(get_le(bytes, at + 16, 4))};
+  for (std::size_t i = 0; i < lines; ++i, at += kLine)
+    sf.cornerlines[i] = {get_f64(bytes, at), static_cast<std::uint32_t>(get_le(bytes, at + 8, 4))};
+  check_canonical(sf);
+  return sf;
+}
+
+SizeFunction decode_compact(const std::string& bytes, bool& binary32) {
+  const auto flags = static_cast<std::uint16_t>(get_le(bytes, 6, 2));
+  if ((flags & ~kBinary32) != 0)
+    corrupt("unknown flags " + std::to_string(flags) + " (version 2 knows only bit 0, binary32 values)");
+  binary32 = (flags & kBinary32) != 0;
+  if (bytes.size() < kCompactHeader + 2 + kTrailer)
+    corrupt("truncated: " + std::to_string(bytes.size()) + " bytes, the smallest valid version-2 descriptor has " +
+            std::to_string(kCompactHeader + 2 + kTrailer));
+  const std::size_t crc_at = bytes.size() - kTrailer;
+  CompactReader in(bytes, crc_at, binary32);
+  const std::uint32_t points = in.varint("the cornerpoint count"), lines = in.varint("the cornerline count");
+  // Each entry takes at least 2 * width + 1 (resp. width + 1) bytes: refuse absurd counts before allocating.
+  const std::uint64_t width = binary32 ? 4 : 8;
+  const std::uint64_t least = (2 * width + 1) * std::uint64_t(points) + (width + 1) * std::uint64_t(lines);
+  if (least > crc_at - in.position())
+    corrupt("truncated: header announces " + std::to_string(points) + " cornerpoints and " + std::to_string(lines) +
+            " cornerlines (at least " + std::to_string(in.position() + least + kTrailer) + " bytes), found " +
+            std::to_string(bytes.size()) + " bytes");
+  SizeFunction sf;
+  sf.cornerpoints.resize(points);
+  sf.cornerlines.resize(lines);
+  for (auto& p : sf.cornerpoints) {
+    p.x = in.value("a cornerpoint's x");
+    p.y = in.value("a cornerpoint's y");
+    p.multiplicity = in.varint("a cornerpoint's multiplicity");
+  }
+  for (auto& l : sf.cornerlines) {
+    l.x = in.value("a cornerline's x");
+    l.multiplicity = in.varint("a cornerline's multiplicity");
+  }
+  if (in.position() != crc_at)
+    corrupt("trailing bytes: the entries end at byte " + std::to_string(in.position()) + ", the checksum at byte " +
+            std::to_string(crc_at));
+  const auto stored_crc = static_cast<std::uint32_t>(get_le(bytes, crc_at, 4));
+  if (stored_crc != crc32_of(bytes, crc_at)) corrupt("checksum mismatch: the data is corrupt");
+  check_canonical(sf);
+  return sf;
 }
 
 }  // namespace
@@ -189,80 +423,85 @@ SizeFunction parse_diagram_text(const std::string& text, const std::string& sour
   return sf;
 }
 
-std::string encode_size_function(const SizeFunction& input) {
+std::string encode_size_function(const SizeFunction& input, DescriptorEncoding encoding) {
   SizeFunction sf = input;
-  canonicalize(sf);  // the format stores the canonical form only
+  canonicalize(sf);  // the formats store the canonical form only
   if (sf.cornerpoints.size() > std::numeric_limits<std::uint32_t>::max() ||
       sf.cornerlines.size() > std::numeric_limits<std::uint32_t>::max())
     throw DataError("size function descriptor: too many entries to encode");
-  std::string out;
-  out.reserve(kHeader + kPoint * sf.cornerpoints.size() + kLine * sf.cornerlines.size() + kTrailer);
-  out.append(kMagic, 4);
-  put_u16(out, kVersion);
-  put_u16(out, 0);
-  put_u32(out, static_cast<std::uint32_t>(sf.cornerpoints.size()));
-  put_u32(out, static_cast<std::uint32_t>(sf.cornerlines.size()));
-  for (const auto& p : sf.cornerpoints) {
-    put_f64(out, p.x);
-    put_f64(out, p.y);
-    put_u32(out, p.multiplicity);
+  switch (encoding) {
+    case DescriptorEncoding::exact: return encode_fixed(sf);
+    case DescriptorEncoding::compact_exact: return encode_compact(sf, false);
+    case DescriptorEncoding::compact_single:
+      if (!all_fit_binary32(sf)) return encode_compact(sf, false);
+      // Rounding is monotone, so x <= y survives; points that land on the diagonal or on each
+      // other are dropped or merged by the canonical form.
+      for (auto& p : sf.cornerpoints) {
+        p.x = to_binary32(p.x);
+        p.y = to_binary32(p.y);
+      }
+      for (auto& l : sf.cornerlines) l.x = to_binary32(l.x);
+      canonicalize(sf);
+      return encode_compact(sf, true);
   }
-  for (const auto& l : sf.cornerlines) {
-    put_f64(out, l.x);
-    put_u32(out, l.multiplicity);
-  }
-  put_u32(out, crc32_of(out, out.size()));
-  return out;
+  throw Error("encode_size_function: unknown encoding " + std::to_string(static_cast<int>(encoding)));
 }
 
-SizeFunction decode_size_function(const std::string& bytes) {
-  if (bytes.size() < kHeader + kTrailer)
-    corrupt("truncated: " + std::to_string(bytes.size()) + " bytes, the smallest valid one has " +
-            std::to_string(kHeader + kTrailer));
+SizeFunction decode_size_function(const std::string& bytes, DescriptorEncoding* encoding) {
+  if (bytes.size() < 8)
+    corrupt("truncated: " + std::to_string(bytes.size()) + " bytes, shorter than the 8-byte header");
   if (std::memcmp(bytes.data(), kMagic, 4) != 0)
     corrupt("wrong magic (expected \"SFXD\"): not an sfx size function descriptor");
   const auto version = static_cast<std::uint16_t>(get_le(bytes, 4, 2));
-  if (version != kVersion)
-    corrupt("format version " + std::to_string(version) + ", this build reads version " +
-            std::to_string(kVersion) + (version > kVersion ? " (written by a newer sfx; upgrade)" : ""));
-  const auto flags = static_cast<std::uint16_t>(get_le(bytes, 6, 2));
-  if (flags != 0) corrupt("unknown flags " + std::to_string(flags) + " (expected 0)");
-  const std::uint64_t points = get_le(bytes, 8, 4), lines = get_le(bytes, 12, 4);
-  const std::uint64_t expected = kHeader + kPoint * points + kLine * lines + kTrailer;
-  if (bytes.size() != expected)
-    corrupt(std::string(bytes.size() < expected ? "truncated" : "trailing bytes") + ": header announces " +
-            std::to_string(points) + " cornerpoints and " + std::to_string(lines) + " cornerlines (" +
-            std::to_string(expected) + " bytes), found " + std::to_string(bytes.size()) + " bytes");
-  const std::size_t crc_at = bytes.size() - kTrailer;
-  const auto stored_crc = static_cast<std::uint32_t>(get_le(bytes, crc_at, 4));
-  if (stored_crc != crc32_of(bytes, crc_at)) corrupt("checksum mismatch: the data is corrupt");
+  if (version == kFixedVersion) {
+    SizeFunction sf = decode_fixed(bytes);
+    if (encoding) *encoding = DescriptorEncoding::exact;
+    return sf;
+  }
+  if (version == kCompactVersion) {
+    bool binary32 = false;
+    SizeFunction sf = decode_compact(bytes, binary32);
+    if (encoding) *encoding = binary32 ? DescriptorEncoding::compact_single : DescriptorEncoding::compact_exact;
+    return sf;
+  }
+  corrupt("format version " + std::to_string(version) + ", this build reads versions 1 and 2" +
+          (version > kNewestVersion ? " (written by a newer sfx; upgrade)" : ""));
+}
 
-  SizeFunction sf;
-  sf.cornerpoints.resize(points);
-  sf.cornerlines.resize(lines);
-  std::size_t at = kHeader;
-  for (std::size_t i = 0; i < points; ++i, at += kPoint) {
-    Cornerpoint p{get_f64(bytes, at), get_f64(bytes, at + 8), static_cast<std::uint32_t>(get_le(bytes, at + 16, 4))};
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !(p.x < p.y))
-      corrupt("cornerpoint " + std::to_string(i) + " is (" + show(p.x) + ", " + show(p.y) +
-              "), expected finite x < y");
-    if (p.multiplicity == 0) corrupt("cornerpoint " + std::to_string(i) + " has multiplicity 0");
-    if (i > 0) {
-      const auto& q = sf.cornerpoints[i - 1];
-      if (!(q.x < p.x || (q.x == p.x && q.y < p.y)))
-        corrupt("cornerpoint " + std::to_string(i) + " is out of canonical order");
-    }
-    sf.cornerpoints[i] = p;
+bool is_binary_descriptor(const std::string& bytes) { return bytes.compare(0, 4, kMagic, 4) == 0; }
+
+SizeFunction read_size_function_file(const std::string& path, std::optional<DescriptorEncoding>* encoding) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DataError(path + ": cannot open the size function file");
+  std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  if (in.bad()) throw DataError(path + ": read error");
+  if (bytes.empty()) throw DataError(path + ": empty file (expected a diagram text or an .sfxd descriptor)");
+  if (encoding) encoding->reset();
+  if (!is_binary_descriptor(bytes)) return parse_diagram_text(bytes, path);
+  try {
+    DescriptorEncoding found = DescriptorEncoding::exact;
+    SizeFunction sf = decode_size_function(bytes, &found);
+    if (encoding) *encoding = found;
+    return sf;
+  } catch (const DataError& e) {
+    throw DataError(path + ": " + e.what());
   }
-  for (std::size_t i = 0; i < lines; ++i, at += kLine) {
-    Cornerline l{get_f64(bytes, at), static_cast<std::uint32_t>(get_le(bytes, at + 8, 4))};
-    if (!std::isfinite(l.x)) corrupt("cornerline " + std::to_string(i) + " is at x = " + show(l.x));
-    if (l.multiplicity == 0) corrupt("cornerline " + std::to_string(i) + " has multiplicity 0");
-    if (i > 0 && !(sf.cornerlines[i - 1].x < l.x))
-      corrupt("cornerline " + std::to_string(i) + " is out of canonical order");
-    sf.cornerlines[i] = l;
-  }
-  return sf;
+}
+
+void write_size_function_text_file(const std::string& path, const SizeFunction& sf) {
+  detail::write_file_atomic(path, to_diagram_text(sf));
+}
+
+void write_size_function_file(const std::string& path, const SizeFunction& sf, DescriptorEncoding encoding) {
+  detail::write_file_atomic(path, encode_size_function(sf, encoding));
+}
+
+double compact_single_error_bound(const SizeFunction& sf) {
+  if (!all_fit_binary32(sf)) return 0.0;  // stored losslessly in binary64
+  double largest = 0;
+  for (const auto& p : sf.cornerpoints) largest = std::max({largest, std::abs(p.x), std::abs(p.y)});
+  for (const auto& l : sf.cornerlines) largest = std::max(largest, std::abs(l.x));
+  return std::ldexp(largest, -24);
 }
 
 }  // namespace sfx

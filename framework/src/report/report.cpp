@@ -249,15 +249,17 @@ void PageBuilder::metrics_section() {
     return;
   }
   body_ << "<p class=\"note\">Each descriptor over all its models. Size-function statistics are means per model "
-           "(cornerpoints and cornerlines counted with multiplicity).</p>\n"
+           "(cornerpoints and cornerlines counted with multiplicity); bytes are the exact binary form's mean, "
+           "compact the largest binary32 form (within 2^-24 of the largest value).</p>\n"
         << "<table><thead><tr><th>descriptor</th><th>models</th>" << kScoreHeader
-        << "<th>cornerpoints</th><th>cornerlines</th><th>bytes</th></tr></thead><tbody>\n";
+        << "<th>cornerpoints</th><th>cornerlines</th><th>bytes</th><th>compact, max</th></tr></thead><tbody>\n";
   for (const auto& d : *descriptors_) {
     const std::string id = text_of(d, "id");
     body_ << "<tr" << (sweep_ && id == selected_ ? " class=\"selected\"" : "") << "><td>" << html_escape(id)
           << "</td><td class=\"num\">" << html_escape(text_of(d, "models")) << "</td>" << score_cells(member(d, "metrics"))
           << cell(number_of(&d, "mean_cornerpoints"), 1) << cell(number_of(&d, "mean_cornerlines"), 1)
-          << cell(number_of(&d, "mean_descriptor_bytes"), 0) << "</tr>\n";
+          << cell(number_of(&d, "mean_descriptor_bytes"), 0) << cell(number_of(&d, "max_compact_descriptor_bytes"), 0)
+          << "</tr>\n";
   }
   body_ << "</tbody></table>\n";
   for (const auto& d : *descriptors_) {

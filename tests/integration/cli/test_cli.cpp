@@ -11,6 +11,8 @@
 #include <boost/filesystem.hpp>
 #include <nlohmann/json.hpp>
 
+#include "support/temp_dir.hpp"
+
 namespace fs = boost::filesystem;
 
 namespace {
@@ -27,22 +29,12 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-Result sfx(const std::string& args) {
-  static int counter = 0;
-  const fs::path dir = fs::temp_directory_path() / ("sfx-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-  fs::create_directories(dir);
-  const std::string cmd = std::string(SFX_EXECUTABLE) + " " + args + " > " + (dir / "out").string() + " 2> " +
-                          (dir / "err").string() + " < /dev/null";
+Result run_sfx(const std::string& args) {
+  const sfx::testing::TempDir dir("cli-run");
+  const std::string cmd = std::string(SFX_EXECUTABLE) + " " + args + " > " + dir.file("out") + " 2> " +
+                          dir.file("err") + " < /dev/null";
   const int raw = std::system(cmd.c_str());
-  Result r{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir / "out"), slurp(dir / "err")};
-  fs::remove_all(dir);
-  return r;
-}
-
-fs::path write(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / ("sfx-cli-" + std::to_string(::getpid()) + "-" + name);
-  std::ofstream(p.string()) << text;
-  return p;
+  return Result{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir.file("out")), slurp(dir.file("err"))};
 }
 
 }  // namespace
@@ -50,14 +42,14 @@ fs::path write(const std::string& name, const std::string& text) {
 using Catch::Matchers::Contains;
 
 TEST_CASE("sfx --version names the plugin API and ABI", "[cli]") {
-  auto r = sfx("--version");
+  auto r = run_sfx("--version");
   CHECK(r.status == 0);
   CHECK_THAT(r.out, Contains("plugin API"));
   CHECK_THAT(r.out, Contains("boost-"));
 }
 
 TEST_CASE("sfx plugins --json lists every built-in plugin with its full schema", "[cli]") {
-  auto r = sfx("plugins --json");
+  auto r = run_sfx("plugins --json");
   REQUIRE(r.status == 0);
   auto j = nlohmann::json::parse(r.out);
   std::map<std::string, std::string> kinds;
@@ -79,36 +71,38 @@ TEST_CASE("sfx plugins --json lists every built-in plugin with its full schema",
     CHECK(kinds[m] == "measuring");
   for (const char* m : {"matching", "hausdorff", "wasserstein"}) CHECK(kinds[m] == "distance");
 
-  auto only = sfx("plugins --kind distance --json");
+  auto only = run_sfx("plugins --kind distance --json");
   REQUIRE(only.status == 0);
   CHECK(nlohmann::json::parse(only.out).size() == 3);
-  CHECK(sfx("plugins --kind colour").status == 2);
+  CHECK(run_sfx("plugins --kind colour").status == 2);
 }
 
 TEST_CASE("usage errors exit 2 with one clear line", "[cli]") {
-  auto r = sfx("frobnicate");
+  auto r = run_sfx("frobnicate");
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Contains("unknown command 'frobnicate'"));
-  CHECK(sfx("").status == 2);
-  auto missing = sfx("run");
+  CHECK(run_sfx("").status == 2);
+  auto missing = run_sfx("run");
   CHECK(missing.status == 2);
   CHECK_THAT(missing.err, Contains("missing EXPERIMENT.yaml"));
-  auto badopt = sfx("run x.yaml --bogus");
+  auto badopt = run_sfx("run x.yaml --bogus");
   CHECK(badopt.status == 2);
   CHECK_THAT(badopt.err, Contains("bogus"));
-  CHECK(sfx("help run").status == 0);
-  CHECK(sfx("help nothing").status == 2);
+  CHECK(run_sfx("help run").status == 0);
+  CHECK(run_sfx("help nothing").status == 2);
 }
 
 TEST_CASE("configuration errors name file:line:column and exit 2", "[cli]") {
-  auto nofile = sfx("run /nonexistent/experiment.yaml");
+  const sfx::testing::TempDir dir("cli");
+  auto write = [&](const std::string& name, const std::string& text) { return fs::path(dir.write(name, text)); };
+  auto nofile = run_sfx("run /nonexistent/experiment.yaml");
   CHECK(nofile.status == 2);
   CHECK_THAT(nofile.err, Contains("/nonexistent/experiment.yaml: cannot open"));
 
   const auto p = write("typo.yaml",
                        "sfx: 1\ndataset: {root: /tmp, classes: c.csv}\nmappings:\n  f1: barycenter-distanse\n"
                        "measurings: {a: area}\ndistances: {m: matching}\ndescriptors: [{mapping: f1, measuring: a, distance: m}]\n");
-  auto r = sfx("run " + p.string());
+  auto r = run_sfx("run " + p.string());
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Contains(p.string() + ":4:7: unknown mapping plugin 'barycenter-distanse'; did you mean barycenter-distance?"));
   // One line, no stack dump.
@@ -117,28 +111,27 @@ TEST_CASE("configuration errors name file:line:column and exit 2", "[cli]") {
   const auto q = write("param.yaml",
                        "sfx: 1\ndataset: {root: /tmp, classes: c.csv}\nmappings:\n  f3: {plugin: integral-geodesic, params: {samples: 0}}\n"
                        "measurings: {a: area}\ndistances: {m: matching}\ndescriptors: [{mapping: f3, measuring: a, distance: m}]\n");
-  auto rq = sfx("run " + q.string());
+  auto rq = run_sfx("run " + q.string());
   CHECK(rq.status == 2);
   CHECK_THAT(rq.err, Contains(q.string() + ":4:"));
   CHECK_THAT(rq.err, Contains("parameter 'samples': expected a value in [1, 4096], found 0"));
-  fs::remove(p);
-  fs::remove(q);
 }
 
 TEST_CASE("a missing class file is a clear run error", "[cli]") {
-  const auto p = write("noclasses.yaml",
-                       "sfx: 1\ndataset: {root: /nonexistent, classes: c.csv}\nmappings: {f1: barycenter-distance}\n"
-                       "measurings: {a: area}\ndistances: {m: matching}\ndescriptors: [{mapping: f1, measuring: a, distance: m}]\n"
-                       "output: {dir: /tmp/sfx-cli-noclasses}\n");
-  auto r = sfx("run --quiet " + p.string());
+  const sfx::testing::TempDir dir("cli");
+  const std::string p = dir.write("noclasses.yaml",
+                                  "sfx: 1\ndataset: {root: /nonexistent, classes: c.csv}\nmappings: {f1: barycenter-distance}\n"
+                                  "measurings: {a: area}\ndistances: {m: matching}\ndescriptors: [{mapping: f1, measuring: a, "
+                                  "distance: m}]\noutput: {dir: " + dir.file("out") + "}\n");
+  auto r = run_sfx("run --quiet " + p);
   CHECK(r.status == 1);
   CHECK_THAT(r.err, Contains("/nonexistent/c.csv: class file not found"));
-  fs::remove(p);
 }
 
 TEST_CASE("sfx skeleton writes the embedded graph and the coloured regions of a real mesh", "[cli]") {
-  const fs::path prefix = fs::temp_directory_path() / ("sfx-cli-skel-" + std::to_string(::getpid()));
-  auto r = sfx("skeleton " + std::string(SFX_DATASET_DIR) + "/meshes/21.off.gz --mapping barycenter-distance --levels 10 --out " +
+  const sfx::testing::TempDir dir("cli-skeleton");
+  const fs::path prefix = dir.file("skel");
+  auto r = run_sfx("skeleton " + std::string(SFX_DATASET_DIR) + "/meshes/21.off.gz --mapping barycenter-distance --levels 10 --out " +
                prefix.string());
   REQUIRE(r.status == 0);
   CHECK_THAT(r.out, Contains("1 cycles"));  // a cup: genus 1
@@ -148,10 +141,48 @@ TEST_CASE("sfx skeleton writes the embedded graph and the coloured regions of a 
   CHECK_THAT(obj, Contains("\nl "));
   CHECK_THAT(ply, Contains("ply"));
   CHECK_THAT(ply, Contains("red"));
-  auto bad = sfx("skeleton " + std::string(SFX_DATASET_DIR) + "/meshes/21.off.gz --mapping integral-geodesic --param samples=x --out " +
+  auto bad = run_sfx("skeleton " + std::string(SFX_DATASET_DIR) + "/meshes/21.off.gz --mapping integral-geodesic --param samples=x --out " +
                  prefix.string());
   CHECK(bad.status == 2);
   CHECK_THAT(bad.err, Contains("parameter 'samples': expected int, found 'x'"));
-  fs::remove(prefix.string() + ".graph.obj");
-  fs::remove(prefix.string() + ".regions.ply");
+}
+
+TEST_CASE("sfx diagram shows a size function and converts between text and the binary forms", "[cli]") {
+  const sfx::testing::TempDir dir("cli-diagram");
+  // 1/3 and 0.1 have no exact binary32 value: the compact form rounds them.
+  const std::string text = dir.write("d.txt", "# a size function\n0.1 0.3333333333333333\n0.1 0.3333333333333333\n0.5 2\n0 inf\n");
+  auto shown = run_sfx("diagram " + text);
+  REQUIRE(shown.status == 0);
+  CHECK(shown.out == "0.1 0.3333333333333333\n0.1 0.3333333333333333\n0.5 2\n0 inf\n");
+
+  REQUIRE(run_sfx("diagram " + text + " --to exact --out " + dir.file("d.sfxd")).status == 0);
+  REQUIRE(run_sfx("diagram " + text + " --to compact --out " + dir.file("c.sfxd")).status == 0);
+  CHECK(sfx::testing::read_bytes(dir.file("d.sfxd")).size() == 20 + 2 * 20 + 12);
+  CHECK(sfx::testing::read_bytes(dir.file("c.sfxd")).size() == 14 + 2 * 9 + 5);
+  CHECK(run_sfx("diagram " + dir.file("d.sfxd")).out == shown.out);  // exact: the same text back
+  auto compact = run_sfx("diagram " + dir.file("c.sfxd"));
+  CHECK(compact.status == 0);
+  CHECK(compact.out == "0.10000000149011612 0.3333333432674408\n0.10000000149011612 0.3333333432674408\n0.5 2\n0 inf\n");
+
+  auto info = run_sfx("diagram " + dir.file("c.sfxd") + " --info");
+  CHECK(info.status == 0);
+  CHECK_THAT(info.out, Contains("binary, version 2 (compact, binary32)") && Contains("3 cornerpoints (2 distinct)") &&
+                           Contains("1 cornerlines") && Contains("72 bytes exact") && Contains("37 bytes compact"));
+
+  // Errors: one line each, naming the file, exit 1 for bad data and 2 for bad usage.
+  std::string bytes = sfx::testing::read_bytes(dir.file("d.sfxd"));
+  bytes[20] = static_cast<char>(bytes[20] ^ 1);
+  const std::string flipped = dir.write("flipped.sfxd", bytes);
+  auto bad = run_sfx("diagram " + flipped);
+  CHECK(bad.status == 1);
+  CHECK_THAT(bad.err, Contains(flipped + ": size function descriptor: checksum mismatch"));
+  auto empty = run_sfx("diagram " + dir.write("empty.txt", ""));
+  CHECK(empty.status == 1);
+  CHECK_THAT(empty.err, Contains("empty.txt: empty file"));
+  auto badline = run_sfx("diagram " + dir.write("bad.txt", "1 2\n3 x\n"));
+  CHECK(badline.status == 1);
+  CHECK_THAT(badline.err, Contains("bad.txt:2: 'x' is not a number"));
+  CHECK(run_sfx("diagram " + text + " --to compact").status == 2);  // binary needs --out
+  CHECK(run_sfx("diagram " + text + " --to zip --out x").status == 2);
+  CHECK(run_sfx("help diagram").status == 0);
 }

@@ -10,6 +10,8 @@
 #include <boost/filesystem.hpp>
 #include <nlohmann/json.hpp>
 
+#include <sfx/diagram_io.hpp>
+#include <sfx/distances.hpp>
 #include <sfx/experiment.hpp>
 #include <sfx/pipeline.hpp>
 #include <sfx/registry.hpp>
@@ -44,7 +46,7 @@ std::string experiment_text(const fs::path& dir, const std::string& samples = "8
          "measurings:\n  area: area\n  rmin: radius-min\n"
          "distances:\n  match: matching\n"
          "sweep: {mappings: all, measurings: all, distance: match, training: {per_class: 2, seed: 3}, combine: {top_k: 2}}\n"
-         "output: {dir: " + (dir / "out").string() + ", report: false}\n";
+         "output: {dir: " + (dir / "out").string() + ", report: false, binary_diagrams: compact}\n";
 }
 
 struct Run {
@@ -98,6 +100,22 @@ TEST_CASE("a run writes every output, a rerun computes nothing, a changed parame
     CHECK(pr > 0.0);
     CHECK(pr <= 1.0);
     CHECK(d["mean_descriptor_bytes"].get<double>() <= 1024);
+    CHECK(d["max_compact_descriptor_bytes"].get<double>() <= 1024);
+    CHECK(d["max_compact_descriptor_bytes"].get<double>() <= d["max_descriptor_bytes"].get<double>());
+  }
+  // The compact binary diagrams decode to the text diagrams rounded to binary32, within the bound.
+  for (const char* model : {"1", "21", "121"}) {
+    const fs::path base = dir / "out" / "diagrams" / "f3__rmin__match" / model;
+    std::ifstream text_in((base.string() + ".txt")), bin_in((base.string() + ".sfxd"), std::ios::binary);
+    REQUIRE(bin_in);
+    const std::string text((std::istreambuf_iterator<char>(text_in)), {});
+    const std::string bytes((std::istreambuf_iterator<char>(bin_in)), {});
+    const sfx::SizeFunction exact = sfx::parse_diagram_text(text, base.string() + ".txt");
+    sfx::DescriptorEncoding found = sfx::DescriptorEncoding::exact;
+    const sfx::SizeFunction compact = sfx::decode_size_function(bytes, &found);
+    CHECK(found == sfx::DescriptorEncoding::compact_single);
+    CHECK(bytes == sfx::encode_size_function(exact, sfx::DescriptorEncoding::compact_single));
+    CHECK(sfx::matching_distance(exact, compact) <= sfx::compact_single_error_bound(exact) * (1 + 1e-9));
   }
   // Matrices are symmetric with a zero diagonal; a model is at distance 0 from itself only.
   const auto& m = descriptor(first.result, "f1/area/match").matrix;

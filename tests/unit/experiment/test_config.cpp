@@ -106,6 +106,19 @@ TEST_CASE("a misspelt key is reported at its line and column with the closest ke
   CHECK_THAT(msg, Contains("did you mean 'levels'?"));
 }
 
+TEST_CASE("output.binary_diagrams takes exact, compact or none; a typo is located and corrected", "[config]") {
+  CHECK(sfx::parse_experiment_text(kGood, "/tmp/exp.yaml").output.binary_diagrams.empty());
+  CHECK(sfx::parse_experiment_text(std::string(kGood) + "output: {binary_diagrams: compact}\n", "/tmp/exp.yaml")
+            .output.binary_diagrams == "compact");
+  CHECK(sfx::parse_experiment_text(std::string(kGood) + "output: {binary_diagrams: exact}\n", "/tmp/exp.yaml")
+            .output.binary_diagrams == "exact");
+  CHECK(sfx::parse_experiment_text(std::string(kGood) + "output: {binary_diagrams: none}\n", "/tmp/exp.yaml")
+            .output.binary_diagrams.empty());
+  const auto msg = error_of(std::string(kGood) + "output:\n  binary_diagrams: compakt\n", false);
+  CHECK_THAT(msg, Contains("/tmp/exp.yaml:18:20: unknown output.binary_diagrams 'compakt'"));
+  CHECK_THAT(msg, Contains("did you mean 'compact'?"));
+}
+
 TEST_CASE("an unknown top-level section is refused", "[config]") {
   const auto msg = error_of(std::string(kGood) + "evaluaton: {}\n", false);
   CHECK_THAT(msg, Contains("/tmp/exp.yaml:17:1: unknown key 'evaluaton'"));

@@ -5,7 +5,7 @@ find_path(SFX_GUDHI_INCLUDE_DIR NAMES gudhi/Bottleneck.h REQUIRED)
 sfx_add_test(test_persistence
   SOURCES test_size_function.cpp test_diagram_io.cpp test_distances.cpp test_distance_matrix.cpp
           test_matching_peers.cpp test_wasserstein_peers.cpp
-  LIBRARIES CGAL::CGAL TBB::tbb)
+  LIBRARIES CGAL::CGAL TBB::tbb ZLIB::ZLIB)  # zlib: the tests forge checksummed descriptors
 target_include_directories(test_persistence SYSTEM PRIVATE "${SFX_GUDHI_INCLUDE_DIR}")
 # Hera's Wasserstein headers include their siblings by bare name.
 set_source_files_properties(test_wasserstein_peers.cpp PROPERTIES

@@ -9,16 +9,20 @@
 #include <limits>
 #include <random>
 
+#include <zlib.h>
+
 #include <hera/bottleneck/diagram_reader.h>
 #include <gudhi/reader_utils.h>
 
 #include <sfx/diagram_io.hpp>
+#include <sfx/distances.hpp>
 #include <sfx/error.hpp>
 #include <sfx/persistence.hpp>
 
 #include "unit/persistence/random_graphs.hpp"
 
 using Catch::Matchers::Contains;
+using sfx::DescriptorEncoding;
 using sfx::SizeFunction;
 
 namespace {
@@ -158,8 +162,8 @@ TEST_CASE("binary descriptor decoder rejects every truncation and every bit flip
     }
   CHECK_THROWS_WITH(sfx::decode_size_function(std::string("GIF89a") + bytes.substr(6)), Contains("wrong magic"));
   std::string newer = bytes;
-  newer[4] = 2;
-  CHECK_THROWS_WITH(sfx::decode_size_function(newer), Contains("version 2") && Contains("newer"));
+  newer[4] = 3;
+  CHECK_THROWS_WITH(sfx::decode_size_function(newer), Contains("version 3") && Contains("newer"));
   CHECK_THROWS_WITH(sfx::decode_size_function(bytes.substr(0, 30)), Contains("truncated"));
 }
 
@@ -201,4 +205,222 @@ TEST_CASE("binary descriptor decoder validates values even with a valid checksum
   CHECK_THROWS_WITH(sfx::decode_size_function(with_points({{1, 1, 1}})), Contains("x < y"));
   CHECK_THROWS_WITH(sfx::decode_size_function(with_points({{0, std::nan(""), 1}})), Contains("x < y"));
   CHECK_THROWS_WITH(sfx::decode_size_function(with_points({{0, 1, 0}})), Contains("multiplicity 0"));
+}
+
+namespace {
+
+// What compact_single must decode to, computed independently: each value rounded to binary32,
+// then the canonical form (diagonal points dropped, coinciding entries merged).
+// (Through volatile: GCC 12.2 -O2 can fold double -> float -> double away, see diagram_io.cpp.)
+double nearest_float(double v) {
+  volatile float f = static_cast<float>(v);
+  return f;
+}
+
+SizeFunction rounded_to_float(const SizeFunction& sf) {
+  SizeFunction r;
+  for (const auto& p : sf.cornerpoints) {
+    const double x = nearest_float(p.x), y = nearest_float(p.y);
+    if (x < y) r.cornerpoints.push_back({x, y, p.multiplicity});
+  }
+  for (const auto& l : sf.cornerlines) r.cornerlines.push_back({nearest_float(l.x), l.multiplicity});
+  sfx::canonicalize(r);
+  return r;
+}
+
+// Values spread over many magnitudes with full 53-bit mantissas, as real measuring functions give.
+SizeFunction random_real_function(std::mt19937_64& rng, std::size_t nodes) {
+  auto g = sfx::testing::random_size_graph(rng, nodes);
+  std::uniform_real_distribution<double> scale(-30, 30), jitter(0, 1);
+  const double s = std::ldexp(1.0, static_cast<int>(scale(rng)));
+  for (double& v : g.phi) v = (v + jitter(rng) * 1e-3) * s;
+  return sfx::size_function(g.n, g.edges, g.phi);
+}
+
+}  // namespace
+
+TEST_CASE("compact descriptors: compact_exact is lossless and re-encodes to the same bytes", "[persistence][diagram_io]") {
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 500; ++trial) {
+    const SizeFunction sf = random_real_function(rng, 1 + trial % 120);
+    const std::string bytes = sfx::encode_size_function(sf, DescriptorEncoding::compact_exact);
+    bool small_counts = sf.cornerpoints.size() < 128 && sf.cornerlines.size() < 128;
+    for (const auto& p : sf.cornerpoints) small_counts = small_counts && p.multiplicity < 128;
+    for (const auto& l : sf.cornerlines) small_counts = small_counts && l.multiplicity < 128;
+    if (small_counts) CHECK(bytes.size() == 14 + 17 * sf.cornerpoints.size() + 9 * sf.cornerlines.size());
+    DescriptorEncoding found = DescriptorEncoding::exact;
+    REQUIRE(sfx::decode_size_function(bytes, &found) == sf);
+    CHECK(found == DescriptorEncoding::compact_exact);
+    CHECK(sfx::encode_size_function(sf, found) == bytes);
+  }
+  DescriptorEncoding found = DescriptorEncoding::compact_single;
+  sfx::decode_size_function(sfx::encode_size_function(SizeFunction{}), &found);
+  CHECK(found == DescriptorEncoding::exact);
+}
+
+TEST_CASE("compact descriptors: compact_single moves no point farther than its error bound", "[persistence][diagram_io]") {
+  std::mt19937_64 rng(12);
+  int lossy = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const SizeFunction sf = random_real_function(rng, 1 + trial % 200);
+    const std::string bytes = sfx::encode_size_function(sf, DescriptorEncoding::compact_single);
+    DescriptorEncoding found = DescriptorEncoding::exact;
+    const SizeFunction back = sfx::decode_size_function(bytes, &found);
+    REQUIRE(found == DescriptorEncoding::compact_single);
+    REQUIRE(back == rounded_to_float(sf));
+    CHECK(sfx::encode_size_function(back, DescriptorEncoding::compact_single) == bytes);  // idempotent
+    if (!(back == sf)) ++lossy;
+
+    const double bound = sfx::compact_single_error_bound(sf);
+    double largest = 0;
+    for (const auto& p : sf.cornerpoints) largest = std::max({largest, std::abs(p.x), std::abs(p.y)});
+    for (const auto& l : sf.cornerlines) largest = std::max(largest, std::abs(l.x));
+    CHECK(bound == std::ldexp(largest, -24));
+    // The distances round the diagonal cost: allow a few ulps of the largest coordinate.
+    const double slack = 8 * std::numeric_limits<double>::epsilon() * largest;
+    const double d = sfx::matching_distance(sf, back);
+    INFO("trial " << trial << ": d = " << d << ", bound = " << bound);
+    REQUIRE(d <= bound + slack);
+    REQUIRE(sfx::hausdorff_distance(sf, back) <= d + slack);
+  }
+  CHECK(lossy > 1900);  // the inputs have full mantissas, so the bound is exercised, not vacuous
+}
+
+TEST_CASE("compact descriptors: rounding drops points it puts on the diagonal and merges coinciding ones",
+          "[persistence][diagram_io]") {
+  SizeFunction sf;
+  const double one_up = std::nextafter(1.0, 2.0);  // rounds to 1.0f
+  sf.cornerpoints = {{0.5, 2.0, 1}, {0.5, std::nextafter(2.0, 3.0), 2}, {1.0, one_up, 1}};
+  sf.cornerlines = {{-1.0, 1}, {std::nextafter(-1.0, 0.0), 1}};
+  const SizeFunction back = sfx::decode_size_function(sfx::encode_size_function(sf, DescriptorEncoding::compact_single));
+  REQUIRE(back.cornerpoints.size() == 1);
+  CHECK(back.cornerpoints[0] == sfx::Cornerpoint{0.5, 2.0, 3});
+  REQUIRE(back.cornerlines.size() == 1);
+  CHECK(back.cornerlines[0] == sfx::Cornerline{-1.0, 2});
+  const double bound = sfx::compact_single_error_bound(sf);
+  CHECK(sfx::matching_distance(sf, back) <= bound);
+  CHECK(sfx::matching_distance(sf, back) > 0);
+}
+
+TEST_CASE("compact descriptors: values without a normal binary32 neighbour keep the descriptor in binary64",
+          "[persistence][diagram_io]") {
+  for (double extreme : {1e-40, -3e-39, 1e39, -1e300, 5e-324}) {
+    SizeFunction sf;
+    sf.cornerpoints = {{0.25, 1.0 / 3.0, 1}};
+    if (extreme < 0)
+      sf.cornerlines = {{extreme, 1}};
+    else
+      sf.cornerpoints.push_back({1.0, 1.0 + extreme, 1});
+    if (extreme > 0 && extreme < 1) sf.cornerpoints.back() = {0.0, extreme, 1};
+    sfx::canonicalize(sf);
+    INFO("extreme " << extreme);
+    const std::string bytes = sfx::encode_size_function(sf, DescriptorEncoding::compact_single);
+    DescriptorEncoding found = DescriptorEncoding::compact_single;
+    CHECK(sfx::decode_size_function(bytes, &found) == sf);  // lossless
+    CHECK(found == DescriptorEncoding::compact_exact);
+    CHECK(sfx::compact_single_error_bound(sf) == 0.0);
+    CHECK(bytes == sfx::encode_size_function(sf, DescriptorEncoding::compact_exact));
+  }
+}
+
+TEST_CASE("compact descriptors: a real-sized diagram fits in 1 KB", "[persistence][diagram_io]") {
+  // The largest size function of the SHREC sweep has 91 cornerpoints and one cornerline.
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(0, 0.25);
+  SizeFunction sf;
+  for (int k = 0; k < 91; ++k) {
+    const double x = u(rng);
+    sf.cornerpoints.push_back({x, x + u(rng) + 1e-5, 1});
+  }
+  sf.cornerlines = {{0.0123456789, 1}};
+  sfx::canonicalize(sf);
+  REQUIRE(sf.cornerpoints.size() == 91);
+  CHECK(sfx::encode_size_function(sf).size() == 1852);  // version 1: over 1 KB
+  CHECK(sfx::encode_size_function(sf, DescriptorEncoding::compact_exact).size() == 14 + 17 * 91 + 9);
+  CHECK(sfx::encode_size_function(sf, DescriptorEncoding::compact_single).size() == 14 + 9 * 91 + 5);
+  CHECK(sfx::encode_size_function(sf, DescriptorEncoding::compact_single).size() <= 1024);
+}
+
+TEST_CASE("compact descriptors: layout of version 2", "[persistence][diagram_io]") {
+  SizeFunction sf;
+  sf.cornerpoints = {{1, 2, 300}};
+  sf.cornerlines = {{-0.5, 1}};
+  const std::string bytes = sfx::encode_size_function(sf, DescriptorEncoding::compact_single);
+  REQUIRE(bytes.size() == 8 + 1 + 1 + (4 + 4 + 2) + (4 + 1) + 4);
+  CHECK(bytes.substr(0, 4) == "SFXD");
+  CHECK(bytes[4] == 2);
+  CHECK(bytes[5] == 0);
+  CHECK(bytes[6] == 1);  // binary32 flag
+  CHECK(bytes[8] == 1);  // P
+  CHECK(bytes[9] == 1);  // L
+  // 1.0f = 0x3F800000, little-endian.
+  CHECK(static_cast<unsigned char>(bytes[10]) == 0x00);
+  CHECK(static_cast<unsigned char>(bytes[13]) == 0x3F);
+  CHECK(static_cast<unsigned char>(bytes[12]) == 0x80);
+  // multiplicity 300 = 0b10_0101100: LEB128 0xAC 0x02.
+  CHECK(static_cast<unsigned char>(bytes[18]) == 0xAC);
+  CHECK(static_cast<unsigned char>(bytes[19]) == 0x02);
+  const std::string wide = sfx::encode_size_function(sf, DescriptorEncoding::compact_exact);
+  CHECK(wide[6] == 0);
+  CHECK(wide.size() == 8 + 2 + (16 + 2) + (8 + 1) + 4);
+}
+
+TEST_CASE("compact descriptors: the decoder rejects every truncation, every bit flip and non-canonical varints",
+          "[persistence][diagram_io]") {
+  SizeFunction sf;
+  sf.cornerpoints = {{0.25, 1.5, 1}, {0.5, 0.75, 200}};
+  sf.cornerlines = {{-3, 1}};
+  for (auto encoding : {DescriptorEncoding::compact_exact, DescriptorEncoding::compact_single}) {
+    const std::string bytes = sfx::encode_size_function(sf, encoding);
+    for (std::size_t len = 0; len < bytes.size(); ++len)
+      REQUIRE_THROWS_AS(sfx::decode_size_function(bytes.substr(0, len)), sfx::DataError);
+    REQUIRE_THROWS_AS(sfx::decode_size_function(bytes + "x"), sfx::DataError);
+    for (std::size_t i = 0; i < bytes.size(); ++i)
+      for (int bit = 0; bit < 8; ++bit) {
+        std::string corrupt = bytes;
+        corrupt[i] = static_cast<char>(corrupt[i] ^ (1 << bit));
+        INFO("byte " << i << " bit " << bit);
+        REQUIRE_THROWS_AS(sfx::decode_size_function(corrupt), sfx::DataError);
+      }
+    std::string flags = bytes;
+    flags[6] = 4;
+    CHECK_THROWS_WITH(sfx::decode_size_function(flags), Contains("unknown flags 4"));
+  }
+
+  // Hand-built version-2 descriptors with a correct checksum.
+  auto build = [](const std::string& body, std::uint16_t flags) {
+    std::string out = "SFXD";
+    out.push_back(2);
+    out.push_back(0);
+    out.push_back(static_cast<char>(flags));
+    out.push_back(0);
+    out += body;
+    const uLong crc = ::crc32(0L, reinterpret_cast<const Bytef*>(out.data()), static_cast<uInt>(out.size()));
+    for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((crc >> (8 * i)) & 0xFF));
+    return out;
+  };
+  auto f32 = [](float f) {
+    std::uint32_t v;
+    std::memcpy(&v, &f, 4);
+    std::string s;
+    for (int i = 0; i < 4; ++i) s.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
+    return s;
+  };
+  const std::string point = f32(1.0f) + f32(2.0f);
+  CHECK(sfx::decode_size_function(build(std::string("\x01\x00", 2) + point + "\x01", 1)).cornerpoints.size() == 1);
+  CHECK_THROWS_WITH(sfx::decode_size_function(build(std::string("\x81\x00\x00", 3) + point + "\x01", 1)),
+                    Contains("shortest encoding"));
+  CHECK_THROWS_WITH(sfx::decode_size_function(build(std::string("\x01\x00", 2) + point + std::string("\x81\x00", 2), 1)),
+                    Contains("shortest encoding"));
+  CHECK_THROWS_WITH(sfx::decode_size_function(build(std::string("\x01\x00", 2) + point + "\xFF\xFF\xFF\xFF\x1F", 1)),
+                    Contains("32 bits"));
+  CHECK_THROWS_WITH(sfx::decode_size_function(build(std::string("\x01\x00", 2) + point + std::string("\x00", 1), 1)),
+                    Contains("multiplicity 0"));
+  CHECK_THROWS_WITH(sfx::decode_size_function(build(std::string("\x01\x00", 2) + f32(2.0f) + f32(1.0f) + "\x01", 1)),
+                    Contains("x < y"));
+  CHECK_THROWS_WITH(
+      sfx::decode_size_function(build(std::string("\x01\x00", 2) + f32(1e-40f) + f32(2.0f) + "\x01", 1)),
+      Contains("subnormal"));
+  CHECK_THROWS_WITH(sfx::decode_size_function(build(std::string("\xFF\xFF\xFF\x0F\x00", 5) + point + "\x01", 1)),
+                    Contains("truncated") && Contains("33554431 cornerpoints"));
 }
