@@ -22,6 +22,23 @@ foreach(concern core mesh geometry geodesic graph measures persistence retrieval
   endif()
 endforeach()
 
+# Under SFX_SANITIZE, UBSan's pointer checks (null, alignment, object-size, vptr) on every
+# dereference inside CGAL's templates more than double those units' compile time
+# (preprocess/fill_holes.cpp at -O1: 77 s with them, 37 s without, 33 s with ASan alone). ASan
+# still checks every access there and the rest of UBSan (overflow, shifts, bounds, casts) stays.
+# The units are recognized by what they include, so a new CGAL unit needs no list.
+if(SFX_SANITIZE)
+  get_target_property(_sfx_sources sfx SOURCES)
+  foreach(_src IN LISTS _sfx_sources)
+    if(_src MATCHES "\\.cpp$" AND EXISTS "${_src}")  # generated sources (report assets) come later
+      file(STRINGS "${_src}" _cgal REGEX "#include (<CGAL/|\"geodesic/cgal_mesh\\.hpp\"|\"preprocess/cgal_soup\\.hpp\")")
+      if(_cgal)
+        set_property(SOURCE "${_src}" APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=vptr,alignment,null,object-size)
+      endif()
+    endif()
+  endforeach()
+endif()
+
 add_subdirectory(cli)
 
 install(TARGETS sfx EXPORT sfxTargets

@@ -8,6 +8,10 @@ set(SFX_DATASET_DIR "${PROJECT_SOURCE_DIR}/../shared/datasets/shrec07-watertight
 get_filename_component(SFX_DATASET_DIR "${SFX_DATASET_DIR}" ABSOLUTE)
 
 add_library(sfx_test_support STATIC support/catch_main.cpp)
+if(SFX_SANITIZE)
+  # Catch2's own runner: instrumenting it triples its compile time and tests nothing of sfx.
+  set_property(SOURCE support/catch_main.cpp APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=all)
+endif()
 target_link_libraries(sfx_test_support PUBLIC sfx Catch2::Catch2 Boost::filesystem)
 target_include_directories(sfx_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(sfx_test_support PUBLIC

@@ -46,6 +46,10 @@ int diagram_command(const std::vector<std::string>& args) {
     std::cerr << "sfx diagram: --to must be text, exact, compact or compact-exact, found '" << to << "'\n";
     return 2;
   }
+  if (vm.count("info") && (vm.count("to") || vm.count("out"))) {
+    std::cerr << "sfx diagram: --info only describes FILE; run it without --to and --out\n";
+    return 2;
+  }
   if (to != "text" && out.empty() && !vm.count("info")) {
     std::cerr << "sfx diagram: --to " << to << " is a binary form: give --out FILE\n";
     return 2;

@@ -29,7 +29,7 @@ const char* const kUsage =
     "                           repair a mesh, polygon soup or point cloud into a closed 2-manifold\n"
     "  synth --out DIR [--per-class N] [--seed S] [--faces F]\n"
     "                           generate the project's own classed shapes (closed manifolds)\n"
-    "  diagram FILE [--to text|exact|compact] [--out FILE] [--info]\n"
+    "  diagram FILE [--to text|exact|compact|compact-exact] [--out FILE] [--info]\n"
     "                           show a size function (text or .sfxd) or convert it between forms\n"
     "  help [COMMAND]           show help for a command\n"
     "\n"

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstdio>
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -21,6 +22,12 @@ namespace {
 [[noreturn]] void fail(const char* what, const std::string& detail) {
   std::fprintf(stderr, "fuzz_diagram: %s\n%s\n", what, detail.c_str());
   std::abort();
+}
+
+// Through volatile: GCC 12.2 -O2 can fold double -> float -> double away (see diagram_io.cpp).
+double nearest_float(double v) {
+  volatile float f = static_cast<float>(v);
+  return f;
 }
 
 }  // namespace
@@ -65,18 +72,36 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!(sfx::decode_size_function(sfx::encode_size_function(sf)) == sf)) fail("binary round trip differs", text);
     if (!(sfx::decode_size_function(sfx::encode_size_function(sf, sfx::DescriptorEncoding::compact_exact)) == sf))
       fail("compact binary64 round trip differs", text);
-    // compact_single: idempotent, and within its error bound of the original (checked on the
-    // cornerlines and on the points that survive rounding, which keep their order).
+    // compact_single: idempotent, and within its error bound of the original: every point's and
+    // every cornerline's rounded image is within the bound and present (points on the diagonal go).
     const std::string single = sfx::encode_size_function(sf, sfx::DescriptorEncoding::compact_single);
-    const sfx::SizeFunction rounded = sfx::decode_size_function(single);
+    sfx::DescriptorEncoding stored = sfx::DescriptorEncoding::exact;
+    const sfx::SizeFunction rounded = sfx::decode_size_function(single, &stored);
+    if (stored == sfx::DescriptorEncoding::compact_exact && !(rounded == sf))
+      fail("compact binary32 fell back to binary64 but lost information", text);
     if (sfx::encode_size_function(rounded, sfx::DescriptorEncoding::compact_single) != single)
       fail("compact binary32 encoding is not idempotent", text);
     const double bound = sfx::compact_single_error_bound(sf);
+    if (rounded.cornerpoints.size() > sf.cornerpoints.size()) fail("compact binary32 added cornerpoints", text);
     if (rounded.cornerlines.size() > sf.cornerlines.size()) fail("compact binary32 added cornerlines", text);
-    for (const auto& l : rounded.cornerlines) {
-      bool near = false;
-      for (const auto& o : sf.cornerlines) near = near || std::abs(o.x - l.x) <= bound;
-      if (!near) fail("a compact binary32 cornerline moved beyond the bound", text);
+    if (stored == sfx::DescriptorEncoding::compact_single) {
+      // Each entry's image: within the bound, and present (points landing on the diagonal go).
+      const auto by_xy = [](const sfx::Cornerpoint& a, const sfx::Cornerpoint& b) {
+        return a.x < b.x || (a.x == b.x && a.y < b.y);
+      };
+      for (const auto& p : sf.cornerpoints) {
+        const double x = nearest_float(p.x), y = nearest_float(p.y);
+        if (std::abs(x - p.x) > bound || std::abs(y - p.y) > bound) fail("a compact binary32 point moved beyond the bound", text);
+        if (x < y && !std::binary_search(rounded.cornerpoints.begin(), rounded.cornerpoints.end(), sfx::Cornerpoint{x, y, 1}, by_xy))
+          fail("a compact binary32 point vanished off the diagonal", text);
+      }
+      const auto by_x = [](const sfx::Cornerline& a, const sfx::Cornerline& b) { return a.x < b.x; };
+      for (const auto& l : sf.cornerlines) {
+        const double x = nearest_float(l.x);
+        if (std::abs(x - l.x) > bound) fail("a compact binary32 cornerline moved beyond the bound", text);
+        if (!std::binary_search(rounded.cornerlines.begin(), rounded.cornerlines.end(), sfx::Cornerline{x, 1}, by_x))
+          fail("a compact binary32 cornerline vanished", text);
+      }
     }
   } catch (const sfx::Error& e) {
     fail("binary round trip threw", e.what());

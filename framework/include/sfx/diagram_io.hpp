@@ -65,8 +65,8 @@ enum class DescriptorEncoding {
 std::string encode_size_function(const SizeFunction& sf, DescriptorEncoding encoding = DescriptorEncoding::exact);
 double compact_single_error_bound(const SizeFunction& sf);
 
-// Decodes either version, validating everything (magic, version, flags, exact length, CRC,
-// varints in shortest form, finite values, x < y, canonical order, multiplicities >= 1). Throws
+// Decodes either version, validating everything (magic, version, flags, exact length, CRC —
+// checked before the body in version 2, so damage reads "checksum mismatch" —, varints in shortest form, finite values, x < y, canonical order, multiplicities >= 1). Throws
 // DataError saying what is wrong (truncated, wrong magic, newer version, corrupt checksum, ...).
 // If `encoding` is given it receives the encoding found, so that re-encoding with it gives the
 // same bytes.

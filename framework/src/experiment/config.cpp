@@ -448,7 +448,7 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
           auto close = closest_names(form, forms);
           P.fail(b, "unknown output.binary_diagrams '" + form + "'" +
                         (close.empty() ? "" : "; did you mean '" + close.front() + "'?") +
-                        " (valid: exact = lossless binary64, compact = binary32 under 1 KB, none)");
+                        " (valid: exact = lossless binary64, compact = binary32, about 9 bytes per cornerpoint, none)");
         }
         ex.output.binary_diagrams = form == "none" ? "" : form;
       }

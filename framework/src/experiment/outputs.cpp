@@ -20,7 +20,9 @@ namespace fs = boost::filesystem;
 using ojson = nlohmann::ordered_json;
 
 void write_file_atomic(const std::string& path, const std::string& content) {
-  fs::create_directories(fs::path(path).parent_path());
+  // A bare file name has no parent; Boost 1.74 refuses create_directories("") and (".").
+  const fs::path parent = fs::path(path).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent)) fs::create_directories(parent);
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

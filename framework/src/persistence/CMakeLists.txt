@@ -2,6 +2,7 @@
 target_sources(sfx PRIVATE
   size_function.cpp
   diagram_io.cpp
+  diagram_files.cpp
   diagram_points.cpp
   matching_distance.cpp
   hausdorff_distance.cpp

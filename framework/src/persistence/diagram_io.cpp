@@ -6,8 +6,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <vector>
 
@@ -15,8 +13,6 @@
 
 #include <sfx/error.hpp>
 #include <sfx/persistence.hpp>
-
-#include "experiment/outputs.hpp"  // write_file_atomic
 
 namespace sfx {
 
@@ -321,7 +317,10 @@ SizeFunction decode_compact(const std::string& bytes, bool& binary32) {
   if (bytes.size() < kCompactHeader + 2 + kTrailer)
     corrupt("truncated: " + std::to_string(bytes.size()) + " bytes, the smallest valid version-2 descriptor has " +
             std::to_string(kCompactHeader + 2 + kTrailer));
+  // The checksum first: a damaged file then says so, instead of whatever its damage looks like.
   const std::size_t crc_at = bytes.size() - kTrailer;
+  const auto stored_crc = static_cast<std::uint32_t>(get_le(bytes, crc_at, 4));
+  if (stored_crc != crc32_of(bytes, crc_at)) corrupt("checksum mismatch: the data is corrupt or truncated");
   CompactReader in(bytes, crc_at, binary32);
   const std::uint32_t points = in.varint("the cornerpoint count"), lines = in.varint("the cornerline count");
   // Each entry takes at least 2 * width + 1 (resp. width + 1) bytes: refuse absurd counts before allocating.
@@ -346,8 +345,6 @@ SizeFunction decode_compact(const std::string& bytes, bool& binary32) {
   if (in.position() != crc_at)
     corrupt("trailing bytes: the entries end at byte " + std::to_string(in.position()) + ", the checksum at byte " +
             std::to_string(crc_at));
-  const auto stored_crc = static_cast<std::uint32_t>(get_le(bytes, crc_at, 4));
-  if (stored_crc != crc32_of(bytes, crc_at)) corrupt("checksum mismatch: the data is corrupt");
   check_canonical(sf);
   return sf;
 }
@@ -470,33 +467,9 @@ SizeFunction decode_size_function(const std::string& bytes, DescriptorEncoding* 
 
 bool is_binary_descriptor(const std::string& bytes) { return bytes.compare(0, 4, kMagic, 4) == 0; }
 
-SizeFunction read_size_function_file(const std::string& path, std::optional<DescriptorEncoding>* encoding) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw DataError(path + ": cannot open the size function file");
-  std::string bytes((std::istreambuf_iterator<char>(in)), {});
-  if (in.bad()) throw DataError(path + ": read error");
-  if (bytes.empty()) throw DataError(path + ": empty file (expected a diagram text or an .sfxd descriptor)");
-  if (encoding) encoding->reset();
-  if (!is_binary_descriptor(bytes)) return parse_diagram_text(bytes, path);
-  try {
-    DescriptorEncoding found = DescriptorEncoding::exact;
-    SizeFunction sf = decode_size_function(bytes, &found);
-    if (encoding) *encoding = found;
-    return sf;
-  } catch (const DataError& e) {
-    throw DataError(path + ": " + e.what());
-  }
-}
-
-void write_size_function_text_file(const std::string& path, const SizeFunction& sf) {
-  detail::write_file_atomic(path, to_diagram_text(sf));
-}
-
-void write_size_function_file(const std::string& path, const SizeFunction& sf, DescriptorEncoding encoding) {
-  detail::write_file_atomic(path, encode_size_function(sf, encoding));
-}
-
-double compact_single_error_bound(const SizeFunction& sf) {
+double compact_single_error_bound(const SizeFunction& input) {
+  SizeFunction sf = input;
+  canonicalize(sf);  // what the encoder decides on: dropped entries do not force binary64
   if (!all_fit_binary32(sf)) return 0.0;  // stored losslessly in binary64
   double largest = 0;
   for (const auto& p : sf.cornerpoints) largest = std::max({largest, std::abs(p.x), std::abs(p.y)});

@@ -29,10 +29,11 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-Result run_sfx(const std::string& args) {
+// Runs sfx with `args` (in folder `cwd` if given) and collects its exit status and output.
+Result run_sfx(const std::string& args, const std::string& cwd = "") {
   const sfx::testing::TempDir dir("cli-run");
-  const std::string cmd = std::string(SFX_EXECUTABLE) + " " + args + " > " + dir.file("out") + " 2> " +
-                          dir.file("err") + " < /dev/null";
+  const std::string cmd = (cwd.empty() ? "" : "cd '" + cwd + "' && ") + std::string(SFX_EXECUTABLE) + " " + args +
+                          " > " + dir.file("out") + " 2> " + dir.file("err") + " < /dev/null";
   const int raw = std::system(cmd.c_str());
   return Result{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir.file("out")), slurp(dir.file("err"))};
 }
@@ -182,6 +183,14 @@ TEST_CASE("sfx diagram shows a size function and converts between text and the b
   auto badline = run_sfx("diagram " + dir.write("bad.txt", "1 2\n3 x\n"));
   CHECK(badline.status == 1);
   CHECK_THAT(badline.err, Contains("bad.txt:2: 'x' is not a number"));
+  auto folder = run_sfx("diagram " + dir.path());
+  CHECK(folder.status == 1);
+  CHECK_THAT(folder.err, Contains(dir.path() + ": is a folder"));
+  // Relative output names (no folder part) are written in the working folder.
+  REQUIRE(run_sfx("diagram d.txt --to compact --out rel.sfxd", dir.path()).status == 0);
+  REQUIRE(run_sfx("diagram rel.sfxd --out ./rel.txt", dir.path()).status == 0);
+  CHECK(sfx::testing::read_bytes(dir.file("rel.txt")) == compact.out);
+  CHECK(run_sfx("diagram " + text + " --info --to compact").status == 2);
   CHECK(run_sfx("diagram " + text + " --to compact").status == 2);  // binary needs --out
   CHECK(run_sfx("diagram " + text + " --to zip --out x").status == 2);
   CHECK(run_sfx("help diagram").status == 0);

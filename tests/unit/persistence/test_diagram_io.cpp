@@ -302,6 +302,22 @@ TEST_CASE("compact descriptors: rounding drops points it puts on the diagonal an
   CHECK(sfx::matching_distance(sf, back) > 0);
 }
 
+TEST_CASE("compact descriptors: the error bound is that of the canonical form the encoder stores",
+          "[persistence][diagram_io]") {
+  // A diagonal point and a multiplicity-0 entry are dropped before encoding, so their extreme
+  // values do not force binary64: the descriptor is rounded and the bound must say so.
+  SizeFunction sf;
+  sf.cornerpoints = {{1e-40, 1e-40, 1}, {0.1, 0.3, 1}, {0.0, 1e39, 0}};
+  sf.cornerlines = {{0.1, 1}};
+  DescriptorEncoding found = DescriptorEncoding::exact;
+  const SizeFunction back = sfx::decode_size_function(sfx::encode_size_function(sf, DescriptorEncoding::compact_single), &found);
+  CHECK(found == DescriptorEncoding::compact_single);
+  const double bound = sfx::compact_single_error_bound(sf);
+  CHECK(bound == std::ldexp(0.3, -24));
+  CHECK(sfx::matching_distance(sf, back) > 0);
+  CHECK(sfx::matching_distance(sf, back) <= bound);
+}
+
 TEST_CASE("compact descriptors: values without a normal binary32 neighbour keep the descriptor in binary64",
           "[persistence][diagram_io]") {
   for (double extreme : {1e-40, -3e-39, 1e39, -1e300, 5e-324}) {
@@ -382,6 +398,11 @@ TEST_CASE("compact descriptors: the decoder rejects every truncation, every bit 
         INFO("byte " << i << " bit " << bit);
         REQUIRE_THROWS_AS(sfx::decode_size_function(corrupt), sfx::DataError);
       }
+    for (std::size_t i = 8; i < bytes.size(); ++i) {  // past the header, damage reads as damage
+      std::string corrupt = bytes;
+      corrupt[i] = static_cast<char>(corrupt[i] ^ 0x40);
+      REQUIRE_THROWS_WITH(sfx::decode_size_function(corrupt), Contains("checksum mismatch"));
+    }
     std::string flags = bytes;
     flags[6] = 4;
     CHECK_THROWS_WITH(sfx::decode_size_function(flags), Contains("unknown flags 4"));

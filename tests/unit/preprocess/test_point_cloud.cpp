@@ -1,10 +1,7 @@
 // read_point_cloud (XYZ/PWN and PLY, ascii and binary) and load_preprocessed on files.
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <sfx/degrade.hpp>
 #include <sfx/error.hpp>
@@ -13,25 +10,12 @@
 
 #include "preprocess_checks.hpp"
 #include "support/shapes.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace sfx;
 using namespace sfx::testing;
 
 namespace {
-
-struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    path = std::filesystem::temp_directory_path() / ("sfx-preprocess-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(path);
-  }
-  ~TempDir() { std::filesystem::remove_all(path); }
-  std::string write(const std::string& name, const std::string& content) const {
-    const std::string file = (path / name).string();
-    std::ofstream(file, std::ios::binary) << content;
-    return file;
-  }
-};
 
 std::string error_of(const std::string& path) {
   try {
@@ -50,7 +34,7 @@ PolygonSoup sample(std::size_t count) {
 }  // namespace
 
 TEST_CASE("XYZ and PLY point clouds read back the points and normals written") {
-  const TempDir dir;
+  const TempDir dir("point-cloud");
   const PolygonSoup cloud = sample(200);
   std::ostringstream xyz, ply_ascii;
   xyz.precision(17);
@@ -87,7 +71,7 @@ TEST_CASE("XYZ and PLY point clouds read back the points and normals written") {
 }
 
 TEST_CASE("malformed point clouds are refused with the file and line") {
-  const TempDir dir;
+  const TempDir dir("point-cloud");
   CHECK_THAT(error_of(dir.write("a.xyz", "0 0 0 0 0 1\n1 2 3\n")),
              Catch::Contains("a.xyz:2: expected 6 numbers") && Catch::Contains("need normals"));
   CHECK_THAT(error_of(dir.write("b.xyz", "0 0 0 0 0 1\n\n0 0 x 0 0 1\n")), Catch::Contains("b.xyz:3: field 3 'x'"));
@@ -107,11 +91,11 @@ TEST_CASE("malformed point clouds are refused with the file and line") {
                                 "property float nz\nend_header\nshort")),
              Catch::Contains("needs 48 bytes, the file has 5"));
   CHECK_THAT(error_of(dir.write("g.obj", "v 0 0 0\n")), Catch::Contains("unknown point cloud format '.obj'"));
-  CHECK_THAT(error_of((dir.path / "missing.xyz").string()), Catch::Contains("no such file"));
+  CHECK_THAT(error_of(dir.file("missing.xyz")), Catch::Contains("no such file"));
 }
 
 TEST_CASE("load_preprocessed reads a point cloud when from-points comes first, a mesh otherwise") {
-  const TempDir dir;
+  const TempDir dir("point-cloud");
   const PolygonSoup cloud = sample(3000);
   std::ostringstream xyz;
   xyz.precision(17);
