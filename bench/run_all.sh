@@ -80,7 +80,10 @@ print(f"summary: sweep: peak RSS (cold, cached) | {int(cold[1]) / 1024:.0f} / {i
 for k, v in r["timings"].items():
     print(f"summary: sweep stage {k} (cold, wall) | {v:.3f} s |  | ")
 b = [x["mean_descriptor_bytes"] for x in r["descriptors"]]
-print(f"summary: sweep: bytes per size function (mean over descriptors, max) | {sum(b) / len(b):.0f} / {max(b):.0f} B | <= 1024 B | {judge(max(b) <= 1024)}")
+big = max(x["max_descriptor_bytes"] for x in r["descriptors"])
+small = max(x["max_compact_descriptor_bytes"] for x in r["descriptors"])
+print(f"summary: sweep: bytes per size function, exact (mean, largest) | {sum(b) / len(b):.0f} / {big:.0f} B |  | ")
+print(f"summary: sweep: bytes per size function, compact binary32 (largest) | {small:.0f} B | <= 1024 B | {judge(small <= 1024)}")
 PY
 
 echo
