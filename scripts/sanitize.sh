@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (g++; -DSFX_SANITIZE=ON adds
 # -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined, so any UB
-# fails its test; optimized at -O1 to keep the CGAL-heavy build short). Runs every test except those labelled `dataset` (the SHREC meshes are too slow
+# fails its test; optimized at -O1 to keep the CGAL-heavy build short; in the units that include
+# CGAL, UBSan's null/alignment/object-size/vptr checks are off, see framework/CMakeLists.txt). Runs every test except those labelled `dataset` (the SHREC meshes are too slow
 # under ASan); the labels that run are unit, plugins and integration.
 #
 #   scripts/sanitize.sh                     # build everything, run ctest -LE dataset
