@@ -46,6 +46,19 @@ std::vector<std::pair<double, double>> expanded(const SizeFunction& sf) {
 
 std::string temp_path(const std::string& name) { return std::string(SFX_BINARY_DIR) + "/" + name; }
 
+// Every truncation and every single-bit flip of a valid descriptor is refused.
+void require_rejects_damage(const std::string& bytes) {
+  for (std::size_t len = 0; len < bytes.size(); ++len)
+    REQUIRE_THROWS_AS(sfx::decode_size_function(bytes.substr(0, len)), sfx::DataError);
+  for (std::size_t i = 0; i < bytes.size(); ++i)
+    for (int bit = 0; bit < 8; ++bit) {
+      std::string corrupt = bytes;
+      corrupt[i] = static_cast<char>(corrupt[i] ^ (1 << bit));
+      INFO("byte " << i << " bit " << bit);
+      REQUIRE_THROWS_AS(sfx::decode_size_function(corrupt), sfx::DataError);
+    }
+}
+
 }  // namespace
 
 TEST_CASE("diagram text: exact form of a small size function", "[persistence][diagram_io]") {
@@ -150,16 +163,8 @@ TEST_CASE("binary descriptor decoder rejects every truncation and every bit flip
   sf.cornerpoints = {{0.25, 1.5, 1}, {0.5, 0.75, 2}};
   sf.cornerlines = {{-3, 1}};
   const std::string bytes = sfx::encode_size_function(sf);
-  for (std::size_t len = 0; len < bytes.size(); ++len)
-    REQUIRE_THROWS_AS(sfx::decode_size_function(bytes.substr(0, len)), sfx::DataError);
+  require_rejects_damage(bytes);
   REQUIRE_THROWS_WITH(sfx::decode_size_function(bytes + "x"), Contains("trailing bytes"));
-  for (std::size_t i = 0; i < bytes.size(); ++i)
-    for (int bit = 0; bit < 8; ++bit) {
-      std::string corrupt = bytes;
-      corrupt[i] = static_cast<char>(corrupt[i] ^ (1 << bit));
-      INFO("byte " << i << " bit " << bit);
-      REQUIRE_THROWS_AS(sfx::decode_size_function(corrupt), sfx::DataError);
-    }
   CHECK_THROWS_WITH(sfx::decode_size_function(std::string("GIF89a") + bytes.substr(6)), Contains("wrong magic"));
   std::string newer = bytes;
   newer[4] = 3;
@@ -388,16 +393,8 @@ TEST_CASE("compact descriptors: the decoder rejects every truncation, every bit 
   sf.cornerlines = {{-3, 1}};
   for (auto encoding : {DescriptorEncoding::compact_exact, DescriptorEncoding::compact_single}) {
     const std::string bytes = sfx::encode_size_function(sf, encoding);
-    for (std::size_t len = 0; len < bytes.size(); ++len)
-      REQUIRE_THROWS_AS(sfx::decode_size_function(bytes.substr(0, len)), sfx::DataError);
+    require_rejects_damage(bytes);
     REQUIRE_THROWS_AS(sfx::decode_size_function(bytes + "x"), sfx::DataError);
-    for (std::size_t i = 0; i < bytes.size(); ++i)
-      for (int bit = 0; bit < 8; ++bit) {
-        std::string corrupt = bytes;
-        corrupt[i] = static_cast<char>(corrupt[i] ^ (1 << bit));
-        INFO("byte " << i << " bit " << bit);
-        REQUIRE_THROWS_AS(sfx::decode_size_function(corrupt), sfx::DataError);
-      }
     for (std::size_t i = 8; i < bytes.size(); ++i) {  // past the header, damage reads as damage
       std::string corrupt = bytes;
       corrupt[i] = static_cast<char>(corrupt[i] ^ 0x40);
