@@ -382,26 +382,18 @@ void write_outputs(const Experiment& ex, const RunResult& r, const std::vector<s
       write_file_atomic((out / "matrices" / (stem + ".bin")).string(), matrix_binary(d.matrix));
     }
   }
-  if (ex.output.diagrams) {
-    for (const auto& d : r.descriptors) {
-      const std::string stem = descriptor_file_stem(d.descriptor.id());
-      for (std::size_t k = 0; k < d.models.size(); ++k) {
-        std::string name = fs::path(ds.models[d.models[k]].name).filename().string();
-        name = name.substr(0, name.find('.'));
-        write_file_atomic((out / "diagrams" / stem / (name + ".txt")).string(), to_diagram_text(d.size_functions[k]));
-      }
-    }
-  }
-  if (!ex.output.binary_diagrams.empty()) {
+  if (ex.output.diagrams || !ex.output.binary_diagrams.empty()) {
     const auto encoding = ex.output.binary_diagrams == "compact" ? DescriptorEncoding::compact_single
                                                                  : DescriptorEncoding::exact;
     for (const auto& d : r.descriptors) {
       const std::string stem = descriptor_file_stem(d.descriptor.id());
       for (std::size_t k = 0; k < d.models.size(); ++k) {
         std::string name = fs::path(ds.models[d.models[k]].name).filename().string();
-        name = name.substr(0, name.find('.'));
-        write_file_atomic((out / "diagrams" / stem / (name + ".sfxd")).string(),
-                          encode_size_function(d.size_functions[k], encoding));
+        const fs::path base = out / "diagrams" / stem / name.substr(0, name.find('.'));
+        if (ex.output.diagrams)
+          write_file_atomic(base.string() + ".txt", to_diagram_text(d.size_functions[k]));
+        if (!ex.output.binary_diagrams.empty())
+          write_file_atomic(base.string() + ".sfxd", encode_size_function(d.size_functions[k], encoding));
       }
     }
   }
