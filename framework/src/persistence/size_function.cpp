@@ -313,7 +313,8 @@ void output(SizeFunction& sf, const Workspace::Entry* sorted, const std::uint32_
   double previous = 0;
   for (std::size_t i = 0; i < count; ++i) {
     const std::uint32_t r = rank_at(i);
-    const double x = sorted[r].value, y = sorted[killed_at[r]].value;
+    // + 0.0 turns -0.0 into +0.0, so φ values that compare equal give bit-identical output.
+    const double x = sorted[r].value + 0.0, y = sorted[killed_at[r]].value + 0.0;
     pts[kept] = {x, y, 1};
     const bool keep = x < y;
     ties |= keep & (kept > 0) & (x == previous);
@@ -324,7 +325,7 @@ void output(SizeFunction& sf, const Workspace::Entry* sorted, const std::uint32_
   for (std::size_t i = 0; i < count; ++i) {
     const std::uint32_t r = rank_at(i);
     if (parent[r] != r) continue;
-    const double x = sorted[r].value;
+    const double x = sorted[r].value + 0.0;
     if (!sf.cornerlines.empty() && sf.cornerlines.back().x == x)
       sf.cornerlines.back().multiplicity = add_multiplicity(sf.cornerlines.back().multiplicity, 1);
     else
@@ -423,9 +424,16 @@ SizeFunction compute(std::size_t n, std::size_t m, const std::vector<double>& ph
   return sf;
 }
 
-// Sorts, merges and drops; entries are known to be finite with x <= y.
+// Sorts, merges and drops; entries are known to be finite with x <= y. -0.0 becomes +0.0 (adding
+// +0.0 does that and nothing else): the two compare equal, so without it which sign survives a merge
+// would depend on input order and equal size functions could encode to different bytes.
 void canonicalize_trusted(SizeFunction& sf) {
   auto& pts = sf.cornerpoints;
+  for (Cornerpoint& p : pts) {
+    p.x += 0.0;
+    p.y += 0.0;
+  }
+  for (Cornerline& l : sf.cornerlines) l.x += 0.0;
   pts.erase(std::remove_if(pts.begin(), pts.end(),
                            [](const Cornerpoint& p) { return p.multiplicity == 0 || p.x == p.y; }),
             pts.end());

@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -441,4 +443,36 @@ TEST_CASE("compact descriptors: the decoder rejects every truncation, every bit 
       Contains("subnormal"));
   CHECK_THROWS_WITH(sfx::decode_size_function(build(std::string("\xFF\xFF\xFF\x0F\x00", 5) + point + "\x01", 1)),
                     Contains("truncated") && Contains("33554431 cornerpoints"));
+}
+
+TEST_CASE("descriptors: -0.0 and +0.0 give the same bytes in every encoding", "[persistence][diagram_io]") {
+  // They compare equal, so a size function must not depend on which one φ or the input carried.
+  const double negative_zero = -0.0;
+  REQUIRE(std::signbit(negative_zero));
+  SizeFunction a, b;
+  a.cornerpoints = {{negative_zero, 1.0, 1}, {0.0, 1.0, 1}, {-1.0, negative_zero, 2}};
+  a.cornerlines = {{negative_zero, 1}};
+  b.cornerpoints = {{0.0, 1.0, 1}, {negative_zero, 1.0, 1}, {-1.0, 0.0, 2}};
+  b.cornerlines = {{0.0, 1}};
+  sfx::canonicalize(a);
+  sfx::canonicalize(b);
+  REQUIRE(a.cornerpoints.size() == 2);
+  CHECK(a.cornerpoints[1].multiplicity == 2);
+  for (const SizeFunction* sf : {&a, &b}) {
+    for (const auto& p : sf->cornerpoints) {
+      CHECK_FALSE((p.x == 0 && std::signbit(p.x)));
+      CHECK_FALSE((p.y == 0 && std::signbit(p.y)));
+    }
+    CHECK_FALSE(std::signbit(sf->cornerlines[0].x));
+  }
+  for (DescriptorEncoding enc :
+       {DescriptorEncoding::exact, DescriptorEncoding::compact_exact, DescriptorEncoding::compact_single})
+    CHECK(sfx::encode_size_function(a, enc) == sfx::encode_size_function(b, enc));
+  CHECK(sfx::to_diagram_text(a) == sfx::to_diagram_text(b));
+
+  // The same from the graph: a path 0 - 1 - 2 with φ = (±0, 1, ±0) in either sign.
+  const std::vector<std::array<std::uint32_t, 2>> path{{0, 1}, {1, 2}};
+  const SizeFunction from_negative = sfx::size_function(3, path, {negative_zero, 1.0, negative_zero});
+  const SizeFunction from_positive = sfx::size_function(3, path, {0.0, 1.0, 0.0});
+  CHECK(sfx::encode_size_function(from_negative) == sfx::encode_size_function(from_positive));
 }
