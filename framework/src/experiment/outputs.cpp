@@ -3,12 +3,15 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include <boost/filesystem.hpp>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <sfx/diagram_io.hpp>
 #include <sfx/registry.hpp>
@@ -19,7 +22,31 @@ namespace sfx::detail {
 namespace fs = boost::filesystem;
 using ojson = nlohmann::ordered_json;
 
+namespace {
+
+// True when `path` already holds exactly `content`.
+bool holds(const std::string& path, const std::string& content) {
+  boost::system::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (ec || size != content.size()) return false;
+  std::ifstream in(path, std::ios::binary);
+  std::string existing(content.size(), '\0');
+  return in.read(existing.data(), static_cast<std::streamsize>(existing.size())) && existing == content;
+}
+
+// Runs f(0..n-1) on at most `threads` threads (0: all cores); the first exception propagates.
+template <class F>
+void parallel_each(std::size_t n, int threads, F f) {
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  arena.execute([&] { tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) { f(i); }); });
+}
+
+}  // namespace
+
 void write_file_atomic(const std::string& path, const std::string& content) {
+  // A rerun that changed nothing rewrites nothing: reading a small file back is much cheaper than
+  // a new inode and a rename, and on a cached sweep the ~20k diagram files were most of the time.
+  if (holds(path, content)) return;
   // A bare file name has no parent; Boost 1.74 refuses create_directories("") and (".").
   const fs::path parent = fs::path(path).parent_path();
   if (!parent.empty() && !fs::is_directory(parent)) fs::create_directories(parent);
@@ -128,22 +155,27 @@ void metrics_row(std::ostringstream& out, const RetrievalScores& s) {
 const char* const kMetricsHeader = "queries,pr_area,nn,ft,st,e,dcg,average_rank,last_place";
 
 std::string matrix_text(const DistanceMatrix& m, const std::vector<std::string>& names) {
-  std::ostringstream out;
-  out << "# sfx distance matrix, " << m.count << " x " << m.count << "; row/column order as in the name line\n";
-  out << "#";
-  for (const auto& nm : names) out << " " << nm;
-  out << "\n";
+  std::string out = "# sfx distance matrix, " + std::to_string(m.count) + " x " + std::to_string(m.count) +
+                    "; row/column order as in the name line\n#";
+  for (const auto& nm : names) out += " " + nm;
+  out += "\n";
+  out.reserve(out.size() + m.count * m.count * 20);
   char buf[32];
   for (std::size_t i = 0; i < m.count; ++i) {
     for (std::size_t j = 0; j < m.count; ++j) {
+      if (j) out += ' ';
       const double v = m(i, j);
-      if (std::isfinite(v)) std::snprintf(buf, sizeof buf, "%.17g", v);
-      else std::snprintf(buf, sizeof buf, "inf");
-      out << (j ? " " : "") << buf;
+      if (std::isfinite(v)) {
+        // Shortest form that reads back to the same double (about 10x faster than "%.17g").
+        const auto res = std::to_chars(buf, buf + sizeof buf, v);
+        out.append(buf, res.ptr);
+      } else {
+        out += "inf";
+      }
     }
-    out << "\n";
+    out += '\n';
   }
-  return out.str();
+  return out;
 }
 
 // Binary: "SFXDM001", u64 n, n*n little-endian doubles.
@@ -307,7 +339,8 @@ ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<s
   return j;
 }
 
-void write_outputs(const Experiment& ex, const RunResult& r, const std::vector<std::vector<nlohmann::json>>& graph_info) {
+void write_outputs(const Experiment& ex, const RunResult& r, const std::vector<std::vector<nlohmann::json>>& graph_info,
+                   int threads) {
   const fs::path out(r.out_dir);
   const Dataset& ds = r.dataset;
   const ojson results = results_json(ex, r, graph_info);
@@ -373,19 +406,25 @@ void write_outputs(const Experiment& ex, const RunResult& r, const std::vector<s
     write_file_atomic((out / "robustness_models.csv").string(), pairs.str());
   }
 
+  // One file per descriptor (matrices) or per descriptor and model (diagrams), independent, so
+  // written in parallel; the folders are made first.
   if (ex.output.matrices) {
-    for (const auto& d : r.descriptors) {
+    fs::create_directories(out / "matrices");
+    parallel_each(r.descriptors.size(), threads, [&](std::size_t i) {
+      const auto& d = r.descriptors[i];
       std::vector<std::string> names;
-      for (auto i : d.models) names.push_back(ds.models[i].name);
+      for (auto m : d.models) names.push_back(ds.models[m].name);
       const std::string stem = descriptor_file_stem(d.descriptor.id());
       write_file_atomic((out / "matrices" / (stem + ".txt")).string(), matrix_text(d.matrix, names));
       write_file_atomic((out / "matrices" / (stem + ".bin")).string(), matrix_binary(d.matrix));
-    }
+    });
   }
   if (ex.output.diagrams || !ex.output.binary_diagrams.empty()) {
     const auto encoding = ex.output.binary_diagrams == "compact" ? DescriptorEncoding::compact_single
                                                                  : DescriptorEncoding::exact;
-    for (const auto& d : r.descriptors) {
+    for (const auto& d : r.descriptors) fs::create_directories(out / "diagrams" / descriptor_file_stem(d.descriptor.id()));
+    parallel_each(r.descriptors.size(), threads, [&](std::size_t i) {
+      const auto& d = r.descriptors[i];
       const std::string stem = descriptor_file_stem(d.descriptor.id());
       for (std::size_t k = 0; k < d.models.size(); ++k) {
         std::string name = fs::path(ds.models[d.models[k]].name).filename().string();
@@ -395,7 +434,7 @@ void write_outputs(const Experiment& ex, const RunResult& r, const std::vector<s
         if (!ex.output.binary_diagrams.empty())
           write_file_atomic(base.string() + ".sfxd", encode_size_function(d.size_functions[k], encoding));
       }
-    }
+    });
   }
   if (ex.output.report) write_file_atomic((out / "report.html").string(), render_report(results, r));
 }

@@ -9,13 +9,16 @@
 
 namespace sfx::detail {
 
-// Writes every output of a run into r.out_dir, each file atomically (temporary + rename).
-void write_outputs(const Experiment& ex, const RunResult& r, const std::vector<std::vector<nlohmann::json>>& graph_info);
+// Writes every output of a run into r.out_dir, each file atomically (temporary + rename), on at
+// most `threads` threads (0: all cores). A file that already holds the same bytes is left alone.
+void write_outputs(const Experiment& ex, const RunResult& r, const std::vector<std::vector<nlohmann::json>>& graph_info,
+                   int threads);
 
 // The results document (also the input of the HTML report).
 nlohmann::ordered_json results_json(const Experiment& ex, const RunResult& r,
                                     const std::vector<std::vector<nlohmann::json>>& graph_info);
 
+// Unless `path` already holds exactly `content`: writes a temporary next to it, then renames it.
 void write_file_atomic(const std::string& path, const std::string& content);
 
 // Removes the `<file>.tmp.<pid>` files a killed run left behind in `dir` (recursively), so an

@@ -787,7 +787,7 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
   t = Clock::now();
   r.exit_code = r.failures.empty() ? 0 : 3;
   r.stage_seconds["total"] = seconds_since(t_start);
-  detail::write_outputs(ex, r, graph_info);
+  detail::write_outputs(ex, r, graph_info, options.threads);
   r.stage_seconds["outputs"] = seconds_since(t);
   info("sfx: results in " + r.out_dir);
   return r;

@@ -3,9 +3,13 @@
 #include <catch2/catch.hpp>
 
 
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
+
+#include <sys/stat.h>
 
 #include <boost/filesystem.hpp>
 #include <nlohmann/json.hpp>
@@ -123,6 +127,30 @@ TEST_CASE("a run writes every output, a rerun computes nothing, a changed parame
     CHECK(m(i, i) == 0);
     for (std::size_t j = 0; j < m.count; ++j) CHECK(m(i, j) == m(j, i));
   }
+  // The text matrix reads back to exactly the binary one and to the matrix in memory.
+  {
+    std::ifstream txt_in((dir / "out" / "matrices" / "f1__area__match.txt").string());
+    std::ifstream bin_in((dir / "out" / "matrices" / "f1__area__match.bin").string(), std::ios::binary);
+    const std::string bin((std::istreambuf_iterator<char>(bin_in)), {});
+    REQUIRE(bin.size() == 16 + 8 * m.count * m.count);
+    std::string line;
+    std::size_t row = 0;
+    while (std::getline(txt_in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream values(line);
+      for (std::size_t j = 0; j < m.count; ++j) {
+        std::string token;
+        REQUIRE(values >> token);
+        const double v = std::strtod(token.c_str(), nullptr);
+        double stored = 0;
+        std::memcpy(&stored, bin.data() + 16 + 8 * (row * m.count + j), 8);
+        CHECK(v == stored);
+        CHECK(v == m(row, j));
+      }
+      ++row;
+    }
+    CHECK(row == m.count);
+  }
   // Sweep: two training models per class, ranked, best first.
   REQUIRE(first.json["sweep"]["ranking"].size() == 4);
   CHECK(first.json["sweep"]["training_models"].size() == 6);
@@ -145,7 +173,18 @@ TEST_CASE("a run writes every output, a rerun computes nothing, a changed parame
     for (const auto& [id, g] : model["graphs"].items()) CHECK(g["cycles"] == genus[model["name"]]);
   }
 
+  // A rerun that changes nothing leaves the per-descriptor files alone (same inode: not rewritten).
+  auto inode = [](const fs::path& p) {
+    struct stat st {};
+    REQUIRE(::stat(p.string().c_str(), &st) == 0);
+    return st.st_ino;
+  };
+  const fs::path f3_diagram = dir / "out" / "diagrams" / "f3__rmin__match" / "1.txt";
+  const fs::path f1_matrix = dir / "out" / "matrices" / "f1__area__match.txt";
+  const auto diagram_inode = inode(f3_diagram), matrix_inode = inode(f1_matrix);
   auto second = run(experiment_text(dir), dir);
+  CHECK(inode(f3_diagram) == diagram_inode);
+  CHECK(inode(f1_matrix) == matrix_inode);
   CHECK(second.result.computed == 0);
   CHECK(second.result.cached == 12 * 4);
   auto strip = [](nlohmann::json j) {
@@ -161,6 +200,16 @@ TEST_CASE("a run writes every output, a rerun computes nothing, a changed parame
   CHECK(third.result.cached == 12 * 2);
   CHECK(third.result.graphs_built == 12);  // the new f3 graphs only
   CHECK(third.result.graphs_cached == 0);
+  // ... and a changed one does rewrite them: every f3 diagram file holds the new size function.
+  {
+    const auto& d = descriptor(third.result, "f3/rmin/match");
+    for (std::size_t k = 0; k < d.models.size(); ++k) {
+      const std::string name = fs::path(third.result.dataset.models[d.models[k]].name).filename().string();
+      std::ifstream in((dir / "out" / "diagrams" / "f3__rmin__match" / (name.substr(0, name.find('.')) + ".txt")).string());
+      const std::string text((std::istreambuf_iterator<char>(in)), {});
+      CHECK(text == sfx::to_diagram_text(d.size_functions[k]));
+    }
+  }
 
   // A new measuring function reuses every cached skeletal graph (f1 and the new f3): none is rebuilt,
   // and its size functions equal those computed from freshly built graphs.
