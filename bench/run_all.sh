@@ -61,8 +61,16 @@ for pass in cold cached; do
     > "$out/run.$pass.log" 2>&1 || { echo "sfx run ($pass) failed:"; tail -5 "$out/run.$pass.log"; status=1; }
   cp "$out/run/results.json" "$out/results.$pass.json" 2>/dev/null || true
 done
+# The same sweep without the geodesic mappings f3 and f4 (24 descriptors): what the 5x target
+# would leave for the other stages even if f3 and f4 cost nothing.
+if [ -z "$quick" ]; then
+  sed -e "s#root: ../../../shared#root: $here/../shared#" -e '/^  f3: /d' -e '/^  f4: /d' "$config" > "$out/no-geodesic.yaml"
+  /usr/bin/time -f "%e %M" -o "$out/time.no-geodesic" "$bin/sfx" run "$out/no-geodesic.yaml" -j 2 --quiet \
+    --out "$out/run-no-geodesic" > "$out/run.no-geodesic.log" 2>&1 ||
+    { echo "sfx run (no geodesic) failed:"; tail -5 "$out/run.no-geodesic.log"; status=1; }
+fi
 python3 - "$out" "$quick" >> "$log" <<'PY'
-import json, re, sys
+import json, os, re, sys
 out, quick = sys.argv[1], sys.argv[2]
 load = float(re.search(r": ([0-9.]+) s wall", open(f"{out}/load").read()).group(1))
 r = json.load(open(f"{out}/results.cold.json"))
@@ -77,6 +85,9 @@ print(f"summary: sweep: load+validate only (2 threads) | {load:.2f} s |  | ")
 print(f"summary: sweep: cold run -j 2 (wall) | {tc:.2f} s = {tc / load:.2f}x load | <= 5x load | {judge(tc <= 5 * load)}")
 print(f"summary: sweep: cached rerun (wall) | {tk:.2f} s = {tk / tc:.3f}x cold | <= 0.10x cold | {judge(tk <= 0.1 * tc)}")
 print(f"summary: sweep: peak RSS (cold, cached) | {int(cold[1]) / 1024:.0f} / {int(cached[1]) / 1024:.0f} MB | <= 1024 MB | {judge(rss <= 1024)}")
+if os.path.exists(f"{out}/time.no-geodesic"):
+    tn = float(open(f"{out}/time.no-geodesic").read().split()[0])
+    print(f"summary: sweep without f3, f4 (f1, f2 only), cold (wall) | {tn:.2f} s = {tn / load:.2f}x load |  | ")
 for k, v in r["timings"].items():
     print(f"summary: sweep stage {k} (cold, wall) | {v:.3f} s |  | ")
 b = [x["mean_descriptor_bytes"] for x in r["descriptors"]]
