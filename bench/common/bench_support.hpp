@@ -130,7 +130,7 @@ inline std::vector<SizeGraph> real_size_graphs(const std::string& dataset, const
     const sfx::TriangleMesh mesh = sfx::load_mesh(dataset + "/" + file);
     const sfx::LazyMeshContext context(mesh);
     for (std::size_t a = 0; a < maps.size(); ++a) {
-      const sfx::ScalarField f = maps[a]->evaluate(mesh);
+      const sfx::ScalarField f = maps[a]->evaluate_in(mesh, context);
       const sfx::SkeletalGraph g = sfx::build_skeletal_graph(mesh, f);
       for (std::size_t b = 0; b < measures.size(); ++b)
         out.push_back(size_graph(g, measures[b]->evaluate({mesh, f, g, &context}),

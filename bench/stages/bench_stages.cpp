@@ -104,7 +104,7 @@ int main(int argc, char** argv) try {
     const sfx::LazyMeshContext context(mesh);
     for (std::size_t a = 0; a < maps.size(); ++a) {
       t0 = bench::cpu_seconds();
-      const sfx::ScalarField f = maps[a]->evaluate(mesh);
+      const sfx::ScalarField f = maps[a]->evaluate_in(mesh, context);
       t_map[a] += bench::cpu_seconds() - t0;
       t0 = bench::cpu_seconds();
       const sfx::SkeletalGraph g = sfx::build_skeletal_graph(mesh, f);

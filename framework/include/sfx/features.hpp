@@ -57,5 +57,8 @@ ProtrusionTips protrusion_tips(const TriangleMesh& mesh, double scale, double th
 ScalarField curvature_geodesic_distance(const TriangleMesh& mesh, double scale, double threshold,
                                         GeodesicMethod method = GeodesicMethod::heat,
                                         ProtrusionTips* tips_out = nullptr);
+// The same with the geodesic solver of the mesh already built (bit-identical result).
+ScalarField curvature_geodesic_distance(const GeodesicSolver& solver, double scale, double threshold,
+                                        ProtrusionTips* tips_out = nullptr);
 
 }  // namespace sfx

@@ -80,5 +80,11 @@ std::vector<VertexId> farthest_point_samples(const GeodesicSolver& solver, std::
 // uniform scaling (up to the discretization of g).
 ScalarField integral_geodesic_distance(const TriangleMesh& mesh, std::size_t samples,
                                        GeodesicMethod method = GeodesicMethod::heat);
+// The same on a solver already built for the mesh (shared with other plugins through
+// MeshContext::shared; the result is bit-identical to building a new one).
+ScalarField integral_geodesic_distance(const GeodesicSolver& solver, std::size_t samples);
+
+// The MeshContext::shared key of a GeodesicSolver of `method` on the context's mesh.
+std::string geodesic_solver_key(GeodesicMethod method);
 
 }  // namespace sfx

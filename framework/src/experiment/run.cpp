@@ -406,7 +406,7 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
             continue;
           }
           loaded_ok[i] = 1;
-          const LazyMeshContext context(mesh);  // one bounding box per mesh, shared by every measuring
+          const LazyMeshContext context(mesh);  // per-mesh work shared by the plugins: the bounding box, the geodesic solver
           std::vector<std::pair<std::string, std::string>> new_entries, new_fields, new_graphs, new_skeletons;
           for (std::size_t m = 0; m < ex.mappings.size(); ++m) {
             std::vector<std::size_t> todo;
@@ -423,7 +423,7 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
               if (hit) {
                 f = std::move(*hit);
               } else {
-                f = call_plugin("mapping", mi.plugin, [&] { return mappings[m]->evaluate(mesh); });
+                f = call_plugin("mapping", mi.plugin, [&] { return mappings[m]->evaluate_in(mesh, context); });
                 check_values(f.values, mesh.vertex_count(), "mapping plugin '" + mi.plugin + "'", "vertices");
                 if (cache && ex.cache.fields) new_fields.emplace_back(fkey, encode_field(f));
               }

@@ -359,6 +359,12 @@ ProtrusionTips protrusion_tips(const TriangleMesh& mesh, double scale, double th
 ScalarField curvature_geodesic_distance(const TriangleMesh& mesh, double scale, double threshold,
                                         GeodesicMethod method, ProtrusionTips* tips_out) {
   const GeodesicSolver solver(mesh, method);  // first: it checks the mesh
+  return curvature_geodesic_distance(solver, scale, threshold, tips_out);
+}
+
+ScalarField curvature_geodesic_distance(const GeodesicSolver& solver, double scale, double threshold,
+                                        ProtrusionTips* tips_out) {
+  const TriangleMesh& mesh = solver.mesh();
   ProtrusionTips tips = protrusion_tips(mesh, scale, threshold);
   ScalarField f;
   f.values = solver.distances_from(tips.vertices);

@@ -151,10 +151,18 @@ std::vector<VertexId> farthest_point_samples(const GeodesicSolver& solver, std::
   return samples;
 }
 
+std::string geodesic_solver_key(GeodesicMethod method) { return std::string("sfx.geodesic-solver/") + to_string(method); }
+
 ScalarField integral_geodesic_distance(const TriangleMesh& mesh, std::size_t samples, GeodesicMethod method) {
   if (samples == 0)
     throw ConfigError("integral geodesic distance: 'samples' must be at least 1 (got 0)");
-  const GeodesicSolver solver(mesh, method);
+  return integral_geodesic_distance(GeodesicSolver(mesh, method), samples);
+}
+
+ScalarField integral_geodesic_distance(const GeodesicSolver& solver, std::size_t samples) {
+  if (samples == 0)
+    throw ConfigError("integral geodesic distance: 'samples' must be at least 1 (got 0)");
+  const TriangleMesh& mesh = solver.mesh();
   std::vector<std::vector<double>> g;
   const std::vector<VertexId> basis = farthest_point_samples(solver, samples, &g);
   const std::size_t n = mesh.vertex_count();

@@ -3,6 +3,8 @@
 #include <sfx/features.hpp>
 #include <sfx/plugin.hpp>
 
+#include <memory>
+
 namespace {
 
 using namespace sfx;
@@ -15,6 +17,12 @@ class CurvatureGeodesic final : public MappingFunction {
         method_(parse_geodesic_method(p.get_string("geodesic"))) {}
   ScalarField evaluate(const TriangleMesh& mesh) const override {
     return curvature_geodesic_distance(mesh, scale_, threshold_, method_);
+  }
+  // The solver (for heat: two sparse factorizations) is shared with integral-geodesic.
+  ScalarField evaluate_in(const TriangleMesh& mesh, const MeshContext& context) const override {
+    const auto solver = context.shared<GeodesicSolver>(
+        geodesic_solver_key(method_), [&] { return std::make_shared<const GeodesicSolver>(mesh, method_); });
+    return curvature_geodesic_distance(*solver, scale_, threshold_);
   }
 
  private:

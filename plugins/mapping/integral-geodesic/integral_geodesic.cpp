@@ -3,6 +3,8 @@
 #include <sfx/geodesic.hpp>
 #include <sfx/plugin.hpp>
 
+#include <memory>
+
 namespace {
 
 using namespace sfx;
@@ -14,6 +16,12 @@ class IntegralGeodesic final : public MappingFunction {
         method_(parse_geodesic_method(p.get_string("geodesic"))) {}
   ScalarField evaluate(const TriangleMesh& mesh) const override {
     return integral_geodesic_distance(mesh, samples_, method_);
+  }
+  // The solver (for heat: two sparse factorizations) is shared with curvature-geodesic.
+  ScalarField evaluate_in(const TriangleMesh& mesh, const MeshContext& context) const override {
+    const auto solver = context.shared<GeodesicSolver>(
+        geodesic_solver_key(method_), [&] { return std::make_shared<const GeodesicSolver>(mesh, method_); });
+    return integral_geodesic_distance(*solver, samples_);
   }
 
  private:

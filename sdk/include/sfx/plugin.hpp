@@ -17,6 +17,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <typeinfo>
 #include <variant>
 #include <vector>
 
@@ -34,6 +35,33 @@ enum class PluginKind { mapping = 0, measuring = 1, distance = 2 };
 
 const char* to_string(PluginKind kind);
 
+// Per-mesh quantities several plugins need, computed once per mesh on first use and shared by
+// every plugin evaluated on that mesh (thread-safe).
+class MeshContext {
+ public:
+  virtual ~MeshContext() = default;
+  // Centres of the faces of the mesh's minimal oriented bounding box, ordered by increasing
+  // face area: (0,1), (2,3), (4,5) are the opposite pairs P1..P6 of paper §4.3.
+  virtual const std::array<Vec3, 6>& box_face_centers() const = 0;
+
+  // A per-mesh object several plugins can share, such as a factorized operator: the first call
+  // with `key` runs make() and keeps its result as long as the context lives; every later call
+  // with that key, from any plugin and any thread, returns the same object (concurrent first
+  // calls wait for the one make()). If make() throws, nothing is kept and the next call retries.
+  // The key names the object and every parameter it depends on besides the mesh, so equal keys
+  // mean equal objects (e.g. "sfx.geodesic-solver/heat"); T must match the first caller's type
+  // (else PluginError).
+  template <class T, class Make>
+  std::shared_ptr<const T> shared(const std::string& key, Make make) const {
+    return std::static_pointer_cast<const T>(shared_object(
+        key, typeid(T), [&]() -> std::shared_ptr<const void> { return std::shared_ptr<const T>(make()); }));
+  }
+
+  // The type-erased form of shared(), which is what implementations provide.
+  virtual std::shared_ptr<const void> shared_object(const std::string& key, const std::type_info& type,
+                                                    const std::function<std::shared_ptr<const void>()>& make) const = 0;
+};
+
 // f: mesh vertices -> R. The mesh is validated and normalized into the unit sphere.
 // Must be invariant under the transformations the plugin's doc claims. Implementations are
 // called concurrently on different meshes: evaluate() must not mutate shared state.
@@ -41,16 +69,13 @@ class MappingFunction {
  public:
   virtual ~MappingFunction() = default;
   virtual ScalarField evaluate(const TriangleMesh& mesh) const = 0;
-};
-
-// Per-mesh quantities several plugins need, computed once per mesh on first use and shared by
-// every measuring function evaluated on that mesh (thread-safe).
-class MeshContext {
- public:
-  virtual ~MeshContext() = default;
-  // Centres of the faces of the mesh's minimal oriented bounding box, ordered by increasing
-  // face area: (0,1), (2,3), (4,5) are the opposite pairs P1..P6 of paper §4.3.
-  virtual const std::array<Vec3, 6>& box_face_centers() const = 0;
+  // What the framework calls: the same, with the context of `mesh` (the mesh the context was made
+  // for), through which plugins can share per-mesh work; the result must equal evaluate(mesh).
+  // Override it only to use the context.
+  virtual ScalarField evaluate_in(const TriangleMesh& mesh, const MeshContext& context) const {
+    (void)context;
+    return evaluate(mesh);
+  }
 };
 
 // What a measuring function sees: the normalized mesh, the mapping function on it, the

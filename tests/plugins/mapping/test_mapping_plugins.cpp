@@ -4,9 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <map>
+#include <memory>
 #include <string>
 
 #include <sfx/error.hpp>
+#include <sfx/mesh_context.hpp>
 #include <sfx/plugin.hpp>
 
 #include "mapping_support.hpp"
@@ -159,5 +163,66 @@ TEST_CASE("every mapping is invariant under similarity transforms", "[mapping][i
       INFO(name << ", seed " << seed << ": max |f - f_moved| = " << worst);
       CHECK(worst < 1e-6);
     }
+  }
+}
+
+namespace {
+
+// A MeshContext that counts how often each shared object is made, over the framework's own.
+class CountingContext final : public MeshContext {
+ public:
+  explicit CountingContext(const TriangleMesh& mesh) : inner_(mesh) {}
+  const std::array<Vec3, 6>& box_face_centers() const override { return inner_.box_face_centers(); }
+  std::shared_ptr<const void> shared_object(const std::string& key, const std::type_info& type,
+                                            const std::function<std::shared_ptr<const void>()>& make) const override {
+    return inner_.shared_object(key, type, [&] {
+      ++made[key];
+      return make();
+    });
+  }
+  mutable std::map<std::string, int> made;
+
+ private:
+  LazyMeshContext inner_;
+};
+
+}  // namespace
+
+TEST_CASE("f3 and f4 share one geodesic solver through the mesh context, with bit-identical fields",
+          "[mapping][f3][f4]") {
+  const TriangleMesh mesh = sfx::testing::renormalize(sfx::testing::deformed(sfx::testing::star(4, 0.08)));
+  for (const char* method : {"heat", "dijkstra"}) {
+    INFO("geodesic: " << method);
+    Params p;
+    p.set("geodesic", std::string(method));
+    Params p3 = p;
+    p3.set("samples", std::int64_t{12});
+    const auto f3 = make_builtin_mapping("integral-geodesic", p3);
+    const auto f4 = make_builtin_mapping("curvature-geodesic", p);
+    const CountingContext context(mesh);
+    // f4 runs on the solver after f3's 12 queries: queries leave no state behind.
+    const ScalarField a3 = f3->evaluate_in(mesh, context), a4 = f4->evaluate_in(mesh, context);
+    CHECK(a3.values == f3->evaluate(mesh).values);
+    CHECK(a4.values == f4->evaluate(mesh).values);
+    REQUIRE(context.made.size() == 1);
+    CHECK(context.made.begin()->first == std::string("sfx.geodesic-solver/") + method);
+    CHECK(context.made.begin()->second == 1);
+  }
+  // The two methods are different objects under different keys.
+  const CountingContext context(mesh);
+  Params dijkstra;
+  dijkstra.set("geodesic", std::string("dijkstra"));
+  make_builtin_mapping("curvature-geodesic")->evaluate_in(mesh, context);
+  make_builtin_mapping("curvature-geodesic", dijkstra)->evaluate_in(mesh, context);
+  CHECK(context.made.size() == 2);
+}
+
+TEST_CASE("a mapping plugin that does not use the context gives the same field through evaluate_in",
+          "[mapping][plugins]") {
+  const TriangleMesh mesh = sfx::testing::renormalize(sfx::testing::deformed(sfx::testing::icosphere(2)));
+  const LazyMeshContext context(mesh);
+  for (const char* name : {"barycenter-distance", "bounding-sphere-distance"}) {
+    const auto f = make_builtin_mapping(name);
+    CHECK(f->evaluate_in(mesh, context).values == f->evaluate(mesh).values);
   }
 }

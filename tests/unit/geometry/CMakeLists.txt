@@ -1,1 +1,1 @@
-sfx_add_test(test_geometry SOURCES test_bounding.cpp test_mesh_geometry.cpp)
+sfx_add_test(test_geometry SOURCES test_bounding.cpp test_mesh_geometry.cpp test_mesh_context.cpp)
