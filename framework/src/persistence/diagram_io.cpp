@@ -257,13 +257,18 @@ class CompactReader {
   bool binary32_;
 };
 
-// The checks every decoded descriptor passes, whatever its version.
+bool negative_zero(double v) { return v == 0 && std::signbit(v); }
+
+// The checks every decoded descriptor passes, whatever its version. The canonical form has no
+// -0.0 (canonicalize turns it into +0.0), so every valid descriptor re-encodes to its own bytes.
 void check_canonical(const SizeFunction& sf) {
   for (std::size_t i = 0; i < sf.cornerpoints.size(); ++i) {
     const Cornerpoint& p = sf.cornerpoints[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !(p.x < p.y))
       corrupt("cornerpoint " + std::to_string(i) + " is (" + show(p.x) + ", " + show(p.y) +
               "), expected finite x < y");
+    if (negative_zero(p.x) || negative_zero(p.y))
+      corrupt("cornerpoint " + std::to_string(i) + " holds -0, which the canonical form writes as 0");
     if (p.multiplicity == 0) corrupt("cornerpoint " + std::to_string(i) + " has multiplicity 0");
     if (i > 0) {
       const auto& q = sf.cornerpoints[i - 1];
@@ -274,6 +279,7 @@ void check_canonical(const SizeFunction& sf) {
   for (std::size_t i = 0; i < sf.cornerlines.size(); ++i) {
     const Cornerline& l = sf.cornerlines[i];
     if (!std::isfinite(l.x)) corrupt("cornerline " + std::to_string(i) + " is at x = " + show(l.x));
+    if (negative_zero(l.x)) corrupt("cornerline " + std::to_string(i) + " is at -0, which the canonical form writes as 0");
     if (l.multiplicity == 0) corrupt("cornerline " + std::to_string(i) + " has multiplicity 0");
     if (i > 0 && !(sf.cornerlines[i - 1].x < l.x))
       corrupt("cornerline " + std::to_string(i) + " is out of canonical order");

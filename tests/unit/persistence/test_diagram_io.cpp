@@ -212,6 +212,9 @@ TEST_CASE("binary descriptor decoder validates values even with a valid checksum
   CHECK_THROWS_WITH(sfx::decode_size_function(with_points({{1, 1, 1}})), Contains("x < y"));
   CHECK_THROWS_WITH(sfx::decode_size_function(with_points({{0, std::nan(""), 1}})), Contains("x < y"));
   CHECK_THROWS_WITH(sfx::decode_size_function(with_points({{0, 1, 0}})), Contains("multiplicity 0"));
+  // -0 is not canonical (it is written as 0), so a valid descriptor always re-encodes to itself.
+  CHECK_THROWS_WITH(sfx::decode_size_function(with_points({{-0.0, 1, 1}})), Contains("-0"));
+  CHECK_THROWS_WITH(sfx::decode_size_function(with_points({{-1, -0.0, 1}})), Contains("-0"));
 }
 
 namespace {
