@@ -166,7 +166,7 @@ std::string matrix_text(const DistanceMatrix& m, const std::vector<std::string>&
       if (j) out += ' ';
       const double v = m(i, j);
       if (std::isfinite(v)) {
-        // Shortest form that reads back to the same double (about 10x faster than "%.17g").
+        // The shortest form that reads back to the same double (and cheaper to make than "%.17g").
         const auto res = std::to_chars(buf, buf + sizeof buf, v);
         out.append(buf, res.ptr);
       } else {
