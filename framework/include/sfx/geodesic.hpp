@@ -13,6 +13,8 @@
 
 namespace sfx {
 
+class MeshContext;  // sfx/plugin.hpp
+
 // heat:     the heat method on CGAL's intrinsic Delaunay triangulation (fast; ~1% mean error):
 //           the values of CGAL's Heat_method_3 (same matrices, formulas and Eigen factorizations;
 //           tested equal), with the per-query work on flat arrays (2-3x faster per query),
@@ -84,7 +86,10 @@ ScalarField integral_geodesic_distance(const TriangleMesh& mesh, std::size_t sam
 // MeshContext::shared; the result is bit-identical to building a new one).
 ScalarField integral_geodesic_distance(const GeodesicSolver& solver, std::size_t samples);
 
-// The MeshContext::shared key of a GeodesicSolver of `method` on the context's mesh.
-std::string geodesic_solver_key(GeodesicMethod method);
+// The GeodesicSolver of `method` on `mesh`, made once per mesh and shared through its context
+// (key "sfx.geodesic-solver/<method>"): f3 and f4 on one mesh use one solver. `context` must be
+// the context of `mesh`.
+std::shared_ptr<const GeodesicSolver> shared_geodesic_solver(const MeshContext& context, const TriangleMesh& mesh,
+                                                            GeodesicMethod method);
 
 }  // namespace sfx

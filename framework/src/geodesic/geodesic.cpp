@@ -9,6 +9,7 @@
 
 #include <sfx/error.hpp>
 #include <sfx/mesh_geometry.hpp>
+#include <sfx/plugin.hpp>
 #include <sfx/text.hpp>
 
 #include "core/union_find.hpp"
@@ -151,7 +152,11 @@ std::vector<VertexId> farthest_point_samples(const GeodesicSolver& solver, std::
   return samples;
 }
 
-std::string geodesic_solver_key(GeodesicMethod method) { return std::string("sfx.geodesic-solver/") + to_string(method); }
+std::shared_ptr<const GeodesicSolver> shared_geodesic_solver(const MeshContext& context, const TriangleMesh& mesh,
+                                                            GeodesicMethod method) {
+  return context.shared<GeodesicSolver>(std::string("sfx.geodesic-solver/") + to_string(method),
+                                        [&] { return std::make_shared<const GeodesicSolver>(mesh, method); });
+}
 
 ScalarField integral_geodesic_distance(const TriangleMesh& mesh, std::size_t samples, GeodesicMethod method) {
   if (samples == 0)

@@ -3,7 +3,6 @@
 #include <sfx/features.hpp>
 #include <sfx/plugin.hpp>
 
-#include <memory>
 
 namespace {
 
@@ -20,9 +19,7 @@ class CurvatureGeodesic final : public MappingFunction {
   }
   // The solver (for heat: two sparse factorizations) is shared with integral-geodesic.
   ScalarField evaluate_in(const TriangleMesh& mesh, const MeshContext& context) const override {
-    const auto solver = context.shared<GeodesicSolver>(
-        geodesic_solver_key(method_), [&] { return std::make_shared<const GeodesicSolver>(mesh, method_); });
-    return curvature_geodesic_distance(*solver, scale_, threshold_);
+    return curvature_geodesic_distance(*shared_geodesic_solver(context, mesh, method_), scale_, threshold_);
   }
 
  private:

@@ -3,7 +3,6 @@
 #include <sfx/geodesic.hpp>
 #include <sfx/plugin.hpp>
 
-#include <memory>
 
 namespace {
 
@@ -19,9 +18,7 @@ class IntegralGeodesic final : public MappingFunction {
   }
   // The solver (for heat: two sparse factorizations) is shared with curvature-geodesic.
   ScalarField evaluate_in(const TriangleMesh& mesh, const MeshContext& context) const override {
-    const auto solver = context.shared<GeodesicSolver>(
-        geodesic_solver_key(method_), [&] { return std::make_shared<const GeodesicSolver>(mesh, method_); });
-    return integral_geodesic_distance(*solver, samples_);
+    return integral_geodesic_distance(*shared_geodesic_solver(context, mesh, method_), samples_);
   }
 
  private:
