@@ -15,19 +15,10 @@
 
 using sfx::LazyMeshContext;
 
-namespace {
-
-sfx::TriangleMesh tetrahedron() {
-  sfx::TriangleMesh m;
-  m.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  m.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
-  return m;
-}
-
-}  // namespace
+// shared() never looks at the mesh (only box_face_centers() does), so an empty one will do.
 
 TEST_CASE("mesh context: one object per key, made once", "[geometry][mesh_context]") {
-  const sfx::TriangleMesh mesh = tetrahedron();
+  const sfx::TriangleMesh mesh;
   const LazyMeshContext context(mesh);
   int made = 0;
   auto make = [&](int value) {
@@ -46,7 +37,7 @@ TEST_CASE("mesh context: one object per key, made once", "[geometry][mesh_contex
 }
 
 TEST_CASE("mesh context: concurrent first calls wait for a single make()", "[geometry][mesh_context]") {
-  const sfx::TriangleMesh mesh = tetrahedron();
+  const sfx::TriangleMesh mesh;
   const LazyMeshContext context(mesh);
   std::atomic<int> made{0};
   std::vector<const std::string*> seen(8, nullptr);
@@ -68,7 +59,7 @@ TEST_CASE("mesh context: concurrent first calls wait for a single make()", "[geo
 }
 
 TEST_CASE("mesh context: a key asked for as another type is refused", "[geometry][mesh_context]") {
-  const sfx::TriangleMesh mesh = tetrahedron();
+  const sfx::TriangleMesh mesh;
   const LazyMeshContext context(mesh);
   context.shared<int>("k", [] { return std::make_shared<const int>(1); });
   CHECK_THROWS_AS(context.shared<double>("k", [] { return std::make_shared<const double>(1.0); }), sfx::PluginError);
@@ -78,7 +69,7 @@ TEST_CASE("mesh context: a key asked for as another type is refused", "[geometry
 }
 
 TEST_CASE("mesh context: a failing make() keeps nothing, so the next call retries", "[geometry][mesh_context]") {
-  const sfx::TriangleMesh mesh = tetrahedron();
+  const sfx::TriangleMesh mesh;
   const LazyMeshContext context(mesh);
   CHECK_THROWS_WITH(context.shared<int>("k", []() -> std::shared_ptr<const int> { throw std::runtime_error("no"); }),
                     "no");
