@@ -27,12 +27,36 @@ endforeach()
 # (preprocess/fill_holes.cpp at -O1: 77 s with them, 37 s without, 33 s with ASan alone). ASan
 # still checks every access there and the rest of UBSan (overflow, shifts, bounds, casts) stays.
 # The units are recognized by what they include, so a new CGAL unit needs no list.
+#
+# SFX_SANITIZE_CGAL_OBJECTS_FROM (CI): the CGAL units are not compiled at all; their objects are
+# taken, uninstrumented, from that Release tree, built from the same checkout. They are 13 of
+# ~50 units but 40% of the sanitizer build's compile time (1466 s CPU in all, at -O1; poisson.cpp
+# and merge_components.cpp 95 s each). Mixing uninstrumented objects into an ASan build is
+# supported: allocations everywhere are still tracked and every access in the other units is
+# checked; accesses inside these units are not. scripts/sanitize.sh without the option
+# instruments everything.
+set(SFX_SANITIZE_CGAL_OBJECTS_FROM "" CACHE PATH
+    "With SFX_SANITIZE: link the CGAL units' objects from this Release build tree instead of compiling them")
 if(SFX_SANITIZE)
   get_target_property(_sfx_sources sfx SOURCES)
+  file(RELATIVE_PATH _sfx_bin_rel "${PROJECT_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
   foreach(_src IN LISTS _sfx_sources)
     if(_src MATCHES "\\.cpp$" AND EXISTS "${_src}")  # generated sources (report assets) come later
       file(STRINGS "${_src}" _cgal REGEX "#include (<CGAL/|\"geodesic/cgal_mesh\\.hpp\"|\"preprocess/cgal_soup\\.hpp\")")
-      if(_cgal)
+      if(_cgal AND SFX_SANITIZE_CGAL_OBJECTS_FROM)
+        # The object path is CMake's layout for target sfx (Makefile and Ninja generators alike).
+        file(RELATIVE_PATH _rel "${CMAKE_CURRENT_SOURCE_DIR}" "${_src}")
+        set(_obj "${SFX_SANITIZE_CGAL_OBJECTS_FROM}/${_sfx_bin_rel}/CMakeFiles/sfx.dir/${_rel}.o")
+        if(NOT EXISTS "${_obj}")
+          message(FATAL_ERROR "SFX_SANITIZE_CGAL_OBJECTS_FROM: ${_obj} does not exist; build the Release tree "
+                              "'${SFX_SANITIZE_CGAL_OBJECTS_FROM}' from this checkout first, or leave the option empty")
+        elseif("${_src}" IS_NEWER_THAN "${_obj}")
+          message(FATAL_ERROR "SFX_SANITIZE_CGAL_OBJECTS_FROM: ${_obj} is older than ${_src}; rebuild "
+                              "'${SFX_SANITIZE_CGAL_OBJECTS_FROM}' first, or leave the option empty")
+        endif()
+        set_source_files_properties("${_src}" PROPERTIES HEADER_FILE_ONLY ON)  # listed, not compiled
+        target_sources(sfx PRIVATE "${_obj}")
+      elseif(_cgal)
         set_property(SOURCE "${_src}" APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=vptr,alignment,null,object-size)
       endif()
     endif()

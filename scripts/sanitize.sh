@@ -8,6 +8,11 @@
 #   scripts/sanitize.sh                     # build everything, run ctest -LE dataset
 #   scripts/sanitize.sh --reduced           # CI: only the framework-level tests (see below)
 #   scripts/sanitize.sh --build-dir DIR     # default build-sanitize
+#   scripts/sanitize.sh --cgal-objects-from build
+#                                           # CI: link the CGAL units' objects, uninstrumented, from
+#                                           # that Release tree of this checkout instead of compiling
+#                                           # them (-DSFX_SANITIZE_CGAL_OBJECTS_FROM, see
+#                                           # framework/CMakeLists.txt); saves ~40% of the build
 #
 # --reduced (the CI set) builds and runs the tests of the code that reads untrusted input and of
 # the executor: the fuzz seed/regression replay, unit tests of mesh, persistence, cache,
@@ -21,11 +26,13 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 build="build-sanitize"
 reduced=0
+cgal_objects=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --reduced) reduced=1 ;;
     --build-dir) build="$2"; shift ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    --cgal-objects-from) cgal_objects="$(cd "$2" && pwd)"; shift ;;
+    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
     *) echo "sanitize.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -34,7 +41,7 @@ done
 start=$(date +%s)
 mkdir -p "$build"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DSFX_SANITIZE=ON -DSFX_WERROR=ON -DSFX_BUILD_BENCH=OFF \
-  ${SFX_CMAKE_ARGS:-} > "$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
+  -DSFX_SANITIZE_CGAL_OBJECTS_FROM="$cgal_objects" ${SFX_CMAKE_ARGS:-} > "$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
 
 # halt_on_error: the first report fails the test; detect_leaks: leaks are reports too.
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
