@@ -116,26 +116,32 @@ class CapEvaluator {
     patch_.clear();
     stack_.assign(1, v);
     vstamp_[v] = stamp;
+    // Membership is the geometric test alone, so a neighbour found outside now stays outside:
+    // the edges inside S can be counted during the fill (from both ends).
+    long edges2 = 0;
     while (!stack_.empty()) {
       const VertexId u = stack_.back();
       stack_.pop_back();
       patch_.push_back(u);
       for (std::size_t k = adj_.offsets[u]; k < adj_.offsets[u + 1]; ++k) {
         const VertexId w = adj_.neighbors[k];
-        if (vstamp_[w] == stamp) continue;
+        if (vstamp_[w] == stamp) {
+          ++edges2;
+          continue;
+        }
         const Vec3 d = mesh_.vertices[w] - p;
         if (dot(d, d) < r2_) {
           vstamp_[w] = stamp;
           stack_.push_back(w);
+          ++edges2;
         }
       }
     }
 
-    long edges2 = 0, full_faces = 0;  // edges counted from both ends
+    long full_faces = 0;
     double area = 0;
     Vec3 moment, normal;
     for (VertexId u : patch_) {
-      for (std::size_t k = adj_.offsets[u]; k < adj_.offsets[u + 1]; ++k) edges2 += vstamp_[adj_.neighbors[k]] == stamp;
       for (std::size_t k = inc_.offsets[u]; k < inc_.offsets[u + 1]; ++k) {
         const FaceId f = inc_.faces[k];
         if (fstamp_[f] == stamp) continue;
