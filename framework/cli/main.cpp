@@ -1,10 +1,12 @@
 // The `sfx` command line. Exit status: 0 success, 1 run failure, 2 usage or configuration
 // error, 3 run completed but some models failed (listed on stderr and in results.json).
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include <boost/system/system_error.hpp>
 #include <boost/program_options.hpp>
 
 #include <sfx/error.hpp>
@@ -70,6 +72,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (command == "help" || command == "--help" || command == "-h") return help(rest);
+    if (std::find_if(rest.begin(), rest.end(), [](const std::string& a) { return a == "--help" || a == "-h"; }) !=
+            rest.end() &&
+        !sfx::cli::command_help(command).empty())
+      return help({command});
     if (command == "run") return sfx::cli::run_command(rest);
     if (command == "plugins") return sfx::cli::plugins_command(rest);
     if (command == "skeleton") return sfx::cli::skeleton_command(rest);
@@ -85,6 +91,13 @@ int main(int argc, char** argv) {
     std::cerr << "sfx: error: " << e.what() << "\n";
     return 2;
   } catch (const sfx::Error& e) {
+    std::cerr << "sfx: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "sfx: error: out of memory; an input or a parameter asks for more than this machine has "
+                 "(check the mesh sizes, dataset.max_faces and the preprocess steps' targets)\n";
+    return 1;
+  } catch (const boost::system::system_error& e) {  // filesystem errors: they name the path
     std::cerr << "sfx: error: " << e.what() << "\n";
     return 1;
   } catch (const std::exception& e) {

@@ -73,7 +73,9 @@ std::string command_help(const std::string& command) {
   if (command == "synth")
     return "usage: sfx synth --out DIR [--per-class N] [--seed S] [--faces F]\n"
            "  Generates closed 2-manifold meshes in classes (biped, fourleg, cup, glasses, teddy, part) with\n"
-           "  intra-class variation and random similarity transforms, plus DIR/classes.csv. Deterministic for a seed.\n";
+           "  intra-class variation and random similarity transforms, plus DIR/classes.csv. Deterministic for a seed.\n"
+           "  --per-class N  models per class, 1 to 1000 (default 6)\n"
+           "  --faces F      faces per model, 1000 to 1000000 (default 4000)\n";
   if (command == "help") return "usage: sfx help [COMMAND]\n";
   return "";
 }

@@ -14,7 +14,8 @@ namespace sfx::cli {
 int synth_command(const std::vector<std::string>& args) {
   po::options_description opts("sfx synth options");
   std::string out;
-  std::size_t per_class = 6, faces = 4000;
+  // Signed, so that a negative count is refused instead of wrapping to 2^64 - 1.
+  long long per_class = 6, faces = 4000;
   std::uint64_t seed = 1;
   opts.add_options()("out", po::value(&out), "folder")("per-class", po::value(&per_class), "models per class")(
       "seed", po::value(&seed), "seed")("faces", po::value(&faces), "target faces per model");
@@ -25,14 +26,18 @@ int synth_command(const std::vector<std::string>& args) {
     std::cerr << "sfx synth: needs --out DIR (try `sfx help synth`)\n";
     return 2;
   }
-  if (per_class < 1 || faces < 500) {
-    std::cerr << "sfx synth: --per-class must be ≥ 1 and --faces ≥ 500\n";
+  if (per_class < 1 || per_class > 1000) {
+    std::cerr << "sfx synth: --per-class " << per_class << " is out of range; use 1 to 1000\n";
+    return 2;
+  }
+  if (faces < 1) {
+    std::cerr << "sfx synth: --faces " << faces << " is out of range; use 1000 to 1000000\n";
     return 2;
   }
   SynthOptions o;
-  o.per_class = per_class;
+  o.per_class = static_cast<std::size_t>(per_class);
   o.seed = seed;
-  o.target_faces = faces;
+  o.target_faces = static_cast<std::size_t>(faces);  // the range is checked by generate_dataset
   const auto models = generate_dataset(out, o, [](const SynthModel& m, std::size_t done, std::size_t total) {
     std::cerr << "\r" << done << "/" << total << " " << m.file << "        " << std::flush;
   });

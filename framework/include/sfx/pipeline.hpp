@@ -22,7 +22,7 @@ namespace sfx {
 class PluginRegistry;
 
 struct RunOptions {
-  int threads = 0;          // 0 = all cores
+  int threads = 0;          // 0 = all cores; more than the cores counts as all of them
   std::string out_dir;      // overrides output.dir when non-empty
   bool quiet = false;
   bool strict = false;      // first model failure stops the run (exit 1)

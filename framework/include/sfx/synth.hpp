@@ -27,7 +27,7 @@
 namespace sfx {
 
 struct SynthOptions {
-  std::size_t per_class = 6;        // models per class (>= 1)
+  std::size_t per_class = 6;        // models per class (1 .. 1000)
   std::uint64_t seed = 1;           // dataset seed
   std::size_t target_faces = 4000;  // faces per model (1000 .. 1000000); see generate_shape
 };

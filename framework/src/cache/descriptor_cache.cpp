@@ -203,7 +203,7 @@ class DescriptorCache::Impl {
     if (rc != SQLITE_OK)
       throw DataError("descriptor cache " + quoted(path_) + ": cannot open or create the file (" +
                       (c->db ? sqlite3_errmsg(c->db) : sqlite3_errstr(rc)) +
-                      "); check that its directory exists and is writable, or pass another cache path");
+                      "); check that its directory exists and is writable, or use another cache path (with sfx run: another --out, or --no-cache)");
     sqlite3_extended_result_codes(c->db, 1);
     sqlite3_busy_timeout(c->db, kBusyTimeoutMs);
     if (first) check_or_create_schema(*c);
@@ -233,14 +233,14 @@ class DescriptorCache::Impl {
       if (version != DescriptorCache::kSchemaVersion)
         throw DataError("descriptor cache " + quoted(path_) + " has schema version " + std::to_string(version) +
                         " but this build of sfx reads version " + std::to_string(DescriptorCache::kSchemaVersion) +
-                        "; delete the file (it is only a cache) or pass another cache path");
+                        "; delete the file (it is only a cache) or use another cache path (with sfx run: another --out, or --no-cache)");
       return Identity::cache;
     }
     if (app == 0 && version == 0 && objects == 0) return Identity::fresh;
     std::ostringstream m;
     m << "descriptor cache " << quoted(path_) << " is an SQLite database but not an sfx descriptor cache "
       << "(application_id " << app << ", expected " << kApplicationId << "; " << objects
-      << " schema objects); it was left untouched: pass another cache path";
+      << " schema objects); it was left untouched: use another cache path (with sfx run: another --out, or --no-cache)";
     throw DataError(m.str());
   }
 
@@ -354,7 +354,7 @@ class DescriptorCache::Impl {
     switch (rc & 0xff) {
       case SQLITE_NOTADB:
         m = "descriptor cache " + quoted(path_) + " is not an sfx descriptor cache (not an SQLite database: " +
-            sqlite3_errmsg(c.db) + "); it was left untouched: pass another cache path";
+            sqlite3_errmsg(c.db) + "); it was left untouched: use another cache path (with sfx run: another --out, or --no-cache)";
         break;
       case SQLITE_BUSY:
       case SQLITE_LOCKED:

@@ -101,6 +101,8 @@ class Parser {
     const std::string s = scalar(n, what);
     long long v = 0;
     auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (res.ec == std::errc::result_out_of_range)
+      fail(n, what + " must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], found " + s);
     if (res.ec != std::errc() || res.ptr != s.data() + s.size())
       fail(n, what + " must be an integer, found '" + s + "'");
     if (v < min || v > max)
@@ -269,6 +271,8 @@ const PluginInstance* Experiment::measuring(const std::string& id) const { retur
 const PluginInstance* Experiment::distance(const std::string& id) const { return find_instance(distances, id); }
 
 Experiment parse_experiment(const std::string& path) {
+  if (fs::is_directory(fs::path(path)))
+    throw ConfigError(path + ": is a folder; give the experiment's YAML file (e.g. configs/demo.yaml)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot open the experiment file");
   std::ostringstream ss;
@@ -280,10 +284,26 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
   Parser P(path);
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    std::vector<YAML::Node> documents;
+    for (const YAML::Node& d : YAML::LoadAll(text))
+      if (!d.IsNull()) documents.push_back(d);  // a bare '---' or '...' at the end is no document
+    if (documents.size() > 1)
+      P.fail(documents[1], "a second YAML document (after '---'); an experiment file holds exactly one");
+    if (!documents.empty()) root = documents.front();
   } catch (const YAML::ParserException& e) {
+    // yaml-cpp reports a tab as e.g. "illegal map value"; say what is wrong with the line.
+    std::string hint;
+    std::size_t start = 0;
+    for (int line = 0; line < e.mark.line && start != std::string::npos; ++line) {
+      start = text.find('\n', start);
+      if (start != std::string::npos) ++start;
+    }
+    if (start != std::string::npos && e.mark.line >= 0) {
+      const std::string line = text.substr(start, text.find('\n', start) - start);
+      if (line.find('\t') != std::string::npos) hint = " (the line holds a tab: YAML indents with spaces only)";
+    }
     throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                      ": YAML syntax error: " + e.msg);
+                      ": YAML syntax error: " + e.msg + hint);
   }
   if (root.IsNull()) throw ConfigError(path + ": the experiment file is empty");
   const fs::path base = fs::absolute(fs::path(path)).parent_path();
@@ -298,6 +318,10 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
   if (!root["sfx"]) P.fail(root, "missing 'sfx: 1' (the schema version) at the top of the file");
   P.integer(root["sfx"], "sfx (schema version)", 1, 1);
   ex.name = root["name"] ? P.name(root["name"], "name") : fs::path(path).stem().string();
+  // The name is the default output folder results/<name>: one path component, no way out.
+  if (root["name"] && (ex.name.find_first_of("/\\") != std::string::npos || ex.name == "." || ex.name == ".."))
+    P.fail(root["name"], "name '" + ex.name + "' must be a plain name (no '/', '\\', '.' or '..'): it names the "
+                         "default output folder results/<name>; set output.dir to write elsewhere");
 
   if (const auto pp = root["plugin_paths"]) {
     if (!pp.IsSequence()) P.fail(pp, "plugin_paths must be a list of folders");
@@ -559,6 +583,8 @@ Params resolve_params_of(const std::vector<ParamSpec>& schema, const std::vector
       case ParamType::integer: {
         std::int64_t v = 0;
         auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+        if (!rp.quoted && res.ec == std::errc::result_out_of_range && res.ptr == s.data() + s.size())
+          range_check(s[0] == '-' ? -HUGE_VAL : HUGE_VAL);  // an integer beyond 64 bits: out of every range
         if (rp.quoted || res.ec != std::errc() || res.ptr != s.data() + s.size())
           throw ConfigError(what + ", found '" + s + "'");
         range_check(static_cast<double>(v));

@@ -26,6 +26,44 @@ struct Entry {
   std::string name, path, klass;
 };
 
+// The fields of one CSV line (RFC 4180 quoting: "a,b" is one field, "" inside quotes is a quote),
+// each trimmed outside its quotes.
+std::vector<std::string> csv_fields(const std::string& line, const std::string& where) {
+  std::vector<std::string> fields;
+  std::size_t i = 0;
+  for (;;) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+    std::string field;
+    if (i < line.size() && line[i] == '"') {
+      ++i;
+      for (;;) {
+        if (i >= line.size()) throw DataError(where + ": a quoted field is not closed (a '\"' is missing)");
+        if (line[i] == '"') {
+          if (i + 1 < line.size() && line[i + 1] == '"') {
+            field += '"';
+            i += 2;
+            continue;
+          }
+          ++i;
+          break;
+        }
+        field += line[i++];
+      }
+      while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+      if (i < line.size() && line[i] != ',')
+        throw DataError(where + ": unexpected text after a quoted field: '" + line.substr(i) + "'");
+    } else {
+      const std::size_t comma = line.find(',', i);
+      field = trim(line.substr(i, comma == std::string::npos ? std::string::npos : comma - i));
+      i = comma == std::string::npos ? line.size() : comma;
+    }
+    fields.push_back(field);
+    if (i >= line.size()) break;
+    ++i;  // the comma
+  }
+  return fields;
+}
+
 std::vector<Entry> read_csv(const std::string& file, const std::string& root) {
   std::ifstream in(file);
   std::vector<Entry> out;
@@ -34,17 +72,19 @@ std::vector<Entry> read_csv(const std::string& file, const std::string& root) {
   bool header_seen = false;
   while (std::getline(in, line)) {
     ++lineno;
+    // Spreadsheets save UTF-8 with a byte-order mark.
+    if (lineno == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
-    const auto comma = t.find(',');
-    if (comma == std::string::npos)
+    const std::vector<std::string> fields = csv_fields(t, file + ":" + std::to_string(lineno));
+    if (fields.size() < 2)
       throw DataError(file + ":" + std::to_string(lineno) + ": expected 'file,class', found '" + t + "'");
-    std::string name = trim(t.substr(0, comma)), klass = trim(t.substr(comma + 1));
+    std::string name = fields[0], klass = fields[1];
     if (!header_seen) {
       header_seen = true;
       if (name == "file" && klass == "class") continue;
     }
-    if (klass.find(',') != std::string::npos)
+    if (fields.size() > 2)
       throw DataError(file + ":" + std::to_string(lineno) + ": expected two columns 'file,class', found '" + t + "'");
     if (name.empty()) throw DataError(file + ":" + std::to_string(lineno) + ": empty file name");
     fs::path p(name);
@@ -118,9 +158,14 @@ std::vector<Entry> read_cla(const std::string& file, const std::string& root) {
 }  // namespace
 
 Dataset load_dataset(const DatasetConfig& config) {
+  // Configuration mistakes (exit status 2), checked root first: a wrong root also moves the class file.
+  const std::string at = config.where.line ? " at " + config.where.str() : std::string();
+  if (!fs::is_directory(config.root))
+    throw ConfigError(config.root + ": dataset folder " + (fs::exists(config.root) ? "is a file" : "not found") +
+                      " (dataset.root" + at + "); give the folder that holds the meshes");
   if (!fs::is_regular_file(config.classes))
-    throw DataError(config.classes + ": class file not found (dataset.classes" +
-                    (config.where.line ? " at " + config.where.str() : std::string()) + ")");
+    throw ConfigError(config.classes + ": class file " + (fs::is_directory(config.classes) ? "is a folder" : "not found") +
+                      " (dataset.classes" + at + ")");
   const bool cla = fs::path(config.classes).extension() == ".cla";
   std::vector<Entry> entries = cla ? read_cla(config.classes, config.root) : read_csv(config.classes, config.root);
   if (entries.empty()) throw DataError(config.classes + ": lists no models");
@@ -132,8 +177,20 @@ Dataset load_dataset(const DatasetConfig& config) {
   for (const auto& e : entries) known.emplace(e.klass, 0);
   for (const auto* filter : {&config.include_classes, &config.exclude_classes, &config.distractor_classes})
     for (const auto& c : *filter)
-      if (!known.count(c))
-        throw DataError(config.classes + ": class filter names '" + c + "', which no model of the class file has");
+      if (!known.count(c)) {
+        std::string classes;
+        std::size_t shown = 0;
+        for (const auto& k : known) {
+          if (k.first.empty()) continue;
+          if (++shown > 20) {
+            classes += ", ...";
+            break;
+          }
+          classes += (classes.empty() ? "" : ", ") + k.first;
+        }
+        throw ConfigError(config.classes + ": class filter names '" + c + "', which no model of the class file has (" +
+                          "its classes: " + classes + ")");
+      }
 
   Dataset ds;
   ds.root = config.root;

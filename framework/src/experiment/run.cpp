@@ -5,6 +5,7 @@
 #include <sfx/pipeline.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -20,6 +21,7 @@
 #include <boost/filesystem.hpp>
 #include <nlohmann/json.hpp>
 #include <tbb/parallel_for.h>
+#include <tbb/info.h>
 #include <tbb/task_arena.h>
 
 #include <sfx/cache.hpp>
@@ -203,8 +205,14 @@ std::optional<PreprocessReport> decode_report(const std::string& bytes) {
 
 }  // namespace
 
-RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, const RunOptions& options) {
+RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, const RunOptions& requested) {
   (void)registry;  // instances were resolved against it; kept for symmetry with later stages
+  if (requested.threads < 0)
+    throw ConfigError("run: threads = " + std::to_string(requested.threads) + ", expected 0 (all cores) or a positive count");
+  // TBB staffs no more threads than cores (warning about the rest) and its arena shutdown
+  // crashed at -j 70000: more than the cores is taken as all of them.
+  RunOptions options = requested;
+  options.threads = std::min(options.threads, tbb::info::default_concurrency());
   const auto t_start = Clock::now();
   RunResult r;
   r.out_dir = options.out_dir.empty() ? ex.output.dir : options.out_dir;
@@ -301,10 +309,19 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
   const std::vector<PreprocessStep> pre_steps = detail::preprocess_steps_of(ex.preprocess);
   const std::string pre_canonical = canonical_steps(ex.preprocess);
 
-  fs::create_directories(r.out_dir);
+  {
+    boost::system::error_code ec;
+    if (fs::exists(r.out_dir, ec) && !fs::is_directory(r.out_dir, ec))
+      throw ConfigError(r.out_dir + ": the output folder is an existing file; choose another output.dir (or --out)");
+    fs::create_directories(r.out_dir, ec);
+    if (ec)
+      throw Error(r.out_dir + ": cannot create the output folder (" + ec.message() +
+                  "); choose a writable output.dir (or --out)");
+  }
   if (const std::size_t stale = detail::remove_stale_temporaries(r.out_dir))
     info("sfx: removed " + std::to_string(stale) + " unfinished output file(s) of an interrupted run");
   std::unique_ptr<DescriptorCache> cache;
+  std::atomic<bool> cache_write_failed{false};
   if (options.use_cache) cache = std::make_unique<DescriptorCache>((fs::path(r.out_dir) / "cache.sqlite").string(), log);
 
   // ---- per item: load (+ preprocess / degrade + repair), f per mapping, G^f once per mapping,
@@ -400,6 +417,12 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
               damaged.source = model.path + " [" + variant->name + "]";
               mesh = build_preprocessed(std::move(damaged), detail::preprocess_steps_of(variant->preprocess), lo, &reports[i]);
             }
+          } catch (const std::bad_alloc&) {
+            fail(i, variant ? "variant" : "load", variant ? variant->name : "",
+                 model.path + ": out of memory while loading; the file (or its header counts) asks for more "
+                 "than this machine has; simplify or split the mesh");
+            progress.tick();
+            continue;
           } catch (const std::exception& e) {
             fail(i, variant ? "variant" : "load", variant ? variant->name : "", e.what());
             progress.tick();
@@ -488,14 +511,20 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
               }
             }
           }
-          if (cache) {
+          if (cache && !cache_write_failed.load()) {
             // Size functions last: an entry present implies its graph summary (and the model's
             // preprocessing report) was written too.
-            if (has_report) cache->put("preprocess", hash, encode_report(reports[i]));
-            if (!new_fields.empty()) cache->put_many("field", new_fields);
-            if (!new_graphs.empty()) cache->put_many("graph", new_graphs);
-            if (!new_skeletons.empty()) cache->put_many("skeletal-graph", new_skeletons);
-            if (!new_entries.empty()) cache->put_many("size-function", new_entries);
+            try {
+              if (has_report) cache->put("preprocess", hash, encode_report(reports[i]));
+              if (!new_fields.empty()) cache->put_many("field", new_fields);
+              if (!new_graphs.empty()) cache->put_many("graph", new_graphs);
+              if (!new_skeletons.empty()) cache->put_many("skeletal-graph", new_skeletons);
+              if (!new_entries.empty()) cache->put_many("size-function", new_entries);
+            } catch (const DataError& e) {
+              // A damaged file or a full disk costs the cache, not the run: results are computed anyway.
+              if (!cache_write_failed.exchange(true))
+                log(std::string("sfx: warning: ") + e.what() + "; this run goes on without storing in the cache");
+            }
           }
           cached += static_cast<std::size_t>(std::count(hit.begin(), hit.end(), 1));
           progress.tick();
@@ -522,6 +551,9 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
        " built");
 
   // ---- distance matrices and evaluation, per descriptor
+  if (n > 0 && std::none_of(loaded_ok.begin(), loaded_ok.begin() + static_cast<std::ptrdiff_t>(n), [](char ok) { return ok != 0; }))
+    throw DataError("every one of the " + std::to_string(n) + " models failed to load (each is listed above); "
+                    "nothing is left to compare: fix the meshes, or the dataset and preprocess settings");
   std::vector<int> all_labels(n);
   for (std::size_t i = 0; i < n; ++i) all_labels[i] = ds.models[i].label;
   t = Clock::now();

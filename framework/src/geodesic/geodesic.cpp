@@ -187,9 +187,12 @@ ScalarField integral_geodesic_distance(const GeodesicSolver& solver, std::size_t
   for (std::size_t i = 0; i < basis.size(); ++i)
     for (std::size_t v = 0; v < n; ++v) f.values[v] += g[i][v] * cell_area[i];
 
+  // A spread at rounding level (a regular octahedron, every vertex alike) is a constant field:
+  // rescaled to [0, 1] it would turn summation-order noise into levels and graph nodes.
   const auto [lo, hi] = std::minmax_element(f.values.begin(), f.values.end());
   const double min = *lo, range = *hi - *lo;
-  for (double& x : f.values) x = range > 0 ? (x - min) / range : 0.0;
+  const bool constant = !(range > 1e-12 * std::max(std::abs(*lo), std::abs(*hi)));
+  for (double& x : f.values) x = constant ? 0.0 : (x - min) / range;
   return f;
 }
 

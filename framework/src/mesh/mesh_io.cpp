@@ -150,7 +150,7 @@ TriangleMesh build_mesh(const PolygonSoup& soup, const MeshLoadOptions& options)
     for (const auto& f : soup.faces) triangles += f.size() > 2 ? f.size() - 2 : 1;
     if (triangles > options.max_faces)
       throw MeshError(name + ": " + std::to_string(triangles) + " triangles exceed the limit of " +
-                      std::to_string(options.max_faces) + " (MeshLoadOptions::max_faces); simplify the mesh or "
+                      std::to_string(options.max_faces) + " (dataset.max_faces in an experiment); simplify the mesh or "
                       "raise the limit");
   }
   const MeshValidation check = validate_mesh(soup, options);

@@ -234,7 +234,8 @@ MeshValidation run(const Input& in) {
                 : in.zero_area_hint == ZeroAreaHint::repair_off
                     ? "remove them, or set MeshLoadOptions::repair_zero_area to flip away caps (a vertex lying on "
                       "the opposite edge)"
-                    : "remove them; flip_zero_area_caps() repairs caps (a vertex lying on the opposite edge)"));
+                    : "remove them (caps, where a vertex lies on the opposite edge, are repaired by an edge flip "
+                      "when a mesh is loaded)"));
   if (polygons.count && !in.triangulate)
     report("non-triangle-faces", polygons.count,
            plural(polygons.count, "face is not a triangle", "faces are not triangles") + " (first: " +

@@ -75,7 +75,7 @@ std::vector<PreprocessStepInfo> make_preprocess_steps() {
        {Spec::real("target_edge_length", 0.0, 0.0, 1.0,
                    "target edge length as a fraction of the bounding-box diagonal; 0: from target_faces, or the "
                    "current mean edge length"),
-        Spec::integer("target_faces", 0, 0, 100000000,
+        Spec::integer("target_faces", 0, 0, 10000000,  // kMaxRemeshFaces
                       "approximate face count wanted (used when target_edge_length is 0); 0: keep the resolution"),
         Spec::integer("iterations", 3, 1, 50, "remeshing iterations")}});
   steps.push_back(

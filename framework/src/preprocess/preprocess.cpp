@@ -137,7 +137,7 @@ PolygonSoup preprocess(PolygonSoup soup, const std::vector<PreprocessStep>& step
       if (soup.normals.size() != soup.vertices.size() || soup.vertices.empty())
         throw MeshError(context + "needs a point cloud with one normal per point (" +
                         std::to_string(soup.vertices.size()) + " points, " + std::to_string(soup.normals.size()) +
-                        " normals); read it with read_point_cloud (.xyz, .pwn, or .ply with nx ny nz)");
+                        " normals); give it a point cloud with normals (.xyz, .pwn, or .ply with nx ny nz)");
     } else if (is_point_cloud(soup)) {
       throw MeshError(context + "the input is a point cloud (" + std::to_string(soup.vertices.size()) +
                       " points, no faces); put `from-points` before this step");

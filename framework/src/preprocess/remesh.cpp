@@ -6,6 +6,9 @@
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
+
 #include <sfx/error.hpp>
 
 #include "preprocess/cgal_soup.hpp"
@@ -31,6 +34,14 @@ PolygonSoup remesh_soup(PolygonSoup soup, const Params& params, StepReport& repo
     length = mesh.number_of_edges() ? sum / static_cast<double>(mesh.number_of_edges()) : 0;
   }
   if (!(length > 0)) throw MeshError(context + "the mesh has no extent (all edges have zero length)");
+  // A tiny length would make CGAL split without bound (1e-9 of the diagonal ran out of 24 GB).
+  const double expected_faces = PMP::area(mesh) / (std::sqrt(3.0) / 4 * length * length);
+  if (!(expected_faces <= static_cast<double>(kMaxRemeshFaces))) {
+    char numbers[96];
+    std::snprintf(numbers, sizeof numbers, "an edge length of %.3g would give about %.3g faces", length, expected_faces);
+    throw ConfigError(context + numbers + ", more than the " + std::to_string(kMaxRemeshFaces) +
+                      " allowed; choose a longer target_edge_length or a smaller target_faces");
+  }
   PMP::isotropic_remeshing(mesh.faces(), length, mesh,
                            PMP::parameters::number_of_iterations(static_cast<unsigned>(params.get_int("iterations")))
                                .protect_constraints(false));

@@ -248,8 +248,8 @@ TriangleMesh generate_shape(const std::string& class_name, std::uint64_t seed, s
 
 std::vector<SynthModel> generate_dataset(const std::string& out_dir, const SynthOptions& options,
                                          const SynthProgress& progress) {
-  if (options.per_class < 1)
-    throw ConfigError("synth: per_class = 0; ask for at least one model per class");
+  if (options.per_class < 1 || options.per_class > 1000)
+    throw ConfigError("synth: per_class = " + std::to_string(options.per_class) + " is out of range; use 1 to 1000");
   check_target(options.target_faces);
   if (out_dir.empty()) throw ConfigError("synth: no output folder given; name the folder to write the dataset to");
   const fs::path root(out_dir);

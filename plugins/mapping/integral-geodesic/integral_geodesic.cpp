@@ -30,7 +30,7 @@ class IntegralGeodesic final : public MappingFunction {
 
 SFX_PLUGIN_LIBRARY(integral_geodesic, "1.0.0") {
   registrar.add(sfx::make_mapping_plugin<IntegralGeodesic>({
-      "integral-geodesic", "1.0.0",
+      "integral-geodesic", "1.0.1",  // 1.0.1: a spread at rounding level is a constant field
       "normalized integral geodesic distance of Hilaga et al. (paper 4.2, f3)",
       "f3(v) = sum_i g(v, b_i) * area(b_i), normalized to [0, 1] as (f - min) / (max - min). "
       "g is the geodesic distance on the surface; {b_i} is an almost uniform sample of `samples` "

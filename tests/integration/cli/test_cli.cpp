@@ -125,8 +125,95 @@ TEST_CASE("a missing class file is a clear run error", "[cli]") {
                                   "measurings: {a: area}\ndistances: {m: matching}\ndescriptors: [{mapping: f1, measuring: a, "
                                   "distance: m}]\noutput: {dir: " + dir.file("out") + "}\n");
   auto r = run_sfx("run --quiet " + p);
-  CHECK(r.status == 1);
-  CHECK_THAT(r.err, Contains("/nonexistent/c.csv: class file not found"));
+  CHECK(r.status == 2);  // a configuration error
+  CHECK_THAT(r.err, Contains("/nonexistent: dataset folder not found (dataset.root"));
+  const std::string q = dir.write("noclasses2.yaml",
+                                  "sfx: 1\ndataset: {root: " + dir.path() + ", classes: c.csv}\nmappings: {f1: barycenter-distance}\n"
+                                  "measurings: {a: area}\ndistances: {m: matching}\ndescriptors: [{mapping: f1, measuring: a, "
+                                  "distance: m}]\noutput: {dir: " + dir.file("out") + "}\n");
+  r = run_sfx("run --quiet " + q);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("/c.csv: class file not found (dataset.classes"));
+}
+
+namespace {
+
+// A regular octahedron scaled by (1, 1, s): four small closed meshes in two classes.
+std::string octahedron(double s) {
+  std::ostringstream o;
+  o << "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 " << s << "\n0 0 " << -s << "\n"
+    << "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n";
+  return o.str();
+}
+
+// An experiment over four such meshes (f1 x area), written into `dir`; returns its path.
+std::string small_experiment(const sfx::testing::TempDir& dir, const std::string& extra = "") {
+  dir.write("a1.off", octahedron(1.0));
+  dir.write("a2.off", octahedron(1.1));
+  dir.write("b1.off", octahedron(2.0));
+  dir.write("b2.off", octahedron(2.2));
+  dir.write("c.csv", "file,class\na1.off,a\na2.off,a\nb1.off,b\nb2.off,b\n");
+  return dir.write("e.yaml", "sfx: 1\ndataset: {root: " + dir.path() + ", classes: c.csv" + extra +
+                                 "}\nmappings: {f1: barycenter-distance}\nmeasurings: {a: area}\n"
+                                 "distances: {m: matching}\ndescriptors: [{mapping: f1, measuring: a, distance: m}]\n"
+                                 "output: {dir: " + dir.file("out") + "}\n");
+}
+
+}  // namespace
+
+TEST_CASE("absurd numbers on the command line are refused or tamed, and every command has --help", "[cli]") {
+  const sfx::testing::TempDir dir("cli-numbers");
+  const std::string e = small_experiment(dir);
+  // More threads than cores count as all cores (TBB crashed at -j 70000).
+  auto many = run_sfx("run --quiet -j 100000 " + e);
+  CHECK(many.status == 0);
+  CHECK_THAT(many.err, !Contains("TBB Warning"));
+  auto negative = run_sfx("synth --out " + dir.file("syn") + " --per-class -1");  // wrapped to 2^64 - 1 before
+  CHECK(negative.status == 2);
+  CHECK_THAT(negative.err, Contains("--per-class -1 is out of range; use 1 to 1000"));
+  auto few = run_sfx("synth --out " + dir.file("syn") + " --faces 10");
+  CHECK(few.status == 2);
+  CHECK_THAT(few.err, Contains("target_faces = 10 is out of range; use 1000 to 1000000"));
+  for (const char* command : {"run", "synth", "skeleton", "preprocess", "diagram", "plugins"}) {
+    auto help = run_sfx(std::string(command) + " --help");
+    CHECK(help.status == 0);
+    CHECK_THAT(help.out, Contains(std::string("usage: sfx ") + command));
+  }
+}
+
+TEST_CASE("an output folder that is a file, a damaged cache, every model failing: clear and not fatal when it need not be",
+          "[cli]") {
+  const sfx::testing::TempDir dir("cli-outputs");
+  const std::string e = small_experiment(dir);
+  auto onfile = run_sfx("run --quiet --out " + e + " " + e);
+  CHECK(onfile.status == 2);
+  CHECK_THAT(onfile.err, Contains(e + ": the output folder is an existing file; choose another output.dir (or --out)"));
+
+  REQUIRE(run_sfx("run --quiet " + e).status == 0);
+  {  // damage the cache's pages past the header: reads see corrupt pages, writes fail
+    const fs::path cache = dir.file("out") + "/cache.sqlite";
+    std::fstream f(cache.string(), std::ios::in | std::ios::out | std::ios::binary);
+    const auto size = static_cast<std::streamoff>(fs::file_size(cache));
+    for (std::streamoff off = 4096; off < size; off += 997) {
+      f.seekg(off);
+      const char c = static_cast<char>(f.get() ^ 0x5a);
+      f.seekp(off);
+      f.put(c);
+    }
+  }
+  fs::remove_all(dir.file("out") + "/diagrams");
+  auto damaged = run_sfx("run --quiet " + e);
+  CHECK(damaged.status == 0);
+  CHECK_THAT(damaged.err, Contains("this run goes on without storing in the cache"));
+  CHECK(fs::exists(dir.file("out") + "/results.json"));
+
+  const sfx::testing::TempDir bad("cli-all-fail");
+  const std::string b = small_experiment(bad, ", max_faces: 4");  // every octahedron has 8
+  auto all = run_sfx("run --quiet " + b);
+  CHECK(all.status == 1);
+  CHECK_THAT(all.err, Contains("every one of the 4 models failed to load (each is listed above)"));
+  CHECK_THAT(all.err, Contains("exceed the limit of 4 (dataset.max_faces in an experiment)"));
+  CHECK_THAT(all.err, !Contains("label at least two models alike"));
 }
 
 TEST_CASE("sfx skeleton writes the embedded graph and the coloured regions of a real mesh", "[cli]") {

@@ -291,6 +291,23 @@ TEST_CASE("integral geodesic distance on a capsule: tips maximal, middle minimal
   CHECK(bottom > 0.97);
 }
 
+TEST_CASE("integral geodesic distance of a shape whose vertices are all alike is constant, not rescaled noise",
+          "[geodesic][f3]") {
+  // Regular octahedron: along edges every vertex sees distances {0, 1, 1, 1, 1, 2} (x sqrt 2), so
+  // f is one value up to summation order; rescaled to [0, 1] that noise once made 31 graph nodes.
+  TriangleMesh octa;
+  octa.vertices = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  octa.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  const ScalarField f = integral_geodesic_distance(octa, 6, GeodesicMethod::dijkstra);
+  for (std::size_t v = 0; v < f.size(); ++v) CHECK(f[v] == 0.0);
+  // A real spread is still rescaled onto [0, 1]: stretch one axis.
+  octa.vertices[4].z = 1.5;
+  octa.vertices[5].z = -1.5;
+  const ScalarField g = integral_geodesic_distance(octa, 6, GeodesicMethod::dijkstra);
+  CHECK(*std::min_element(g.values.begin(), g.values.end()) == 0.0);
+  CHECK(*std::max_element(g.values.begin(), g.values.end()) == 1.0);
+}
+
 TEST_CASE("integral geodesic distance converges as the samples grow", "[geodesic][f3]") {
   const TriangleMesh star = sfx::testing::renormalize(sfx::testing::deformed(sfx::testing::star(4, 0.07)));
   const ScalarField ref = integral_geodesic_distance(star, 256, GeodesicMethod::heat);

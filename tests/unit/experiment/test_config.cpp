@@ -182,6 +182,23 @@ TEST_CASE("schema version, missing sections and empty files are clear errors", "
              Contains("nothing to compute"));
 }
 
+TEST_CASE("a second document, a tab, a path as name, a 64-bit overflow: each gets its own message", "[config]") {
+  CHECK_THAT(error_of(std::string(kGood) + "---\nsfx: 1\n", false),
+             Contains("/tmp/exp.yaml:18:1: a second YAML document (after '---'); an experiment file holds exactly one"));
+  CHECK(error_of(std::string(kGood) + "---\n", false).empty());  // a bare separator at the end holds nothing
+  const std::string tab = error_of(replace(kGood, "  levels: 15", "\tlevels: 15"), false);
+  CHECK_THAT(tab, Contains("YAML syntax error"));
+  CHECK_THAT(tab, Contains("(the line holds a tab: YAML indents with spaces only)"));
+  CHECK_THAT(error_of(replace(kGood, "name: t", "name: ../../evil"), false),
+             Contains("/tmp/exp.yaml:2:7: name '../../evil' must be a plain name"));
+  CHECK_THAT(error_of(replace(kGood, "name: t", "name: .."), false), Contains("must be a plain name"));
+  CHECK_THAT(error_of(replace(kGood, "samples: 64", "samples: 99999999999999999999")),
+             Contains("parameter 'samples': expected a value in [1, 1000], found 99999999999999999999"));
+  CHECK_THAT(error_of(replace(kGood, "levels: 15", "levels: 99999999999999999999"), false),
+             Contains("found 99999999999999999999"));
+  CHECK_THROWS_WITH(sfx::parse_experiment("/tmp"), Contains("/tmp: is a folder; give the experiment's YAML file"));
+}
+
 TEST_CASE("duplicate keys are refused", "[config]") {
   CHECK_THAT(error_of(replace(kGood, "  levels: 15", "  levels: 15\n  levels: 16"), false),
              Contains("duplicate key 'levels' in skeleton"));

@@ -24,7 +24,7 @@ sfx::DatasetConfig config_for(const fs::path& dir, const std::string& classes) {
 std::string error_of(const sfx::DatasetConfig& c) {
   try {
     sfx::load_dataset(c);
-  } catch (const sfx::DataError& e) {
+  } catch (const sfx::Error& e) {  // DataError (the file's content) or ConfigError (the paths, filters)
     return e.what();
   }
   return "";
@@ -75,6 +75,40 @@ TEST_CASE("CSV errors name the file and line", "[classes]") {
   c.include_classes = {"cta"};
   CHECK_THAT(error_of(c), Contains("class filter names 'cta'"));
   fs::remove_all(dir);
+}
+
+TEST_CASE("CSV as spreadsheets save it: a byte-order mark, quoted fields", "[classes]") {
+  const sfx::testing::TempDir dir_scratch("dataset-csv-excel");
+  const fs::path dir = dir_scratch.path();
+  std::ofstream(dir.string() + "/c.csv") << "\xEF\xBB\xBF" "file,class\r\n\"a.off\",cat\r\n \"b, \"\"2\"\".off\" , \"dog\"\r\n";
+  const auto ds = sfx::load_dataset(config_for(dir, "c.csv"));
+  REQUIRE(ds.models.size() == 2);  // the header was recognized behind the mark
+  CHECK(ds.models[0].name == "a.off");
+  CHECK(ds.models[1].name == "b, \"2\".off");
+  CHECK(ds.class_names == std::vector<std::string>{"cat", "dog"});
+  std::ofstream(dir.string() + "/open.csv") << "file,class\n\"a.off,cat\n";
+  CHECK_THAT(error_of(config_for(dir, "open.csv")), Contains("open.csv:2: a quoted field is not closed"));
+  std::ofstream(dir.string() + "/after.csv") << "file,class\n\"a.off\"x,cat\n";
+  CHECK_THAT(error_of(config_for(dir, "after.csv")), Contains("after.csv:2: unexpected text after a quoted field: 'x,cat'"));
+  std::ofstream(dir.string() + "/three.csv") << "file,class\na.off,cat,\"x\"\n";
+  CHECK_THAT(error_of(config_for(dir, "three.csv")), Contains("three.csv:2: expected two columns"));
+}
+
+TEST_CASE("a wrong dataset root or class path is a configuration error naming it", "[classes]") {
+  const sfx::testing::TempDir dir_scratch("dataset-root");
+  const fs::path dir = dir_scratch.path();
+  std::ofstream(dir.string() + "/c.csv") << "file,class\na.off,cat\n";
+  auto c = config_for(dir, "c.csv");
+  c.root = (dir / "nowhere").string();
+  CHECK_THROWS_MATCHES(sfx::load_dataset(c), sfx::ConfigError, Catch::Matchers::Message(
+      c.root + ": dataset folder not found (dataset.root); give the folder that holds the meshes"));
+  c.root = (dir / "c.csv").string();
+  CHECK_THAT(error_of(c), Contains("c.csv: dataset folder is a file"));
+  c = config_for(dir, "c.csv");
+  fs::create_directories(dir / "sub.csv");
+  c.classes = (dir / "sub.csv").string();
+  CHECK_THAT(error_of(c), Contains("sub.csv: class file is a folder"));
+  CHECK_THROWS_AS(sfx::load_dataset(config_for(dir, "missing.csv")), sfx::ConfigError);
 }
 
 TEST_CASE("PSB .cla files resolve model ids to files under the root", "[classes]") {

@@ -245,6 +245,22 @@ TEST_CASE("remesh reaches a target face count and stays on the surface") {
   for (const Vec3& p : mesh.vertices) REQUIRE(norm(p) == Approx(1.0).margin(0.01));
 }
 
+TEST_CASE("remesh refuses an edge length that would make more than 10 million faces, before any work") {
+  // 1e-9 of the diagonal once ran CGAL out of 24 GB.
+  const TriangleMesh sphere = icosphere(2);
+  CHECK_THROWS_WITH(
+      build_preprocessed(soup_of(sphere), {step("remesh", params({{"target_edge_length", 1e-9}}))}, raw(), nullptr),
+      Catch::Contains("faces, more than the 10000000 allowed; choose a longer target_edge_length"));
+  CHECK_THROWS_AS(
+      build_preprocessed(soup_of(sphere), {step("remesh", params({{"target_edge_length", 1e-9}}))}, raw(), nullptr),
+      sfx::ConfigError);
+  // Near the limit: area / (sqrt(3)/4 L^2) faces; area ~4 pi, diagonal 2 sqrt(3), so 2e-4 of the
+  // diagonal (L ~ 6.9e-4) gives ~6e7 faces.
+  CHECK_THROWS_AS(
+      build_preprocessed(soup_of(sphere), {step("remesh", params({{"target_edge_length", 2e-4}}))}, raw(), nullptr),
+      sfx::ConfigError);
+}
+
 TEST_CASE("a point cloud sampled from a surface is reconstructed into a closed surface near it") {
   const TriangleMesh sphere = normalize_copy(icosphere(4));
   const PolygonSoup cloud = degrade(sphere, {damage("sample-points", params({{"count", std::int64_t{5000}}}))});
