@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <boost/filesystem.hpp>
@@ -339,12 +340,64 @@ ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<s
   return j;
 }
 
-void write_outputs(const Experiment& ex, const RunResult& r, const std::vector<std::vector<nlohmann::json>>& graph_info,
-                   int threads) {
+namespace {
+
+// diagrams/<descriptor>/<model stem>, without extension.
+fs::path diagram_base(const fs::path& out, const DescriptorResult& d, const Dataset& ds, std::size_t model) {
+  const std::string name = fs::path(ds.models[model].name).filename().string();
+  return out / "diagrams" / descriptor_file_stem(d.descriptor.id()) / name.substr(0, name.find('.'));
+}
+
+// An earlier run's outputs that this run does not produce (a descriptor dropped, a model that now
+// fails, an option turned off) would sit beside results that do not list them: removed. Only
+// sfx's own names are touched: the top-level outputs, and .txt/.bin/.sfxd files in matrices/ and
+// diagrams/<descriptor>/ (then the folders left empty).
+std::size_t remove_leftovers(const fs::path& out, const std::set<std::string>& written) {
+  std::size_t removed = 0;
+  boost::system::error_code ec;
+  auto drop = [&](const fs::path& p) {
+    if (!written.count(p.string()) && fs::is_regular_file(p, ec) && fs::remove(p, ec)) ++removed;
+  };
+  for (const char* f : {"metrics.csv", "per_class.csv", "sweep.csv", "robustness.csv", "robustness_models.csv", "report.html"})
+    drop(out / f);
+  auto sweep_folder = [&](const fs::path& dir, std::initializer_list<const char*> exts) {
+    if (!fs::is_directory(dir, ec)) return;
+    std::vector<fs::path> files;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) files.push_back(it->path());
+    for (const fs::path& p : files)
+      for (const char* e : exts)
+        if (p.extension() == e) drop(p);
+  };
+  sweep_folder(out / "matrices", {".txt", ".bin"});
+  if (fs::is_directory(out / "diagrams", ec)) {
+    std::vector<fs::path> folders;
+    for (fs::directory_iterator it(out / "diagrams", ec), end; !ec && it != end; it.increment(ec))
+      if (fs::is_directory(it->path(), ec)) folders.push_back(it->path());
+    for (const fs::path& f : folders) {
+      sweep_folder(f, {".txt", ".sfxd"});
+      if (fs::is_empty(f, ec)) fs::remove(f, ec);
+    }
+  }
+  for (const char* f : {"matrices", "diagrams"})
+    if (fs::is_directory(out / f, ec) && fs::is_empty(out / f, ec)) fs::remove(out / f, ec);
+  return removed;
+}
+
+}  // namespace
+
+std::size_t write_outputs(const Experiment& ex, const RunResult& r,
+                          const std::vector<std::vector<nlohmann::json>>& graph_info, int threads) {
   const fs::path out(r.out_dir);
   const Dataset& ds = r.dataset;
   const ojson results = results_json(ex, r, graph_info);
-  write_file_atomic((out / "results.json").string(), results.dump(2) + "\n");
+  // results.json is the record of a finished write: gone while the others are rewritten, back last.
+  // Leftovers are only looked for where it shows that sfx wrote before (never in a user's folder
+  // that merely holds a file called report.html).
+  boost::system::error_code ec;
+  const bool earlier_run = fs::is_regular_file(out / "results.json", ec);
+  fs::remove(out / "results.json", ec);
+  std::set<std::string> written;  // every file this run produces, for the removal of an earlier run's leftovers
+  for (const char* f : {"metrics.csv", "per_class.csv"}) written.insert((out / f).string());
 
   std::ostringstream metrics, per_class;
   metrics << "descriptor,mapping,measuring,distance,models," << kMetricsHeader << "\n";
@@ -382,6 +435,7 @@ void write_outputs(const Experiment& ex, const RunResult& r, const std::vector<s
             << fmt(c.e_measure) << "," << fmt(c.dcg) << "\n";
     }
     write_file_atomic((out / "sweep.csv").string(), sweep.str());
+    written.insert((out / "sweep.csv").string());
   }
 
   if (r.robustness.enabled) {
@@ -404,11 +458,16 @@ void write_outputs(const Experiment& ex, const RunResult& r, const std::vector<s
     }
     write_file_atomic((out / "robustness.csv").string(), rob.str());
     write_file_atomic((out / "robustness_models.csv").string(), pairs.str());
+    written.insert((out / "robustness.csv").string());
+    written.insert((out / "robustness_models.csv").string());
   }
 
   // One file per descriptor (matrices) or per descriptor and model (diagrams), independent, so
   // written in parallel; the folders are made first.
   if (ex.output.matrices) {
+    for (const auto& d : r.descriptors)
+      for (const char* ext : {".txt", ".bin"})
+        written.insert((out / "matrices" / (descriptor_file_stem(d.descriptor.id()) + ext)).string());
     fs::create_directories(out / "matrices");
     parallel_each(r.descriptors.size(), threads, [&](std::size_t i) {
       const auto& d = r.descriptors[i];
@@ -422,13 +481,18 @@ void write_outputs(const Experiment& ex, const RunResult& r, const std::vector<s
   if (ex.output.diagrams || !ex.output.binary_diagrams.empty()) {
     const auto encoding = ex.output.binary_diagrams == "compact" ? DescriptorEncoding::compact_single
                                                                  : DescriptorEncoding::exact;
-    for (const auto& d : r.descriptors) fs::create_directories(out / "diagrams" / descriptor_file_stem(d.descriptor.id()));
+    for (const auto& d : r.descriptors) {
+      fs::create_directories(out / "diagrams" / descriptor_file_stem(d.descriptor.id()));
+      for (std::size_t m : d.models)
+        for (const char* ext : {".txt", ".sfxd"})
+          if (std::string(ext) == ".txt" ? ex.output.diagrams : !ex.output.binary_diagrams.empty())
+            written.insert(diagram_base(out, d, ds, m).string() + ext);
+    }
     parallel_each(r.descriptors.size(), threads, [&](std::size_t i) {
       const auto& d = r.descriptors[i];
       const std::string stem = descriptor_file_stem(d.descriptor.id());
       for (std::size_t k = 0; k < d.models.size(); ++k) {
-        std::string name = fs::path(ds.models[d.models[k]].name).filename().string();
-        const fs::path base = out / "diagrams" / stem / name.substr(0, name.find('.'));
+        const fs::path base = diagram_base(out, d, ds, d.models[k]);
         if (ex.output.diagrams)
           write_file_atomic(base.string() + ".txt", to_diagram_text(d.size_functions[k]));
         if (!ex.output.binary_diagrams.empty())
@@ -436,7 +500,13 @@ void write_outputs(const Experiment& ex, const RunResult& r, const std::vector<s
       }
     });
   }
-  if (ex.output.report) write_file_atomic((out / "report.html").string(), render_report(results, r));
+  if (ex.output.report) {
+    write_file_atomic((out / "report.html").string(), render_report(results, r));
+    written.insert((out / "report.html").string());
+  }
+  const std::size_t removed = earlier_run ? remove_leftovers(out, written) : 0;
+  write_file_atomic((out / "results.json").string(), results.dump(2) + "\n");
+  return removed;
 }
 
 }  // namespace sfx::detail

@@ -819,7 +819,8 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
   t = Clock::now();
   r.exit_code = r.failures.empty() ? 0 : 3;
   r.stage_seconds["total"] = seconds_since(t_start);
-  detail::write_outputs(ex, r, graph_info, options.threads);
+  if (const std::size_t removed = detail::write_outputs(ex, r, graph_info, options.threads))
+    info("sfx: removed " + std::to_string(removed) + " output file(s) of an earlier run that this run does not produce");
   r.stage_seconds["outputs"] = seconds_since(t);
   info("sfx: results in " + r.out_dir);
   return r;

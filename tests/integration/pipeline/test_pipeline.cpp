@@ -284,6 +284,46 @@ TEST_CASE("a dataset with broken models completes for the good ones, lists each 
   fs::remove_all(clean_dir);
 }
 
+TEST_CASE("a rerun leaves no output of an earlier run that it does not produce, and writes results.json last",
+          "[pipeline][outputs]") {
+  const sfx::testing::TempDir dir_scratch("pipeline-leftovers");
+  const fs::path dir = dir_scratch.path();
+  fs::copy_file(real_mesh(2), dir / "h2.off.gz");
+  std::ofstream((dir / "classes.csv").string())
+      << "file,class\n" << real_mesh(1) << ",human\nh2.off.gz,human\n" << real_mesh(21) << ",cup\n" << real_mesh(22) << ",cup\n";
+  auto text = [&](const std::string& mappings) {
+    return "sfx: 1\nname: t\ndataset: {root: " + dir.string() + ", classes: classes.csv}\nmappings: {" + mappings +
+           "}\nmeasurings: {area: area}\ndistances: {match: matching}\n"
+           "descriptors: [{mapping: all, measuring: area, distance: match}]\n"
+           "output: {dir: " + (dir / "out").string() + ", report: false, binary_diagrams: exact}\n";
+  };
+  const fs::path out = dir / "out";
+  REQUIRE(run(text("f1: barycenter-distance, f2: bounding-sphere-distance"), dir).result.exit_code == 0);
+  REQUIRE(fs::exists(out / "matrices" / "f2__area__match.bin"));
+  REQUIRE(fs::exists(out / "diagrams" / "f2__area__match" / "h2.sfxd"));
+  REQUIRE(fs::exists(out / "diagrams" / "f1__area__match" / "h2.txt"));
+  std::ofstream((out / "matrices" / "notes.md").string()) << "mine\n";  // not sfx's: stays
+
+  // f2 dropped, and h2 now fails to load.
+  std::ofstream((dir / "h2.off.gz").string(), std::ios::trunc) << "OFF\n";
+  auto second = run(text("f1: barycenter-distance"), dir);
+  REQUIRE(second.result.exit_code == 3);
+  CHECK_FALSE(fs::exists(out / "matrices" / "f2__area__match.bin"));
+  CHECK_FALSE(fs::exists(out / "matrices" / "f2__area__match.txt"));
+  CHECK_FALSE(fs::exists(out / "diagrams" / "f2__area__match"));
+  CHECK_FALSE(fs::exists(out / "diagrams" / "f1__area__match" / "h2.txt"));
+  CHECK_FALSE(fs::exists(out / "diagrams" / "f1__area__match" / "h2.sfxd"));
+  CHECK(fs::exists(out / "diagrams" / "f1__area__match" / "1.txt"));
+  CHECK(fs::exists(out / "matrices" / "f1__area__match.bin"));
+  CHECK(fs::exists(out / "matrices" / "notes.md"));
+  // Written last: nothing of the set is newer than results.json.
+  const auto stamp = fs::last_write_time(out / "results.json");
+  for (fs::recursive_directory_iterator it(out), end; it != end; ++it)
+    if (fs::is_regular_file(it->path()) && it->path().filename() != "cache.sqlite" &&
+        it->path().filename().string().rfind("cache.sqlite", 0) != 0 && it->path().filename() != "notes.md")
+      CHECK(fs::last_write_time(it->path()) <= stamp);
+}
+
 TEST_CASE("results do not depend on the thread count", "[pipeline][determinism]") {
   const sfx::testing::TempDir dir1_scratch("pipeline-j1"), dir2_scratch("pipeline-j2");
   const fs::path dir1 = dir1_scratch.path(), dir2 = dir2_scratch.path();
