@@ -142,7 +142,16 @@ void PluginRegistry::load_library(const std::string& path) {
     lib->handle.load(path, flags);
   } catch (const std::exception& e) {
     const char* text = ::dlerror();
-    throw PluginError(path + ": cannot be loaded: " + (text ? std::string(text) : std::string(e.what())));
+    std::string why = text ? std::string(text) : std::string(e.what());
+    // Boost.DLL has already taken dlerror()'s text into its message, followed by an unrelated
+    // errno string (": Bad file descriptor"): keep only the loader's words.
+    const std::string tag = "dlerror system message: ";
+    if (const auto b = why.find(tag); b != std::string::npos) {
+      const auto end = why.rfind(')');
+      if (end != std::string::npos && end > b + tag.size()) why = why.substr(b + tag.size(), end - b - tag.size());
+    }
+    if (why.compare(0, path.size() + 2, path + ": ") == 0) why.erase(0, path.size() + 2);
+    throw PluginError(path + ": cannot be loaded: " + why);
   }
   if (!lib->handle.has(SFX_PLUGIN_ENTRY_NAME))
     throw PluginError(path + ": not an sfx plugin library (it exports no '" SFX_PLUGIN_ENTRY_NAME

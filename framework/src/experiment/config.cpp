@@ -7,6 +7,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include <boost/filesystem.hpp>
 #include <yaml-cpp/yaml.h>
@@ -280,16 +281,45 @@ Experiment parse_experiment(const std::string& path) {
   return parse_experiment_text(ss.str(), path);
 }
 
+namespace {
+
+// YAML::Load reads the first document and ignores the rest, so a second one would be dropped
+// silently. It is found by its marker, '---' or '...' at column 0 (YAML forbids them inside a
+// document, even in block scalars), followed by content. Not YAML::LoadAll: it loops without end
+// on some malformed input (fuzz_experiment found one; tests/fuzz/regressions/fuzz_experiment/).
+void refuse_second_document(const std::string& text, const std::string& path) {
+  bool content = false;
+  std::size_t marker_line = 0, line = 0;
+  auto is_content = [](std::string_view rest) {
+    const auto b = rest.find_first_not_of(" \t\r");
+    return b != std::string_view::npos && rest[b] != '#';
+  };
+  for (std::size_t pos = 0; pos <= text.size();) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view l(text.data() + pos, end - pos);
+    ++line;
+    const bool marker = (l.compare(0, 3, "---") == 0 || l.compare(0, 3, "...") == 0) &&
+                        (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
+    if (marker && content && marker_line == 0) marker_line = line;
+    if (is_content(marker ? l.substr(3) : l)) {
+      if (marker_line != 0)
+        throw ConfigError(path + ":" + std::to_string(marker_line) +
+                          ":1: a second YAML document (after '---'); an experiment file holds exactly one");
+      content = true;
+    }
+    pos = end + 1;
+  }
+}
+
+}  // namespace
+
 Experiment parse_experiment_text(const std::string& text, const std::string& path) {
   Parser P(path);
   YAML::Node root;
   try {
-    std::vector<YAML::Node> documents;
-    for (const YAML::Node& d : YAML::LoadAll(text))
-      if (!d.IsNull()) documents.push_back(d);  // a bare '---' or '...' at the end is no document
-    if (documents.size() > 1)
-      P.fail(documents[1], "a second YAML document (after '---'); an experiment file holds exactly one");
-    if (!documents.empty()) root = documents.front();
+    root = YAML::Load(text);  // the first document only
+    refuse_second_document(text, path);
   } catch (const YAML::ParserException& e) {
     // yaml-cpp reports a tab as e.g. "illegal map value"; say what is wrong with the line.
     std::string hint;

@@ -28,6 +28,9 @@ void resolve_steps(std::vector<StepConfig>& steps, StepKind kind) {
       msg += " (steps: " + join_alternatives(known, ", ") + ")";
       throw ConfigError(msg);
     }
+    if (pre && step.name == "from-points" && &step != &steps.front())
+      throw ConfigError(step.where.str() + ": preprocess step 'from-points' must come first: it turns a point cloud "
+                        "into a mesh, and the steps after it repair that mesh");
     step.params = resolve_params_of(*schema, step.raw_params,
                                     std::string(pre ? "preprocess" : "degrade") + " step '" + step.name + "'", step.where);
   }

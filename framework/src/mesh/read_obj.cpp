@@ -41,7 +41,7 @@ PolygonSoup parse_obj(std::string_view content, const std::string& source) {
       while (in.line_has_more()) {
         const std::string_view t = in.token_on_line();
         if (n == 7) in.fail(element() + " has more than 7 values (expected x y z [w] [r g b])");
-        if (!parse_double(t, v[n])) in.fail(element() + ": " + quote(t) + " is not a number");
+        if (!parse_double(t, v[n])) in.fail(element() + ": " + quote(t) + not_a_double(t));
         ++n;
       }
       if (n < 3) in.fail(element() + " has " + std::to_string(n) + " coordinates; expected x y z");

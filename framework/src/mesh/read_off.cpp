@@ -106,7 +106,7 @@ PolygonSoup parse_off(std::string_view content, const std::string& source) {
       if (t.empty())
         in.fail(element() + " has only " + std::to_string(c) + " of its " + std::to_string(values) +
                 " values on this line");
-      if (!parse_double(t, v[c])) in.fail(element() + ": " + quote(t) + " is not a number");
+      if (!parse_double(t, v[c])) in.fail(element() + ": " + quote(t) + not_a_double(t));
     }
     soup.vertex_lines.push_back(in.line());
     soup.vertices.push_back({v[0], v[1], v[2]});

@@ -238,7 +238,7 @@ void check_ascii_body(const std::string& content, const PlyHeader& h, const std:
           if (t.empty()) fail(record_name(e, i) + ": the line ends before property '" + p.name + "' is complete");
           double value;
           if (!parse_double(t, value))
-            fail(record_name(e, i) + ": " + quote(t) + " (property '" + p.name + "') is not a number");
+            fail(record_name(e, i) + ": " + quote(t) + " (property '" + p.name + "')" + not_a_double(t));
           if (!std::isfinite(value))
             fail(record_name(e, i) + ": " + quote(t) + " (property '" + p.name +
                  "') is not a finite number; OpenMesh's PLY reader cannot read it");

@@ -130,7 +130,7 @@ PolygonSoup parse_ascii(std::string_view content, const std::string& source) {
       for (double& x : v) {
         const std::string_view n = in.token_on_line();
         if (n.empty()) in.fail(context + ": a vertex needs three coordinates");
-        if (!parse_double(n, x)) in.fail(context + ": " + quote(n) + " is not a number");
+        if (!parse_double(n, x)) in.fail(context + ": " + quote(n) + not_a_double(n));
       }
       if (in.line_has_more()) in.fail(context + ": unexpected " + quote(in.token_on_line()) + " after a vertex");
       corners.push_back({v[0], v[1], v[2]});

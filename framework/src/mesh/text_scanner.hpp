@@ -92,6 +92,17 @@ inline bool parse_double(std::string_view t, double& out) {
   return r.ec == std::errc() && r.ptr == t.data() + t.size();
 }
 
+// Why parse_double refused `t`, for messages: a number too large (or too small) for a double is
+// not the same mistake as a word.
+inline std::string not_a_double(std::string_view t) {
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  double ignored = 0;
+  const auto r = std::from_chars(t.data(), t.data() + t.size(), ignored);
+  if (r.ec == std::errc::result_out_of_range && r.ptr == t.data() + t.size())
+    return " is out of the range of a double (beyond about 1e308, or nonzero below about 1e-308)";
+  return " is not a number";
+}
+
 // A whole token as a non-negative integer.
 inline bool parse_unsigned(std::string_view t, std::uint64_t& out) {
   if (!t.empty() && t.front() == '+') t.remove_prefix(1);
@@ -109,7 +120,18 @@ inline bool parse_signed(std::string_view t, std::int64_t& out) {
 
 // Shortened token for messages.
 inline std::string quote(std::string_view t) {
-  std::string s(t.substr(0, 40));
+  // Control bytes (a NUL would cut the message short on a terminal) are shown as \xNN.
+  std::string s;
+  for (unsigned char c : t.substr(0, 40)) {
+    if (c < 0x20 || c == 0x7f) {
+      static const char* const hex = "0123456789abcdef";
+      s += "\\x";
+      s += hex[c >> 4];
+      s += hex[c & 15];
+    } else {
+      s += static_cast<char>(c);
+    }
+  }
   if (t.size() > 40) s += "...";
   return "'" + s + "'";
 }

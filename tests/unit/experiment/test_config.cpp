@@ -184,8 +184,10 @@ TEST_CASE("schema version, missing sections and empty files are clear errors", "
 
 TEST_CASE("a second document, a tab, a path as name, a 64-bit overflow: each gets its own message", "[config]") {
   CHECK_THAT(error_of(std::string(kGood) + "---\nsfx: 1\n", false),
-             Contains("/tmp/exp.yaml:18:1: a second YAML document (after '---'); an experiment file holds exactly one"));
+             Contains("/tmp/exp.yaml:17:1: a second YAML document (after '---'); an experiment file holds exactly one"));
   CHECK(error_of(std::string(kGood) + "---\n", false).empty());  // a bare separator at the end holds nothing
+  CHECK(error_of("---\n" + std::string(kGood) + "...\n# done\n", false).empty());  // markers around one document
+  CHECK_THAT(error_of(std::string(kGood) + "...\n--- {sfx: 1}\n", false), Contains("/tmp/exp.yaml:17:1: a second YAML document"));
   const std::string tab = error_of(replace(kGood, "  levels: 15", "\tlevels: 15"), false);
   CHECK_THAT(tab, Contains("YAML syntax error"));
   CHECK_THAT(tab, Contains("(the line holds a tab: YAML indents with spaces only)"));
@@ -256,6 +258,10 @@ TEST_CASE("preprocess steps parse in order with typed parameters and enter cache
 }
 
 TEST_CASE("preprocess errors: unknown step, unknown parameter, bad value, bad shape", "[config][preprocess]") {
+  // from-points anywhere but first failed only per model, at run time.
+  CHECK_THAT(error_of(std::string(kGood) + "preprocess:\n  - orient\n  - from-points\n"),
+             Contains("/tmp/exp.yaml:19:5: preprocess step 'from-points' must come first"));
+  CHECK(error_of(std::string(kGood) + "preprocess:\n  - from-points\n  - orient\n").empty());
   auto msg = error_of(std::string(kGood) + "preprocess:\n  - fill-hole\n");
   CHECK_THAT(msg, Contains("/tmp/exp.yaml:18:5: unknown preprocess step 'fill-hole'"));
   CHECK_THAT(msg, Contains("did you mean 'fill-holes'?"));

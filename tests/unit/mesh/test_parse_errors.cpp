@@ -64,6 +64,12 @@ TEST_CASE("OFF syntax errors", "[mesh_io][errors]") {
   CHECK_THAT(error_for(dir, "garbage_vertex.off", "OFF\n4 4 6\n0 0 0\n1 zero 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n"
                                                   "3 0 3 2\n3 1 2 3\n"),
              Contains("garbage_vertex.off:4: vertex 1: 'zero' is not a number"));
+  CHECK_THAT(error_for(dir, "huge_vertex.off", "OFF\n4 4 6\n0 0 0\n1 1e400 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n"
+                                               "3 0 3 2\n3 1 2 3\n"),
+             Contains("huge_vertex.off:4: vertex 1: '1e400' is out of the range of a double"));
+  // A control byte is shown, not sent to the terminal (a NUL cut the message short).
+  CHECK_THAT(error_for(dir, "nul.off", std::string("OFF\n4 4 6\n0 0 0\n1 z") + '\0' + "z 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"),
+             Contains("vertex 1: 'z\\x00z' is not a number"));
   CHECK_THAT(error_for(dir, "short_vertex.off", "OFF\n4 4 6\n0 0 0\n1 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n"
                                                 "3 0 3 2\n3 1 2 3\n"),
              Contains("short_vertex.off:4: vertex 1 has only 2 of its 3 values"));

@@ -126,6 +126,10 @@ TEST_CASE("a missing file is reported, not a crash", "[registry]") {
   const std::string msg = load_error(registry, "/nonexistent/plugin.so");
   CHECK(contains(msg, "/nonexistent/plugin.so"));
   CHECK(contains(msg, "cannot be loaded"));
+  // The loader's own words, not Boost's wrapper and its stray errno text.
+  CHECK(contains(msg, "No such file or directory"));
+  CHECK_FALSE(contains(msg, "Bad file descriptor"));
+  CHECK_FALSE(contains(msg, "boost::dll"));
 }
 
 TEST_CASE("directory discovery loads the good libraries and reports each bad one", "[registry]") {
