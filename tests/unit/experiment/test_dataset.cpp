@@ -30,6 +30,12 @@ std::string error_of(const sfx::DatasetConfig& c) {
   return "";
 }
 
+// Writes `content` to dir/name and returns the error of loading it as the class file ("" if none).
+std::string error_of_file(const fs::path& dir, const std::string& name, const std::string& content) {
+  std::ofstream((dir / name).string()) << content;
+  return error_of(config_for(dir, name));
+}
+
 }  // namespace
 
 TEST_CASE("CSV class files: order, classes, distractors, filters", "[classes]") {
@@ -86,12 +92,10 @@ TEST_CASE("CSV as spreadsheets save it: a byte-order mark, quoted fields", "[cla
   CHECK(ds.models[0].name == "a.off");
   CHECK(ds.models[1].name == "b, \"2\".off");
   CHECK(ds.class_names == std::vector<std::string>{"cat", "dog"});
-  std::ofstream(dir.string() + "/open.csv") << "file,class\n\"a.off,cat\n";
-  CHECK_THAT(error_of(config_for(dir, "open.csv")), Contains("open.csv:2: a quoted field is not closed"));
-  std::ofstream(dir.string() + "/after.csv") << "file,class\n\"a.off\"x,cat\n";
-  CHECK_THAT(error_of(config_for(dir, "after.csv")), Contains("after.csv:2: unexpected text after a quoted field: 'x,cat'"));
-  std::ofstream(dir.string() + "/three.csv") << "file,class\na.off,cat,\"x\"\n";
-  CHECK_THAT(error_of(config_for(dir, "three.csv")), Contains("three.csv:2: expected two columns"));
+  CHECK_THAT(error_of_file(dir, "open.csv", "file,class\n\"a.off,cat\n"), Contains("open.csv:2: a quoted field is not closed"));
+  CHECK_THAT(error_of_file(dir, "after.csv", "file,class\n\"a.off\"x,cat\n"),
+             Contains("after.csv:2: unexpected text after a quoted field: 'x,cat'"));
+  CHECK_THAT(error_of_file(dir, "three.csv", "file,class\na.off,cat,\"x\"\n"), Contains("three.csv:2: expected two columns"));
 }
 
 TEST_CASE("a wrong dataset root or class path is a configuration error naming it", "[classes]") {
