@@ -483,14 +483,14 @@ std::size_t write_outputs(const Experiment& ex, const RunResult& r,
                                                                  : DescriptorEncoding::exact;
     for (const auto& d : r.descriptors) {
       fs::create_directories(out / "diagrams" / descriptor_file_stem(d.descriptor.id()));
-      for (std::size_t m : d.models)
-        for (const char* ext : {".txt", ".sfxd"})
-          if (std::string(ext) == ".txt" ? ex.output.diagrams : !ex.output.binary_diagrams.empty())
-            written.insert(diagram_base(out, d, ds, m).string() + ext);
+      for (std::size_t m : d.models) {
+        const std::string base = diagram_base(out, d, ds, m).string();
+        if (ex.output.diagrams) written.insert(base + ".txt");
+        if (!ex.output.binary_diagrams.empty()) written.insert(base + ".sfxd");
+      }
     }
     parallel_each(r.descriptors.size(), threads, [&](std::size_t i) {
       const auto& d = r.descriptors[i];
-      const std::string stem = descriptor_file_stem(d.descriptor.id());
       for (std::size_t k = 0; k < d.models.size(); ++k) {
         const fs::path base = diagram_base(out, d, ds, d.models[k]);
         if (ex.output.diagrams)
