@@ -2,7 +2,7 @@
 // watertight meshes, beside the time to load + validate + normalize the same mesh in the same run.
 //
 //   bench_mapping [--quick] [--meshes N] [--dataset DIR] [--reps R]
-//                 [--samples K] [--scale R] [--threshold T] [--quality]
+//                 [--samples K] [--scale R] [--threshold T] [--geodesic heat|exact|dijkstra] [--quality]
 //
 // Targets (brief): f1, f2 <= 2x load+validate; f3 <= 0.3 s on a 20k-face mesh, one core.
 // Times are process CPU time (everything here runs on one thread; CPU time is what "one core"
@@ -102,6 +102,11 @@ int main(int argc, char** argv) try {
     else if (a == "--samples") f3_over.set("samples", std::int64_t{std::stoll(value())});
     else if (a == "--scale") f4_over.set("scale", std::stod(value()));
     else if (a == "--threshold") f4_over.set("threshold", std::stod(value()));
+    else if (a == "--geodesic") {  // f3 and f4 alike
+      const std::string method = value();
+      f3_over.set("geodesic", method);
+      f4_over.set("geodesic", method);
+    }
     else throw sfx::ConfigError("bench_mapping: unknown option '" + a + "'");
   }
   if (quick) {

@@ -10,11 +10,12 @@ namespace sfx {
 
 const char* to_string(ParamType type) {
   switch (type) {
-    case ParamType::integer: return "int";
-    case ParamType::real: return "double";
-    case ParamType::boolean: return "bool";
+    // The names of the ParamSpec factories, so that `sfx plugins` and errors speak the SDK's words.
+    case ParamType::integer: return "integer";
+    case ParamType::real: return "real";
+    case ParamType::boolean: return "boolean";
     case ParamType::string: return "string";
-    case ParamType::choice: return "enum";
+    case ParamType::choice: return "choice";
   }
   return "?";
 }
@@ -49,35 +50,39 @@ const ParamValue& lookup(const std::map<std::string, ParamValue>& values, const 
     throw PluginError("plugin asked for parameter '" + name + "', which its schema does not declare");
   return it->second;
 }
-[[noreturn]] void wrong_type(const std::string& name, const char* wanted) {
-  throw PluginError("plugin read parameter '" + name + "' as " + wanted +
-                    ", but its schema declares another type");
+[[noreturn]] void wrong_type(const std::string& name, const char* accessor, const ParamValue& value) {
+  const char* stored = std::holds_alternative<std::int64_t>(value) ? "an integer"
+                       : std::holds_alternative<double>(value)     ? "a real"
+                       : std::holds_alternative<bool>(value)       ? "a boolean"
+                                                                   : "a string (string or choice)";
+  throw PluginError("plugin read parameter '" + name + "' with " + accessor + "(), but its schema declares " +
+                    stored + "; use the accessor of the declared type");
 }
 }  // namespace
 
 std::int64_t Params::get_int(const std::string& name) const {
   const auto& v = lookup(values_, name);
   if (auto p = std::get_if<std::int64_t>(&v)) return *p;
-  wrong_type(name, "int");
+  wrong_type(name, "get_int", v);
 }
 
 double Params::get_real(const std::string& name) const {
   const auto& v = lookup(values_, name);
   if (auto p = std::get_if<double>(&v)) return *p;
   if (auto p = std::get_if<std::int64_t>(&v)) return static_cast<double>(*p);
-  wrong_type(name, "double");
+  wrong_type(name, "get_real", v);
 }
 
 bool Params::get_bool(const std::string& name) const {
   const auto& v = lookup(values_, name);
   if (auto p = std::get_if<bool>(&v)) return *p;
-  wrong_type(name, "bool");
+  wrong_type(name, "get_bool", v);
 }
 
 const std::string& Params::get_string(const std::string& name) const {
   const auto& v = lookup(values_, name);
   if (auto p = std::get_if<std::string>(&v)) return *p;
-  wrong_type(name, "string");
+  wrong_type(name, "get_string", v);
 }
 
 std::string format_param_value(const ParamValue& value) {

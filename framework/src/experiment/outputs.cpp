@@ -131,6 +131,11 @@ ojson instance_json(const PluginInstance& inst) {
           {"plugin", inst.plugin},
           {"version", inst.resolved->descriptor.version},
           {"library", fs::path(inst.resolved->library_path).filename().string()},
+          // The full path and the library's own version: which build of a plugin made these numbers.
+          {"library_path", inst.resolved->library_path.rfind('<', 0) == 0
+                               ? inst.resolved->library_path  // "<static>": linked in
+                               : fs::absolute(inst.resolved->library_path).lexically_normal().string()},
+          {"library_version", inst.resolved->library_version},
           {"params", params}};
 }
 

@@ -290,6 +290,15 @@ TEST_CASE("scores and the training sample do not depend on the order of the clas
   };
   CHECK(names(results[0]) == names(results[1]));
   CHECK(results[0]["descriptors"][0]["metrics"]["pr_area"] == results[1]["descriptors"][0]["metrics"]["pr_area"]);
+  // Each plugin instance names the library file that computed it, in full, and that library's version.
+  REQUIRE(results[0]["plugins"].size() == 4);
+  for (const auto& p : results[0]["plugins"]) {
+    const std::string path = p["library_path"].get<std::string>();
+    CHECK(fs::path(path).is_absolute());
+    CHECK(fs::exists(path));
+    CHECK(fs::path(path).filename().string() == p["library"].get<std::string>());
+    CHECK_FALSE(p["library_version"].get<std::string>().empty());
+  }
 }
 
 TEST_CASE("sfx skeleton writes the embedded graph and the coloured regions of a real mesh", "[cli]") {
@@ -308,7 +317,7 @@ TEST_CASE("sfx skeleton writes the embedded graph and the coloured regions of a 
   auto bad = run_sfx("skeleton " + std::string(SFX_DATASET_DIR) + "/meshes/21.off.gz --mapping integral-geodesic --param samples=x --out " +
                  prefix.string());
   CHECK(bad.status == 2);
-  CHECK_THAT(bad.err, Contains("parameter 'samples': expected int, found 'x'"));
+  CHECK_THAT(bad.err, Contains("parameter 'samples': expected integer, found 'x'"));
 }
 
 TEST_CASE("sfx diagram shows a size function and converts between text and the binary forms", "[cli]") {

@@ -145,14 +145,14 @@ TEST_CASE("unknown parameter: plugin, parameter, closest and line:column", "[con
 
 TEST_CASE("wrong parameter types are reported with expected and found", "[config]") {
   CHECK_THAT(error_of(replace(kGood, "samples: 64", "samples: 6.4")),
-             Contains("parameter 'samples': expected int, found '6.4'"));
+             Contains("parameter 'samples': expected integer, found '6.4'"));
   CHECK_THAT(error_of(replace(kGood, "samples: 64", "samples: \"64\"")),
-             Contains("parameter 'samples': expected int, found '64'"));
+             Contains("parameter 'samples': expected integer, found '64'"));
   CHECK_THAT(error_of(replace(kGood, "exact: true", "exact: maybe")),
-             Contains("parameter 'exact': expected bool (true or false), found 'maybe'"));
+             Contains("parameter 'exact': expected boolean (true or false), found 'maybe'"));
   CHECK_THAT(error_of(replace(kGood, "scale: 0.25", "scale: [1]")),
-             Contains("parameter 'scale': expected double, found a list or mapping"));
-  CHECK_THAT(error_of(replace(kGood, "scale: 0.25", "scale: .nan")), Contains("expected double (a finite number)"));
+             Contains("parameter 'scale': expected real, found a list or mapping"));
+  CHECK_THAT(error_of(replace(kGood, "scale: 0.25", "scale: .nan")), Contains("expected real (a finite number)"));
 }
 
 TEST_CASE("out-of-range parameters name the range", "[config]") {

@@ -70,6 +70,33 @@ TEST_CASE("a plugin that reads an undeclared parameter is named in the error", "
   }
 }
 
+TEST_CASE("parameter types print as the SDK names them, and a wrong accessor says which type is declared",
+          "[registry]") {
+  CHECK(std::string(sfx::to_string(sfx::ParamType::integer)) == "integer");
+  CHECK(std::string(sfx::to_string(sfx::ParamType::real)) == "real");
+  CHECK(std::string(sfx::to_string(sfx::ParamType::boolean)) == "boolean");
+  CHECK(std::string(sfx::to_string(sfx::ParamType::string)) == "string");
+  CHECK(std::string(sfx::to_string(sfx::ParamType::choice)) == "choice");
+  const sfx::Params p = sfx::default_params({sfx::ParamSpec::integer("levels", 15, 1, 100, "levels"),
+                                             sfx::ParamSpec::boolean("exact", false, "exact"),
+                                             sfx::ParamSpec::choice("method", "heat", {"heat", "exact"}, "m")});
+  CHECK(p.get_real("levels") == 15.0);  // an integer widens to a real
+  auto message = [](auto&& read) {
+    try {
+      read();
+    } catch (const sfx::PluginError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK(message([&] { (void)p.get_int("exact"); }) ==
+        "plugin read parameter 'exact' with get_int(), but its schema declares a boolean; use the accessor of the "
+        "declared type");
+  CHECK(contains(message([&] { (void)p.get_bool("levels"); }), "with get_bool(), but its schema declares an integer"));
+  CHECK(contains(message([&] { (void)p.get_real("method"); }), "declares a string (string or choice)"));
+  CHECK(contains(message([&] { (void)p.get_string("levels"); }), "with get_string(), but its schema declares an integer"));
+}
+
 TEST_CASE("a good library registers all its plugins with their metadata", "[registry]") {
   sfx::PluginRegistry registry;
   registry.load_library(fixture("good"));
