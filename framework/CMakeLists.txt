@@ -22,6 +22,19 @@ foreach(concern core mesh geometry geodesic graph measures persistence retrieval
   endif()
 endforeach()
 
+# Build economy: the CGAL units that only preprocess steps, the synthetic generator and the exact
+# geodesic engine run (never the sweep's inner loops) are compiled at -O2 in Release builds: their
+# templates compile ~25% faster than at -O3 (preprocess/merge_components.cpp: 72 s -> 53 s). Not
+# under SFX_SANITIZE, whose -O1 already applies to everything.
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT SFX_SANITIZE)
+  foreach(_src IN ITEMS preprocess/merge_components.cpp preprocess/merge_bridge.cpp preprocess/poisson.cpp
+                        preprocess/fill_holes.cpp preprocess/remesh.cpp preprocess/cgal_soup.cpp
+                        preprocess/stitch.cpp preprocess/orient.cpp preprocess/simplify.cpp
+                        synth/surface_mesher.cpp geodesic/exact_backend.cpp)
+    set_property(SOURCE "src/${_src}" APPEND PROPERTY COMPILE_OPTIONS -O2)
+  endforeach()
+endif()
+
 # Under SFX_SANITIZE, UBSan's pointer checks (null, alignment, object-size, vptr) on every
 # dereference inside CGAL's templates more than double those units' compile time
 # (preprocess/fill_holes.cpp at -O1: 77 s with them, 37 s without, 33 s with ASan alone). ASan

@@ -7,10 +7,25 @@ set(SFX_DATASET_DIR "${PROJECT_SOURCE_DIR}/../shared/datasets/shrec07-watertight
     "SHREC 2007 Watertight dataset (never copied into the repository)")
 get_filename_component(SFX_DATASET_DIR "${SFX_DATASET_DIR}" ABSOLUTE)
 
+# Build economy. Test code only calls the library (which keeps its -O3), so in Release builds it is
+# compiled at SFX_TEST_OPTIMIZATION (test_retrieval.cpp: 5.4 s at -O3, 3.3 s at -O1); sources whose
+# own code is timed or heavy (the peers' header-only algorithms) opt back in with
+# sfx_test_full_optimization(). Catch2's header is precompiled once and shared by every test
+# target (about 1 s of each unit's parse). The sanitizer build is -O1 throughout already.
+set(SFX_TEST_OPTIMIZATION "-O1" CACHE STRING
+    "Optimization flag of test sources in Release builds (empty: the same as the library)")
+set(SFX_TEST_LOWER_OPT OFF)
+if(SFX_TEST_OPTIMIZATION AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT SFX_SANITIZE)
+  set(SFX_TEST_LOWER_OPT ON)
+endif()
+
 add_library(sfx_test_support STATIC support/catch_main.cpp)
 if(SFX_SANITIZE)
   # Catch2's own runner: instrumenting it triples its compile time and tests nothing of sfx.
   set_property(SOURCE support/catch_main.cpp APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=all)
+endif()
+if(SFX_TEST_LOWER_OPT)
+  target_compile_options(sfx_test_support PRIVATE ${SFX_TEST_OPTIMIZATION})
 endif()
 target_link_libraries(sfx_test_support PUBLIC sfx Catch2::Catch2 Boost::filesystem)
 target_include_directories(sfx_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -46,16 +61,40 @@ ${calls}}
 add_library(sfx_builtin_plugins STATIC "${CMAKE_CURRENT_BINARY_DIR}/builtin_plugins.cpp" ${plugin_sources})
 target_link_libraries(sfx_builtin_plugins PUBLIC sfx ${plugin_libraries})
 
+# The precompiled Catch2 header that every test executable reuses. Its host is an executable
+# (with no tests of its own) because GCC refuses a header built with the library's -fPIC in a unit
+# compiled with the executables' -fPIE.
+add_executable(sfx_test_pch support/pch_host.cpp)
+target_link_libraries(sfx_test_pch PRIVATE sfx_test_support)
+target_precompile_headers(sfx_test_pch PRIVATE <catch2/catch.hpp>)
+if(SFX_TEST_LOWER_OPT)
+  target_compile_options(sfx_test_pch PRIVATE ${SFX_TEST_OPTIMIZATION})
+endif()
+
 # sfx_add_test(NAME SOURCES ... [LIBRARIES ...] [LABELS ...])
 function(sfx_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE sfx_test_support ${ARG_LIBRARIES})
+  target_precompile_headers(${name} REUSE_FROM sfx_test_pch)
+  if(SFX_TEST_LOWER_OPT)
+    target_compile_options(${name} PRIVATE ${SFX_TEST_OPTIMIZATION})
+  endif()
   set(labels ${ARG_LABELS})
   if(NOT labels)
     set(labels unit)
   endif()
   catch_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# sfx_test_full_optimization(SOURCES ...): these test sources keep the library's -O3 (call it in
+# the folder that adds them). They skip the shared header: GCC 12 crashed (internal compiler
+# error) compiling one at -O3 with the header built at -O1.
+function(sfx_test_full_optimization)
+  if(SFX_TEST_LOWER_OPT)
+    set_property(SOURCE ${ARGN} APPEND PROPERTY COMPILE_OPTIONS -O3)
+    set_source_files_properties(${ARGN} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  endif()
 endfunction()
 
 foreach(group unit plugins integration)

@@ -12,3 +12,12 @@ set_source_files_properties(test_wasserstein_peers.cpp PROPERTIES
   COMPILE_OPTIONS "-isystem;${SFX_HERA_INCLUDE_DIR}/hera/wasserstein")
 # Hera's bottleneck headers include <boost/bind.hpp>, which otherwise prints a deprecation note.
 target_compile_definitions(test_persistence PRIVATE BOOST_BIND_GLOBAL_PLACEHOLDERS)
+# The peers' algorithms are header-only and run here on 10000 pairs: full speed.
+sfx_test_full_optimization(test_matching_peers.cpp test_wasserstein_peers.cpp test_size_function.cpp)
+# Under the sanitizers the peers' own code is left uninstrumented (it is not what they check here,
+# and instrumented it made the 10000-pair tests the slowest of the CI set); sfx's distances, in
+# libsfx, stay instrumented. The shared Catch2 header was built with the sanitizer flags.
+if(SFX_SANITIZE)
+  set_property(SOURCE test_matching_peers.cpp test_wasserstein_peers.cpp APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=all)
+  set_source_files_properties(test_matching_peers.cpp test_wasserstein_peers.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+endif()
