@@ -340,3 +340,22 @@ TEST_CASE("results do not depend on the thread count", "[pipeline][determinism]"
   fs::remove_all(dir1);
   fs::remove_all(dir2);
 }
+
+TEST_CASE("every experiment file shipped in configs/ parses and resolves against the built-in plugins",
+          "[pipeline]") {
+  // Resolution checks every plugin name and parameter, so a renamed plugin or parameter that a
+  // shipped file still uses fails here rather than in a user's first run.
+  std::vector<std::string> files;
+  for (fs::recursive_directory_iterator it(fs::path(SFX_SOURCE_DIR) / "configs"), end; it != end; ++it)
+    if (it->path().extension() == ".yaml") files.push_back(it->path().string());
+  std::sort(files.begin(), files.end());
+  CHECK(files.size() >= 6);
+  for (const std::string& file : files) {
+    INFO(file);
+    sfx::PluginRegistry registry;
+    registry.add_static(&sfx::testing::register_builtin_plugins);
+    sfx::Experiment ex = sfx::parse_experiment(file);
+    CHECK_NOTHROW(sfx::resolve_experiment(ex, registry));
+    CHECK_FALSE(ex.descriptors.empty());
+  }
+}
