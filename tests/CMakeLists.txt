@@ -10,13 +10,21 @@ get_filename_component(SFX_DATASET_DIR "${SFX_DATASET_DIR}" ABSOLUTE)
 # Build economy. Test code only calls the library (which keeps its -O3), so in Release builds it is
 # compiled at SFX_TEST_OPTIMIZATION (test_retrieval.cpp: 5.4 s at -O3, 3.3 s at -O1); sources whose
 # own code is timed or heavy (the peers' header-only algorithms) opt back in with
-# sfx_test_full_optimization(). Catch2's header is precompiled once and shared by every test
-# target (about 1 s of each unit's parse). The sanitizer build is -O1 throughout already.
+# sfx_test_full_optimization(). Under SFX_SANITIZE (-O1 everywhere) test code is compiled at -O0,
+# which ASan's instrumentation makes ~2-3x cheaper to compile (test_pipeline.cpp: 51 s -> 15 s,
+# measured on a loaded machine), while libsfx, which the sanitizers are there to check, keeps -O1.
+# Catch2's header is precompiled once and shared by every test target (about 1 s of each unit).
 set(SFX_TEST_OPTIMIZATION "-O1" CACHE STRING
     "Optimization flag of test sources in Release builds (empty: the same as the library)")
 set(SFX_TEST_LOWER_OPT OFF)
-if(SFX_TEST_OPTIMIZATION AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT SFX_SANITIZE)
+if(SFX_SANITIZE)
   set(SFX_TEST_LOWER_OPT ON)
+  set(SFX_TEST_OPTIMIZATION_USED -O0)
+  set(SFX_TEST_FULL_OPTIMIZATION -O1)
+elseif(SFX_TEST_OPTIMIZATION AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  set(SFX_TEST_LOWER_OPT ON)
+  set(SFX_TEST_OPTIMIZATION_USED ${SFX_TEST_OPTIMIZATION})
+  set(SFX_TEST_FULL_OPTIMIZATION -O3)
 endif()
 
 add_library(sfx_test_support STATIC support/catch_main.cpp)
@@ -25,7 +33,7 @@ if(SFX_SANITIZE)
   set_property(SOURCE support/catch_main.cpp APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=all)
 endif()
 if(SFX_TEST_LOWER_OPT)
-  target_compile_options(sfx_test_support PRIVATE ${SFX_TEST_OPTIMIZATION})
+  target_compile_options(sfx_test_support PRIVATE ${SFX_TEST_OPTIMIZATION_USED})
 endif()
 target_link_libraries(sfx_test_support PUBLIC sfx Catch2::Catch2 Boost::filesystem)
 target_include_directories(sfx_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -68,7 +76,7 @@ add_executable(sfx_test_pch support/pch_host.cpp)
 target_link_libraries(sfx_test_pch PRIVATE sfx_test_support)
 target_precompile_headers(sfx_test_pch PRIVATE <catch2/catch.hpp>)
 if(SFX_TEST_LOWER_OPT)
-  target_compile_options(sfx_test_pch PRIVATE ${SFX_TEST_OPTIMIZATION})
+  target_compile_options(sfx_test_pch PRIVATE ${SFX_TEST_OPTIMIZATION_USED})
 endif()
 
 # sfx_add_test(NAME SOURCES ... [LIBRARIES ...] [LABELS ...])
@@ -78,7 +86,7 @@ function(sfx_add_test name)
   target_link_libraries(${name} PRIVATE sfx_test_support ${ARG_LIBRARIES})
   target_precompile_headers(${name} REUSE_FROM sfx_test_pch)
   if(SFX_TEST_LOWER_OPT)
-    target_compile_options(${name} PRIVATE ${SFX_TEST_OPTIMIZATION})
+    target_compile_options(${name} PRIVATE ${SFX_TEST_OPTIMIZATION_USED})
   endif()
   set(labels ${ARG_LABELS})
   if(NOT labels)
@@ -87,12 +95,12 @@ function(sfx_add_test name)
   catch_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# sfx_test_full_optimization(SOURCES ...): these test sources keep the library's -O3 (call it in
-# the folder that adds them). They skip the shared header: GCC 12 crashed (internal compiler
+# sfx_test_full_optimization(SOURCES ...): these test sources keep the library's level (call it
+# in the folder that adds them). They skip the shared header: GCC 12 crashed (internal compiler
 # error) compiling one at -O3 with the header built at -O1.
 function(sfx_test_full_optimization)
   if(SFX_TEST_LOWER_OPT)
-    set_property(SOURCE ${ARGN} APPEND PROPERTY COMPILE_OPTIONS -O3)
+    set_property(SOURCE ${ARGN} APPEND PROPERTY COMPILE_OPTIONS ${SFX_TEST_FULL_OPTIMIZATION})
     set_source_files_properties(${ARGN} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   endif()
 endfunction()
