@@ -46,10 +46,10 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/support/CMakeLists.txt")
   add_subdirectory(support)
 endif()
 
-# The built-in plugins compiled statically (same sources as the shared plugins), with one
+# The built-in plugins linked statically (the shared plugins' own objects), with one
 # generated function that registers them all: register_builtin_plugins(Registrar&).
 get_property(plugin_ids GLOBAL PROPERTY SFX_BUILTIN_PLUGIN_IDS)
-get_property(plugin_sources GLOBAL PROPERTY SFX_BUILTIN_PLUGIN_SOURCES)
+get_property(plugin_objects GLOBAL PROPERTY SFX_BUILTIN_PLUGIN_OBJECTS)
 get_property(plugin_libraries GLOBAL PROPERTY SFX_BUILTIN_PLUGIN_LIBRARIES)
 set(decls "")
 set(calls "")
@@ -66,7 +66,7 @@ void register_builtin_plugins([[maybe_unused]] sfx::Registrar& registrar) {
 ${calls}}
 }  // namespace sfx::testing
 " @ONLY)
-add_library(sfx_builtin_plugins STATIC "${CMAKE_CURRENT_BINARY_DIR}/builtin_plugins.cpp" ${plugin_sources})
+add_library(sfx_builtin_plugins STATIC "${CMAKE_CURRENT_BINARY_DIR}/builtin_plugins.cpp" ${plugin_objects})
 target_link_libraries(sfx_builtin_plugins PUBLIC sfx ${plugin_libraries})
 
 # The precompiled Catch2 header that every test executable reuses. Its host is an executable

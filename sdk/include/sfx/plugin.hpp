@@ -195,9 +195,13 @@ using PluginInfoFunction = const PluginInfo*();
 #define SFX_DETAIL_PLUGIN_ENTRY(ID, VERSION)
 #endif
 
-// Defines `void sfx_register_ID(sfx::Registrar& registrar)` (its body follows the macro) and,
-// in a shared build, the library's exported entry.
-#define SFX_PLUGIN_LIBRARY(ID, VERSION)                 \
-  void sfx_register_##ID(::sfx::Registrar& registrar); \
-  SFX_DETAIL_PLUGIN_ENTRY(ID, VERSION)                  \
+// Defines `void sfx_register_ID(sfx::Registrar& registrar)` (its body follows the macro),
+// `const char* sfx_library_version_ID()` and, in a shared build, the library's exported entry.
+// (In-tree, sfx_add_plugin compiles the source once without the entry and adds the entry from a
+// generated unit that calls those two functions, so the tests' static bundle reuses the objects.)
+#define SFX_PLUGIN_LIBRARY(ID, VERSION)                           \
+  void sfx_register_##ID(::sfx::Registrar& registrar);           \
+  const char* sfx_library_version_##ID();                         \
+  const char* sfx_library_version_##ID() { return VERSION; }      \
+  SFX_DETAIL_PLUGIN_ENTRY(ID, VERSION)                            \
   void sfx_register_##ID(::sfx::Registrar& registrar)
