@@ -9,13 +9,18 @@
 //  * Ties (RetrievalInput::ties). Equal distances are common with the matching distance (a
 //    bottleneck: every model lacking the query's most persistent feature is at the same distance
 //    from it; in the SHREC 2007 sweep's f1/f2 descriptors a median 36% of the pairs tie with
-//    another pair of the same query). TieRule::expected (the default)
-//    scores every measure as its expectation over all orders of each run of tied items, equally
-//    likely (McSherry & Najork, ECIR 2008), so the scores do not depend on the order of the
-//    models in the collection: hits within a depth count a cut run's relevant share of the places
-//    it gets, r_k is the expected rank of the k-th relevant item, and its precision is E[k / r_k]
-//    (the order statistic of its place in its run); interpolation takes the maximum of those
-//    expected precisions. TieRule::index breaks ties by the smaller model index instead (what
+//    another pair of the same query). TieRule::expected (the default) considers every order of
+//    each run of tied items equally likely (McSherry & Najork, ECIR 2008), so the scores do not
+//    depend on the order of the models in the collection. Every measure that is a sum over ranks
+//    (nn, tiers, e_measure, dcg, recall_at, average_rank, last_place, the raw precisions) is its
+//    exact expectation over those orders: hits within a depth count a cut run's relevant share of
+//    the places it gets, r_k is the expected rank of the k-th relevant item, and its precision is
+//    E[k / r_k] (the order statistic of its place in its run). The interpolated measures
+//    (precision_11, pr_area) are not: they interpolate the curve of expected precisions, i.e. take
+//    the maximum of expected precisions, which is at most the expected maximum (the expectation
+//    of a maximum has no closed form over the orders of long runs), but they are just as
+//    independent of the models' order.
+//    TieRule::index breaks ties by the smaller model index instead (what
 //    most benchmark scripts do; it favours the classes listed first). Without ties both agree
 //    exactly. ranking() always lists ties by index.
 //  * Relevance. Item j is relevant to q when labels[j] == labels[q] >= 0. The class size C counts

@@ -630,6 +630,7 @@ TEST_CASE("TieRule::expected equals the mean over every order of the models (bru
     std::vector<std::size_t> perm(n);
     std::iota(perm.begin(), perm.end(), 0);
     std::vector<std::vector<double>> sums(queries.size());
+    std::vector<std::vector<double>> interpolated_sums(queries.size());  // pr_area, precision_11
     std::size_t orders = 0;
     do {
       Collection p(n, std::vector<int>(n));
@@ -646,6 +647,10 @@ TEST_CASE("TieRule::expected equals the mean over every order of the models (bru
         v.insert(v.end(), m.relevant_ranks.begin(), m.relevant_ranks.end());
         if (sums[k].empty()) sums[k].assign(v.size(), 0.0);
         for (std::size_t x = 0; x < v.size(); ++x) sums[k][x] += v[x];
+        std::vector<double> w = {m.pr_area};
+        w.insert(w.end(), m.precision_11.begin(), m.precision_11.end());
+        if (interpolated_sums[k].empty()) interpolated_sums[k].assign(w.size(), 0.0);
+        for (std::size_t x = 0; x < w.size(); ++x) interpolated_sums[k][x] += w[x];
       }
       ++orders;
     } while (std::next_permutation(perm.begin(), perm.end()));
@@ -660,8 +665,43 @@ TEST_CASE("TieRule::expected equals the mean over every order of the models (bru
         INFO("trial " << trial << ", query " << queries[k] << ", value " << x);
         CHECK(v[x] == Approx(sums[k][x] / static_cast<double>(orders)).epsilon(1e-12).margin(1e-12));
       }
+      // The interpolated measures interpolate the curve of mean precisions (the documented
+      // definition), which is at most the mean of the interpolated values.
+      const std::size_t R = m.relevant;
+      const std::size_t first_precision = 7 + ranks.size();
+      std::vector<double> mean_precision(R);
+      for (std::size_t j = 0; j < R; ++j) mean_precision[j] = sums[k][first_precision + j] / static_cast<double>(orders);
+      double area = 0;
+      for (std::size_t j = 0; j < R; ++j)
+        area += *std::max_element(mean_precision.begin() + static_cast<std::ptrdiff_t>(j), mean_precision.end());
+      area /= static_cast<double>(R);
+      INFO("trial " << trial << ", query " << queries[k]);
+      CHECK(m.pr_area == Approx(area).epsilon(1e-12));
+      CHECK(m.pr_area <= interpolated_sums[k][0] / static_cast<double>(orders) + 1e-12);
+      for (std::size_t level = 0; level <= 10; ++level) {
+        double best = 0;
+        for (std::size_t j = 0; j < R; ++j)
+          if (10 * (j + 1) >= level * R) best = std::max(best, mean_precision[j]);
+        CHECK(m.precision_11[level] == Approx(best).epsilon(1e-12).margin(1e-12));
+        CHECK(m.precision_11[level] <= interpolated_sums[k][1 + level] / static_cast<double>(orders) + 1e-12);
+      }
     }
   }
+}
+
+TEST_CASE("interpolated precision under ties: the maximum of expected precisions, below the expected maximum",
+          "[retrieval]") {
+  // Two relevant items and one other, all at the same distance from the query: the three orders
+  // give PR areas 1, 5/6 and 2/3 (mean 5/6); the curve of expected precisions is
+  // E[1/r_1] = (1 + 1 + 1/2) / 3 = 5/6 and E[2/r_2] = (1 + 2/3 + 2/3) / 3 = 7/9, so its area is
+  // (5/6 + 7/9) / 2 = 29/36 and its precision at recall 0 is 5/6 (the expected maximum: 8/9).
+  Collection c(4, {0, 0, 0, 1});
+  for (std::size_t i = 0; i < 4; ++i)
+    for (std::size_t j = i + 1; j < 4; ++j) c.set(i, j, 1.0);
+  const auto m = sfx::evaluate_query(c.in, 0);
+  CHECK(m.pr_area == Approx(29.0 / 36.0).epsilon(1e-14));
+  CHECK(m.precision_11[0] == Approx(5.0 / 6.0).epsilon(1e-14));
+  CHECK(m.pr_area < 5.0 / 6.0);
 }
 
 TEST_CASE("under TieRule::expected the scores do not depend on the order of the models", "[retrieval]") {
