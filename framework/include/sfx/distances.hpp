@@ -54,10 +54,15 @@ struct WassersteinOptions {
   double auction_relative_error = 1e-9;
 };
 
-// The p-Wasserstein distance (p >= 1): ( min_σ Σ_i c(a_i, b_σ(i))^p )^(1/p) over the same
-// augmented formal series and ground costs; cornerlines are matched in sorted order (optimal for
-// a convex cost on a line) and a different number of them gives +inf. Throws sfx::Error if
-// p < 1 or is not finite, or internal_p < 1.
+// The largest p wasserstein_distance accepts: W_p is within a factor N^(1/p) of the matching
+// distance (N cornerpoints), so larger p add nothing but rounding.
+constexpr double kMaxWassersteinP = 100;
+
+// The p-Wasserstein distance (1 <= p <= kMaxWassersteinP): ( min_σ Σ_i c(a_i, b_σ(i))^p )^(1/p)
+// over the same augmented formal series and ground costs; cornerlines are matched in sorted order
+// (optimal for a convex cost on a line) and a different number of them gives +inf. Costs are
+// computed in units of the matching distance, so large p and q neither underflow nor overflow.
+// Throws sfx::Error if p is outside [1, kMaxWassersteinP], or internal_p < 1.
 double wasserstein_distance(const SizeFunction& a, const SizeFunction& b, double p,
                             const WassersteinOptions& options = {});
 

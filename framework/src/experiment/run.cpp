@@ -274,9 +274,20 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
   std::vector<std::unique_ptr<MappingFunction>> mappings;
   std::vector<std::unique_ptr<MeasuringFunction>> measurings;
   std::vector<std::unique_ptr<Distance>> distances;
-  for (const auto& m : ex.mappings) mappings.push_back(make_mapping(*m.resolved, m.params));
-  for (const auto& m : ex.measurings) measurings.push_back(make_measuring(*m.resolved, m.params));
-  for (const auto& m : ex.distances) distances.push_back(make_distance(*m.resolved, m.params));
+  // A plugin's own check of its parameters (beyond the schema's ranges) is located at its entry.
+  auto located = [](const PluginInstance& m, auto make) {
+    try {
+      return make();
+    } catch (const ConfigError& e) {
+      throw ConfigError(m.where.str() + ": " + m.id + " (plugin " + m.plugin + "): " + e.what());
+    }
+  };
+  for (const auto& m : ex.mappings)
+    mappings.push_back(located(m, [&] { return make_mapping(*m.resolved, m.params); }));
+  for (const auto& m : ex.measurings)
+    measurings.push_back(located(m, [&] { return make_measuring(*m.resolved, m.params); }));
+  for (const auto& m : ex.distances)
+    distances.push_back(located(m, [&] { return make_distance(*m.resolved, m.params); }));
   auto index_of = [](const std::vector<PluginInstance>& v, const std::string& id) {
     return static_cast<std::size_t>(std::find_if(v.begin(), v.end(), [&](const auto& p) { return p.id == id; }) - v.begin());
   };

@@ -42,7 +42,8 @@ SFX_PLUGIN_LIBRARY(wasserstein, "1.0.0") {
       "|x − x'|; a different number of cornerlines gives +inf. Exact (Hungarian algorithm) when the two size "
       "functions have at most 400 cornerpoints together, otherwise Hera's auction with relative error 1e-9. "
       "W_p >= W_p' for p <= p', and W_p >= the matching distance (its p = inf limit).",
-      {sfx::ParamSpec::real("p", 1.0, 1.0, {}, "the exponent p >= 1 of the sum of costs"),
+      {sfx::ParamSpec::real("p", 1.0, 1.0, sfx::kMaxWassersteinP,
+                            "the exponent p of the sum of costs (larger p approach the matching distance)"),
        sfx::ParamSpec::real("internal_p", 0.0, 0.0, {},
                             "ground norm L_q between cornerpoints: 0 means q = inf (the max-norm of the matching "
                             "distance), otherwise q >= 1")},

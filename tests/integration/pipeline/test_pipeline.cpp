@@ -359,3 +359,16 @@ TEST_CASE("every experiment file shipped in configs/ parses and resolves against
     CHECK_FALSE(ex.descriptors.empty());
   }
 }
+
+TEST_CASE("a plugin's own parameter check is reported at its entry in the experiment file", "[pipeline]") {
+  // The schema allows internal_p in [0, inf] (0 is the max-norm); the plugin refuses (0, 1).
+  const sfx::testing::TempDir dir_scratch("pipeline-plugin-check");
+  const fs::path dir = dir_scratch.path();
+  small_classes(dir);
+  std::string text = experiment_text(dir);
+  const std::string distances = "distances:\n  match: matching\n";
+  text.replace(text.find(distances), distances.size(),
+               distances + "  w: {plugin: wasserstein, params: {internal_p: 0.5}}\n");
+  CHECK_THROWS_WITH(run(text, dir), Catch::Contains("exp.yaml:12:") && Catch::Contains("w (plugin wasserstein)") &&
+                                        Catch::Contains("internal_p") && Catch::Contains("use 0 (max-norm)"));
+}

@@ -170,6 +170,47 @@ TEST_CASE("Wasserstein distance: hand-computed examples", "[persistence][wassers
   CHECK(w(SizeFunction{}, SizeFunction{}, 3) == 0);
 }
 
+TEST_CASE("Wasserstein distance: large p and q neither underflow nor overflow", "[persistence][wasserstein]") {
+  // Costs of 1e-4 to the power 100 are 1e-400, below the smallest double: computed naively the
+  // distance would be 0. In units of the matching distance it is exact.
+  const SizeFunction a = points({{0, 2e-3, 1}});
+  const SizeFunction b = points({{0, 2.1e-3, 1}});
+  CHECK(w(a, b, 100) == Approx(1e-4).epsilon(1e-12));
+  CHECK(w(a, b, 60) == Approx(1e-4).epsilon(1e-12));
+  // L_1000 ground norm: |(0.01, 0.02)|_1000 = 0.02 (1 + 2^-1000)^(1/1000) = 0.02 to rounding.
+  const SizeFunction c = points({{0, 2, 1}});
+  const SizeFunction d = points({{0.01, 2.02, 1}});
+  CHECK(w(c, d, 1, 1000) == Approx(0.02).epsilon(1e-12));
+  CHECK(w(c, d, 1, 1000) >= sfx::matching_distance(c, d));
+  // Far points and p = 100: the diagonal costs (1e4)^100 would overflow a naive sum of powers.
+  const SizeFunction far_a = points({{0, 2e4, 1}, {0, 1e-3, 1}});
+  const SizeFunction far_b = points({{0, 2e4 + 0.5, 1}});
+  CHECK(w(far_a, far_b, 100) == Approx(std::pow(std::pow(0.5, 100) + std::pow(5e-4, 100), 0.01)).epsilon(1e-12));
+
+  // Over random pairs: W_p falls with p towards the matching distance m, and
+  // m <= W_p <= N^(1/p) m with N the cornerpoints and cornerlines counted with multiplicity.
+  std::mt19937_64 rng(23);
+  for (int trial = 0; trial < 400; ++trial) {
+    const auto pair = sfx::testing::random_pair(rng, trial, 12);
+    const double m = sfx::matching_distance(pair.a, pair.b);
+    if (std::isinf(m)) continue;
+    double units = 0;
+    for (const auto* sf : {&pair.a, &pair.b}) {
+      for (const auto& cp : sf->cornerpoints) units += cp.multiplicity;
+      for (const auto& l : sf->cornerlines) units += l.multiplicity;
+    }
+    double previous = inf;
+    for (double p : {1.0, 2.0, 5.0, 20.0, 100.0}) {
+      INFO("trial " << trial << " (" << pair.kind << ") p " << p);
+      const double wp = w(pair.a, pair.b, p);
+      REQUIRE(wp <= previous * (1 + 1e-12) + 1e-300);
+      REQUIRE(wp >= m * (1 - 1e-12));
+      REQUIRE(wp <= std::pow(std::max(units, 1.0), 1 / p) * m * (1 + 1e-12));
+      previous = wp;
+    }
+  }
+}
+
 TEST_CASE("Wasserstein (Hungarian) equals brute force on tiny diagrams", "[persistence][wasserstein]") {
   std::mt19937_64 rng(21);
   for (int trial = 0; trial < 1500; ++trial) {
@@ -249,8 +290,9 @@ TEST_CASE("distances reject invalid size functions and parameters", "[persistenc
   CHECK_THROWS_WITH(sfx::matching_distance(SizeFunction{}, bad_order),
                     Contains("second size function") && Contains("cornerpoint 0 is (2, 1)"));
   CHECK_THROWS_WITH(sfx::matching_distance(inf_point, SizeFunction{}), Contains("first size function"));
-  CHECK_THROWS_WITH(w(SizeFunction{}, SizeFunction{}, 0.5), Contains("p >= 1"));
-  CHECK_THROWS_WITH(w(SizeFunction{}, SizeFunction{}, std::nan("")), Contains("p >= 1"));
+  CHECK_THROWS_WITH(w(SizeFunction{}, SizeFunction{}, 0.5), Contains("1 <= p <= 100"));
+  CHECK_THROWS_WITH(w(SizeFunction{}, SizeFunction{}, std::nan("")), Contains("1 <= p <= 100"));
+  CHECK_THROWS_WITH(w(SizeFunction{}, SizeFunction{}, 101), Contains("1 <= p <= 100"));
   CHECK_THROWS_WITH(w(SizeFunction{}, SizeFunction{}, inf), Contains("matching distance"));
   CHECK_THROWS_WITH(w(SizeFunction{}, SizeFunction{}, 1, 0.5), Contains("internal_p"));
 }
