@@ -44,7 +44,39 @@ void parallel_each(std::size_t n, int threads, F f) {
 
 }  // namespace
 
-void write_file_atomic(const std::string& path, const std::string& content) {
+namespace {
+
+// What a symbolic link at `path` points to, through every hop (the link itself is kept, and the
+// file it names is replaced); `path` when it is not a link.
+fs::path link_target(const std::string& path) {
+  fs::path p = path;
+  for (int hop = 0; hop < 40; ++hop) {
+    boost::system::error_code ec;
+    if (!fs::is_symlink(fs::symlink_status(p, ec)) || ec) return p;
+    fs::path next = fs::read_symlink(p, ec);
+    if (ec) return p;
+    if (next.is_relative()) next = p.parent_path() / next;
+    p = next;
+  }
+  throw Error(path + ": too many levels of symbolic links");
+}
+
+}  // namespace
+
+void write_file_atomic(const std::string& requested, const std::string& content) {
+  boost::system::error_code status_ec;
+  const fs::file_status status = fs::status(requested, status_ec);  // follows links
+  if (fs::exists(status) && !fs::is_regular_file(status)) {
+    if (fs::is_directory(status)) throw Error(requested + ": is a folder; give a file name");
+    // A device, FIFO or socket (e.g. /dev/stdout) cannot be replaced by a rename: write into it.
+    std::ofstream out(requested, std::ios::binary);
+    if (!out) throw Error(requested + ": cannot write");
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) throw Error(requested + ": write failed (device full or closed?)");
+    return;
+  }
+  const std::string path = link_target(requested).string();
   // A rerun that changed nothing rewrites nothing: reading a small file back is much cheaper than
   // a new inode and a rename, and on a cached sweep the ~20k diagram files were most of the time.
   if (holds(path, content)) return;

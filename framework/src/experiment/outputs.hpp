@@ -22,6 +22,8 @@ nlohmann::ordered_json results_json(const Experiment& ex, const RunResult& r,
                                     const std::vector<std::vector<nlohmann::json>>& graph_info);
 
 // Unless `path` already holds exactly `content`: writes a temporary next to it, then renames it.
+// A symbolic link stays a link: the file it points to is replaced. A device, FIFO or socket (e.g.
+// /dev/stdout) is written into, not replaced; a folder is an error.
 void write_file_atomic(const std::string& path, const std::string& content);
 
 // Removes the `<file>.tmp.<pid>` files a killed run left behind in `dir` (recursively), so an

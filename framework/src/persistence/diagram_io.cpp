@@ -43,8 +43,11 @@ bool iequals(const std::string& a, const char* b) {
   return true;
 }
 
-// One number of a diagram line; infinities spelled inf/infinity with an optional sign.
-bool parse_number(const std::string& token, double& value) {
+// One number of a diagram line; infinities spelled inf/infinity with an optional sign. Sets
+// out_of_range (and returns false) for a number a double cannot hold, e.g. 1e400 or 1e-400: read
+// as inf or 0 it would silently turn a cornerpoint into a cornerline or drop it.
+bool parse_number(const std::string& token, double& value, bool& out_of_range) {
+  out_of_range = false;
   std::string body = token;
   bool negative = false;
   if (!body.empty() && (body[0] == '+' || body[0] == '-')) {
@@ -62,12 +65,11 @@ bool parse_number(const std::string& token, double& value) {
   }
   double v = 0;
   auto res = std::from_chars(body.data(), body.data() + body.size(), v);
-  if (res.ec == std::errc::result_out_of_range) {
-    // from_chars leaves v untouched on overflow/underflow: decide from the exponent's sign.
-    const auto e = body.find_first_of("eE");
-    const bool tiny = e != std::string::npos && e + 1 < body.size() && body[e + 1] == '-';
-    v = tiny ? 0.0 : std::numeric_limits<double>::infinity();
-  } else if (res.ec != std::errc() || res.ptr != body.data() + body.size()) {
+  if (res.ec == std::errc::result_out_of_range && res.ptr == body.data() + body.size()) {
+    out_of_range = true;
+    return false;
+  }
+  if (res.ec != std::errc() || res.ptr != body.data() + body.size()) {
     return false;
   }
   value = negative ? -v : v;
@@ -406,10 +408,16 @@ SizeFunction parse_diagram_text(const std::string& text, const std::string& sour
                                             "dimension 0 and the column removed)"
                                           : ""));
     double birth = 0, death = 0;
-    for (int k = 0; k < 2; ++k)
-      if (!parse_number(tokens[k], k == 0 ? birth : death))
-        throw DataError(where + "'" + tokens[k] + "' is not a number (" + (k == 0 ? "birth" : "death") +
-                        " column; use digits, or inf for a cornerline's death)");
+    for (int k = 0; k < 2; ++k) {
+      bool out_of_range = false;
+      if (parse_number(tokens[k], k == 0 ? birth : death, out_of_range)) continue;
+      if (out_of_range)
+        throw DataError(where + "'" + tokens[k] + "' (" + (k == 0 ? "birth" : "death") +
+                        " column) is out of the range of a double (about 1e-308 to 1e308 in magnitude); "
+                        "write inf for a cornerline's death, or rescale the values");
+      throw DataError(where + "'" + tokens[k] + "' is not a number (" + (k == 0 ? "birth" : "death") +
+                      " column; use digits, or inf for a cornerline's death)");
+    }
     if (std::isnan(birth) || std::isnan(death))
       throw DataError(where + "NaN is not a valid birth or death value");
     if (std::isinf(birth))

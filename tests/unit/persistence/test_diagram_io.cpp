@@ -13,6 +13,12 @@
 
 #include <zlib.h>
 
+#include <sys/stat.h>
+#include <sys/types.h>
+
+#include <filesystem>
+#include <thread>
+
 #include <hera/bottleneck/diagram_reader.h>
 #include <gudhi/reader_utils.h>
 
@@ -21,6 +27,7 @@
 #include <sfx/error.hpp>
 #include <sfx/persistence.hpp>
 
+#include "support/temp_dir.hpp"
 #include "unit/persistence/random_graphs.hpp"
 
 using Catch::Matchers::Contains;
@@ -126,6 +133,15 @@ TEST_CASE("diagram text parser reports file and line of garbage", "[persistence]
   CHECK_THROWS_WITH(sfx::parse_diagram_text("1 -inf\n", "d.txt"), Contains("below birth"));
   CHECK_THROWS_WITH(sfx::parse_diagram_text("1 2x\n", "d.txt"), Contains("'2x'"));
   CHECK_THROWS_WITH(sfx::parse_diagram_text("1 --2\n", "d.txt"), Contains("'--2'"));
+  // Numbers a double cannot hold are refused, not read as inf (a cornerline) or 0 (dropped).
+  CHECK_THROWS_WITH(sfx::parse_diagram_text("0 1e400\n", "d.txt"),
+                    Contains("d.txt:1:") && Contains("'1e400' (death column) is out of the range of a double"));
+  CHECK_THROWS_WITH(sfx::parse_diagram_text("1 2\n1e-400 1e-399\n", "d.txt"),
+                    Contains("d.txt:2:") && Contains("'1e-400' (birth column) is out of the range"));
+  CHECK_THROWS_WITH(sfx::parse_diagram_text("-1e999 0\n", "d.txt"), Contains("out of the range"));
+  // The smallest subnormal and the largest double are still numbers.
+  const SizeFunction edge = sfx::parse_diagram_text("0 5e-324\n0 1.7976931348623157e308\n", "d.txt");
+  CHECK(edge.cornerpoints.size() == 2);
 }
 
 TEST_CASE("binary descriptor round trip is exact and small", "[persistence][diagram_io]") {
@@ -478,4 +494,41 @@ TEST_CASE("descriptors: -0.0 and +0.0 give the same bytes in every encoding", "[
   const SizeFunction from_negative = sfx::size_function(3, path, {negative_zero, 1.0, negative_zero});
   const SizeFunction from_positive = sfx::size_function(3, path, {0.0, 1.0, 0.0});
   CHECK(sfx::encode_size_function(from_negative) == sfx::encode_size_function(from_positive));
+}
+
+TEST_CASE("descriptor files: a symbolic link stays a link, a FIFO is written into, a folder is refused",
+          "[persistence][diagram_io]") {
+  namespace fs = std::filesystem;
+  const sfx::testing::TempDir dir("diagram-targets");
+  SizeFunction sf;
+  sf.cornerpoints = {{0, 1, 2}};
+  sf.cornerlines = {{0, 1}};
+  const std::string expected = sfx::encode_size_function(sf, sfx::DescriptorEncoding::exact);
+
+  // A link (also a dangling one, and a chain): the file it names gets the bytes.
+  const std::string target = dir.write("target.sfxd", "old");
+  fs::create_symlink("target.sfxd", dir.file("link.sfxd"));
+  fs::create_symlink("link.sfxd", dir.file("link2.sfxd"));
+  sfx::write_size_function_file(dir.file("link2.sfxd"), sf, sfx::DescriptorEncoding::exact);
+  CHECK(fs::is_symlink(dir.file("link.sfxd")));
+  CHECK(fs::is_symlink(dir.file("link2.sfxd")));
+  CHECK(sfx::testing::read_bytes(target) == expected);
+  fs::create_symlink("not-yet.sfxd", dir.file("dangling.sfxd"));
+  sfx::write_size_function_file(dir.file("dangling.sfxd"), sf, sfx::DescriptorEncoding::exact);
+  CHECK(fs::is_symlink(dir.file("dangling.sfxd")));
+  CHECK(sfx::testing::read_bytes(dir.file("not-yet.sfxd")) == expected);
+
+  // A FIFO: a reader gets the bytes, and the FIFO is still there.
+  const std::string fifo = dir.file("pipe");
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  std::string received;
+  std::thread reader([&] { received = sfx::testing::read_bytes(fifo); });
+  sfx::write_size_function_file(fifo, sf, sfx::DescriptorEncoding::exact);
+  reader.join();
+  CHECK(received == expected);
+  CHECK(fs::is_fifo(fifo));
+
+  fs::create_directory(dir.file("folder"));
+  CHECK_THROWS_WITH(sfx::write_size_function_file(dir.file("folder"), sf, sfx::DescriptorEncoding::exact),
+                    Contains("is a folder"));
 }
