@@ -24,6 +24,7 @@ std::string trim(const std::string& s) {
 
 struct Entry {
   std::string name, path, klass;
+  int line = 0;  // in the class file (CSV), 0 if not known
 };
 
 // The fields of one CSV line (RFC 4180 quoting: "a,b" is one field, "" inside quotes is a quote),
@@ -89,7 +90,7 @@ std::vector<Entry> read_csv(const std::string& file, const std::string& root) {
     if (name.empty()) throw DataError(file + ":" + std::to_string(lineno) + ": empty file name");
     fs::path p(name);
     if (p.is_relative()) p = fs::path(root) / p;
-    out.push_back({name, p.lexically_normal().string(), klass});
+    out.push_back({name, p.lexically_normal().string(), klass, lineno});
   }
   return out;
 }
@@ -195,10 +196,21 @@ Dataset load_dataset(const DatasetConfig& config) {
   Dataset ds;
   ds.root = config.root;
   std::map<std::string, std::size_t> per_class;
-  std::map<std::string, int> seen_names;
+  // One mesh must not enter twice under two spellings (cup/1.off, ./cup/1.off, a link to it): it
+  // would find itself at distance 0 and inflate its class's scores.
+  std::map<std::string, const Entry*> seen_names, seen_files;
+  auto line_of = [&](const Entry& e) { return e.line ? config.classes + ":" + std::to_string(e.line) : config.classes; };
+  auto describe = [](const Entry& e) { return "'" + e.name + "' (" + (e.klass.empty() ? "no class" : "class '" + e.klass + "'") + ")"; };
   for (const auto& e : entries) {
-    if (!seen_names.emplace(e.name, 0).second)
-      throw DataError(config.classes + ": model '" + e.name + "' is listed twice");
+    if (auto [it, fresh] = seen_names.emplace(e.name, &e); !fresh)
+      throw DataError(line_of(e) + ": model " + describe(e) + " is listed twice; first at " + line_of(*it->second) +
+                      " as " + describe(*it->second) + "; keep one line per model");
+    boost::system::error_code canonical_ec;
+    fs::path file = fs::weakly_canonical(e.path, canonical_ec);
+    if (canonical_ec) file = e.path;
+    if (auto [it, fresh] = seen_files.emplace(file.string(), &e); !fresh)
+      throw DataError(line_of(e) + ": model " + describe(e) + " is the same file as " + describe(*it->second) +
+                      " at " + line_of(*it->second) + " (" + file.string() + "); keep one line per mesh");
     bool distractor = e.klass.empty();
     if (!distractor && listed(config.distractor_classes, e.klass)) {
       if (config.distractors_per_class && per_class["\x01" + e.klass] >= config.distractors_per_class) continue;

@@ -74,7 +74,19 @@ TEST_CASE("CSV errors name the file and line", "[classes]") {
   std::ofstream(dir.string() + "/c.csv") << "file,class\na.off,cat\nb.off\n";
   CHECK_THAT(error_of(config_for(dir, "c.csv")), Contains("c.csv:3: expected 'file,class', found 'b.off'"));
   std::ofstream(dir.string() + "/d.csv") << "file,class\na.off,cat\na.off,dog\n";
-  CHECK_THAT(error_of(config_for(dir, "d.csv")), Contains("model 'a.off' is listed twice"));
+  CHECK_THAT(error_of(config_for(dir, "d.csv")),
+             Contains("d.csv:3: model 'a.off' (class 'dog') is listed twice; first at ") &&
+                 Contains("d.csv:2 as 'a.off' (class 'cat')"));
+  // The same mesh under another spelling, or through a link, is the same model.
+  std::ofstream(dir.string() + "/e.csv") << "file,class\ncup/1.off,cup\n./cup/../cup/1.off,cup\n";
+  CHECK_THAT(error_of(config_for(dir, "e.csv")),
+             Contains("e.csv:3: model './cup/../cup/1.off' (class 'cup') is the same file as 'cup/1.off'") &&
+                 Contains("e.csv:2"));
+  fs::create_directories(dir / "cup");
+  std::ofstream((dir / "cup" / "1.off").string()) << "OFF\n";
+  fs::create_symlink("1.off", dir / "cup" / "alias.off");
+  std::ofstream(dir.string() + "/f.csv") << "file,class\ncup/1.off,cup\ncup/alias.off,cup\n";
+  CHECK_THAT(error_of(config_for(dir, "f.csv")), Contains("f.csv:3: model 'cup/alias.off'") && Contains("is the same file as"));
   CHECK_THAT(error_of(config_for(dir, "missing.csv")), Contains("missing.csv: class file not found"));
   auto c = config_for(dir, "d.csv");
   std::ofstream(dir.string() + "/d.csv") << "file,class\na.off,cat\n";
