@@ -5,6 +5,7 @@
 #include <sfx/pipeline.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -422,6 +423,22 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
             if (auto bytes = cache->get("preprocess", hash)) cached_report = decode_report(*bytes);
             if (!cached_report) all_cached = false;
           }
+          // dataset.max_faces refuses a model whether or not its descriptors are cached: the
+          // validated mesh's face count is cached with them (an older cache without it reloads).
+          if (all_cached) {
+            const auto faces = cache->get("mesh-faces", hash);
+            std::size_t count = 0;
+            if (!faces || std::from_chars(faces->data(), faces->data() + faces->size(), count).ec != std::errc()) {
+              all_cached = false;
+            } else if (ex.dataset.max_faces != 0 && count > ex.dataset.max_faces) {
+              fail(i, variant ? "variant" : "load", variant ? variant->name : "",
+                   model.path + ": " + std::to_string(count) + " triangles exceed the limit of " +
+                       std::to_string(ex.dataset.max_faces) +
+                       " (dataset.max_faces in an experiment); simplify the mesh or raise the limit");
+              progress.tick();
+              continue;
+            }
+          }
           if (all_cached) {
             for (std::size_t m = 0; m < ex.mappings.size(); ++m)
               if (!graph_keys[m].empty())
@@ -544,6 +561,7 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
             // preprocessing report) was written too.
             try {
               if (has_report) cache->put("preprocess", hash, encode_report(reports[i]));
+              cache->put("mesh-faces", hash, std::to_string(mesh.face_count()));
               if (!new_fields.empty()) cache->put_many("field", new_fields);
               if (!new_graphs.empty()) cache->put_many("graph", new_graphs);
               if (!new_skeletons.empty()) cache->put_many("skeletal-graph", new_skeletons);

@@ -372,3 +372,30 @@ TEST_CASE("a plugin's own parameter check is reported at its entry in the experi
   CHECK_THROWS_WITH(run(text, dir), Catch::Contains("exp.yaml:12:") && Catch::Contains("w (plugin wasserstein)") &&
                                         Catch::Contains("internal_p") && Catch::Contains("use 0 (max-norm)"));
 }
+
+TEST_CASE("dataset.max_faces refuses the same models whether or not their descriptors are cached", "[pipeline]") {
+  const sfx::testing::TempDir dir_scratch("pipeline-max-faces");
+  const fs::path dir = dir_scratch.path();
+  small_classes(dir);
+  std::string text = experiment_text(dir);
+  const std::size_t sweep = text.find("sweep:");
+  text.replace(sweep, text.find('\n', sweep) - sweep, "descriptors: [{mapping: f1, measuring: all, distance: match}]");
+  REQUIRE(run(text, dir).result.exit_code == 0);
+  // Of the twelve meshes, the four cups (30004 to 30492 triangles) and octopus 123 (30982) have
+  // more than 30000 triangles.
+  std::string limited = text;
+  const std::string classes = "classes: classes.csv}";
+  limited.replace(limited.find(classes), classes.size(), "classes: classes.csv, max_faces: 30000}");
+  const auto cached = run(limited, dir);
+  CHECK(cached.result.exit_code == 3);
+  REQUIRE(cached.result.failures.size() == 5);
+  for (const auto& f : cached.result.failures) CHECK_THAT(f.message, Catch::Contains("the limit of 30000"));
+  fs::remove_all(dir / "out");
+  const auto uncached = run(limited, dir);
+  CHECK(uncached.result.exit_code == 3);
+  REQUIRE(uncached.result.failures.size() == 5);
+  for (std::size_t k = 0; k < 5; ++k) {
+    CHECK(uncached.result.failures[k].model == cached.result.failures[k].model);
+    CHECK_THAT(uncached.result.failures[k].message, Catch::Contains("the limit of 30000"));
+  }
+}
