@@ -95,8 +95,11 @@ int main(int argc, char** argv) {
     std::cerr << "sfx: error: " << e.what() << "\n";
     return 1;
   } catch (const std::bad_alloc&) {
-    std::cerr << "sfx: error: out of memory; an input or a parameter asks for more than this machine has "
-                 "(check the mesh sizes, dataset.max_faces and the preprocess steps' targets)\n";
+    std::cerr << "sfx: error: out of memory; an input or a parameter asks for more than this machine has"
+              << (command == "diagram" ? std::string(" (check the size function's multiplicities)")
+                                       : std::string(" (check the mesh sizes, dataset.max_faces and the preprocess "
+                                                     "steps' targets)"))
+              << "\n";
     return 1;
   } catch (const boost::system::system_error& e) {  // filesystem errors: they name the path
     std::cerr << "sfx: error: " << e.what() << "\n";

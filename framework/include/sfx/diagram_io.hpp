@@ -2,6 +2,7 @@
 // compact, versioned binary form for descriptors and caches.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -12,7 +13,8 @@ namespace sfx {
 // Text form: one "birth death" pair per line, cornerpoints first then cornerlines ("x inf"),
 // each entry repeated `multiplicity` times; numbers in shortest round-trip form. This is the
 // format hera's bottleneck_dist/wasserstein_dist and GUDHI's read_persistence_intervals_in_
-// dimension read.
+// dimension read. Throws DataError above kMaxDiagramTextLines lines.
+constexpr std::uint64_t kMaxDiagramTextLines = std::uint64_t{1} << 24;
 std::string to_diagram_text(const SizeFunction& sf);
 
 // Parses the text form. Accepted: '#' comments (whole line or trailing), blank lines, any

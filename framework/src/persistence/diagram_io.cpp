@@ -360,6 +360,15 @@ SizeFunction decode_compact(const std::string& bytes, bool& binary32) {
 }  // namespace
 
 std::string to_diagram_text(const SizeFunction& sf) {
+  // One line per unit of multiplicity: a 52-byte descriptor can ask for billions of lines.
+  std::uint64_t lines = 0;
+  for (const auto& p : sf.cornerpoints) lines += p.multiplicity;
+  for (const auto& l : sf.cornerlines) lines += l.multiplicity;
+  if (lines > kMaxDiagramTextLines)
+    throw DataError("size function: its text form would have " + std::to_string(lines) +
+                    " lines (one per cornerpoint or cornerline, counted with multiplicity), more than the " +
+                    std::to_string(kMaxDiagramTextLines) + " written as text; keep it binary (sfx diagram --to "
+                    "exact or compact) or summarize it (sfx diagram --info)");
   std::string out;
   for (const auto& p : sf.cornerpoints) {
     std::string line;

@@ -25,6 +25,7 @@ void collect_points(const SizeFunction& sf, const char* distance, const char* wh
   out.y.reserve(n);
   out.half.reserve(n);
   out.mult.reserve(n);
+  std::uint64_t units = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const Cornerpoint& p = sf.cornerpoints[i];
     // Written so that NaN fails too.
@@ -37,7 +38,13 @@ void collect_points(const SizeFunction& sf, const char* distance, const char* wh
     // Halves first: y − x may overflow where y/2 − x/2 does not.
     out.half.push_back(0.5 * p.y - 0.5 * p.x);
     out.mult.push_back(p.multiplicity);
+    units += p.multiplicity;
   }
+  if (units > kMaxDistanceUnits)
+    throw Error(std::string(distance) + " (" + which + " size function): " + std::to_string(units) +
+                " cornerpoints counted with multiplicity, more than the " + std::to_string(kMaxDistanceUnits) +
+                " the distances place one by one (a size graph has fewer cornerpoints than nodes); "
+                "is this size function from a real size graph?");
 }
 
 void check_lines(const SizeFunction& sf, const char* distance, const char* which) {

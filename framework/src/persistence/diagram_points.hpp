@@ -24,6 +24,10 @@ struct PointSet {
   }
 };
 
+// The most cornerpoints, counted with multiplicity, one size function may have in a distance: the
+// exact algorithms place them one unit at a time (time and memory grow with the multiplicity).
+constexpr std::uint64_t kMaxDistanceUnits = std::uint64_t{1} << 24;
+
 // Validates `sf` (throws sfx::Error naming the distance and which argument: "first"/"second";
 // the message is built only on error, this runs once per pair) and fills `out`.
 void collect_points(const SizeFunction& sf, const char* distance, const char* which, PointSet& out);

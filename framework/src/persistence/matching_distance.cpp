@@ -5,7 +5,9 @@
 // the diagonal) can be matched to a point of the other diagram within r. By the
 // Mendelsohn–Dulmage theorem this holds iff the heavy points of A can be matched into B and,
 // separately, the heavy points of B into A — two one-sided covering problems, each solved by
-// augmenting paths with multiplicities as capacities (no expansion of repeated points).
+// augmenting paths: a repeated point is one point with a capacity (no copies in the distance
+// table), but its units are placed one at a time, so time and memory grow with the total
+// multiplicity (bounded by detail::kMaxDistanceUnits).
 // Candidates are pruned to [lower, upper] bounds before the binary search:
 //   lower = max over points p of min((y−x)/2, distance to the nearest point of the other side)
 //   upper = max (y−x)/2 (everything to the diagonal),

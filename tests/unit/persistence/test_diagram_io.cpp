@@ -122,6 +122,14 @@ TEST_CASE("diagram text parser accepts comments and blanks and spacing and infin
   CHECK(sfx::parse_diagram_text("", "empty.txt").empty());
 }
 
+TEST_CASE("diagram text: a size function too large for text is refused, not expanded", "[persistence][diagram_io]") {
+  SizeFunction sf;
+  sf.cornerpoints = {{0, 1, 0xFFFFFFFFu}};
+  CHECK_THROWS_WITH(sfx::to_diagram_text(sf), Contains("4294967295 lines") && Contains("--info"));
+  sf.cornerpoints = {{0, 1, 3}};
+  CHECK(sfx::to_diagram_text(sf) == "0 1\n0 1\n0 1\n");
+}
+
 TEST_CASE("diagram text parser reports file and line of garbage", "[persistence][diagram_io]") {
   CHECK_THROWS_AS(sfx::parse_diagram_text("1 2\nfoo 3\n", "d.txt"), sfx::DataError);
   CHECK_THROWS_WITH(sfx::parse_diagram_text("1 2\nfoo 3\n", "d.txt"), Contains("d.txt:2:") && Contains("'foo'"));

@@ -76,6 +76,24 @@ TEST_CASE("matching distance: hand-computed examples", "[persistence][matching]"
   CHECK(sfx::matching_distance(points({{3, 3, 4}, {0, 1, 0}}), SizeFunction{}) == 0);
 }
 
+TEST_CASE("distances: large multiplicities are placed exactly, absurd ones are refused", "[persistence][matching]") {
+  // 2^20 copies of (0, 1) against 2^20 - 1 copies of (0, 1.2): one copy goes to the diagonal (0.5),
+  // the rest pair at 0.2.
+  const std::uint32_t big = 1u << 20;
+  const SizeFunction a = points({{0, 1, big}});
+  const SizeFunction b = points({{0, 1.2, big - 1}});
+  CHECK(sfx::matching_distance(a, b) == 0.5);
+  CHECK(sfx::matching_distance(points({{0, 1, big}}), points({{0, 1.2, big}})) == Approx(0.2).epsilon(1e-15));
+  // Beyond 2^24 units per size function (the reviewer's 2^31 + 2^31 - 1 wrapped a 32-bit offset
+  // and crashed): a clear error naming the argument, for every distance.
+  const SizeFunction absurd = points({{0, 1, 1u << 31}, {0, 1.2, (1u << 31) - 1}, {0, 10, 1}});
+  const SizeFunction one = points({{0, 10, 1}});
+  CHECK_THROWS_WITH(sfx::matching_distance(absurd, one),
+                    Contains("first size function") && Contains("4294967296 cornerpoints counted with multiplicity"));
+  CHECK_THROWS_WITH(sfx::matching_distance(one, absurd), Contains("second size function"));
+  CHECK_THROWS_WITH(w(absurd, one, 1), Contains("4294967296"));
+}
+
 TEST_CASE("matching distance: a crossing where the greedy choice is wrong", "[persistence][matching]") {
   // a1 = (0,10) is within 1 of both b1 = (1,10) and b2 = (0,11); a2 = (1.5,11) is within 1 of
   // b1 only. Taking a1↔b1 first forces a2↔b2 (1.5); the optimum is a1↔b2, a2↔b1: 1.
