@@ -47,6 +47,10 @@ int help(const std::vector<std::string>& args) {
     std::cout << kUsage;
     return 0;
   }
+  if (args.size() > 1) {
+    std::cerr << "sfx help: takes one topic, found " << args.size() << " ('" << args[1] << "' is extra)\n";
+    return 2;
+  }
   const auto text = sfx::cli::command_help(args[0]);
   if (text.empty()) {
     std::cerr << "sfx: unknown command '" << args[0] << "'\n" << kUsage;

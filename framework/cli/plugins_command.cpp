@@ -61,7 +61,8 @@ int plugins_command(const std::vector<std::string>& args) {
   opts.add_options()("kind", po::value(&kind), "only this kind: mapping, measuring or distance")(
       "json", "print JSON")("doc", "include each plugin's long documentation");
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(opts).run(), vm);
+  // No positional arguments: a stray word is an error, not silently ignored.
+  po::store(po::command_line_parser(args).options(opts).positional({}).run(), vm);
   po::notify(vm);
 
   std::optional<PluginKind> only;

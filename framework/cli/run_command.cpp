@@ -96,6 +96,10 @@ int run_command(const std::vector<std::string>& args) {
     std::cerr << "sfx run: missing EXPERIMENT.yaml (try `sfx help run`)\n";
     return 2;
   }
+  if (vm.count("out") && out.empty()) {
+    std::cerr << "sfx run: --out needs a folder (an empty one would fall back to output.dir unnoticed)\n";
+    return 2;
+  }
   if (threads < 0) {
     std::cerr << "sfx run: -j must be ≥ 1 (or 0 for all cores)\n";
     return 2;

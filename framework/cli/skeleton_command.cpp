@@ -30,8 +30,9 @@ int skeleton_command(const std::vector<std::string>& args) {
     std::cerr << "sfx skeleton: needs MESH, --mapping NAME and --out PREFIX (try `sfx help skeleton`)\n";
     return 2;
   }
-  if (levels < 1) {
-    std::cerr << "sfx skeleton: --levels must be ≥ 1\n";
+  if (levels < 1 || levels > 10000) {
+    std::cerr << "sfx skeleton: --levels " << levels
+              << " is out of range: give 1 to 10000 (as skeleton.levels in an experiment)\n";
     return 2;
   }
   PluginRegistry registry;

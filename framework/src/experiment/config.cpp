@@ -594,9 +594,15 @@ Params resolve_params_of(const std::vector<ParamSpec>& schema, const std::vector
   Params params = default_params(schema);
   std::vector<std::string> declared;
   for (const auto& s : schema) declared.push_back(s.name);
-  for (const auto& rp : raw) {
+  for (std::size_t k = 0; k < raw.size(); ++k) {
+    const RawParam& rp = raw[k];
     auto it = std::find_if(schema.begin(), schema.end(), [&](const ParamSpec& s) { return s.name == rp.name; });
     const std::string here = (rp.where.line ? rp.where : where).str() + ": " + subject;
+    // YAML refuses a repeated key itself; command lines (--param, --step k=v,...) come here.
+    for (std::size_t j = 0; j < k; ++j)
+      if (raw[j].name == rp.name)
+        throw ConfigError((rp.key_where.line ? rp.key_where : where).str() + ": " + subject + ": parameter '" +
+                          rp.name + "' is given twice ('" + raw[j].text + "', then '" + rp.text + "'); give it once");
     if (it == schema.end()) {
       std::string msg = (rp.key_where.line ? rp.key_where : where).str() + ": " + subject +
                         " has no parameter '" + rp.name + "'";

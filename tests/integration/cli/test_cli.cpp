@@ -318,6 +318,33 @@ TEST_CASE("sfx skeleton writes the embedded graph and the coloured regions of a 
                  prefix.string());
   CHECK(bad.status == 2);
   CHECK_THAT(bad.err, Contains("parameter 'samples': expected integer, found 'x'"));
+  auto twice = run_sfx("skeleton " + std::string(SFX_DATASET_DIR) +
+                       "/meshes/21.off.gz --mapping integral-geodesic --param samples=3 --param samples=40 --out " +
+                       prefix.string());
+  CHECK(twice.status == 2);
+  CHECK_THAT(twice.err, Contains("parameter 'samples' is given twice ('3', then '40')"));
+  auto levels = run_sfx("skeleton " + std::string(SFX_DATASET_DIR) +
+                        "/meshes/21.off.gz --mapping barycenter-distance --levels 1000000 --out " + prefix.string());
+  CHECK(levels.status == 2);
+  CHECK_THAT(levels.err, Contains("--levels 1000000 is out of range: give 1 to 10000"));
+}
+
+TEST_CASE("commands refuse stray arguments and a negative seed", "[cli]") {
+  const sfx::testing::TempDir dir("cli-stray");
+  auto synth = run_sfx("synth --out " + dir.file("s") + " extra --per-class 1");
+  CHECK(synth.status == 2);
+  CHECK_THAT(synth.err, Contains("too many positional options"));
+  CHECK_FALSE(fs::exists(dir.file("s")));
+  CHECK(run_sfx("plugins extra").status == 2);
+  auto help = run_sfx("help run extra");
+  CHECK(help.status == 2);
+  CHECK_THAT(help.err, Contains("'extra' is extra"));
+  auto seed = run_sfx("synth --out " + dir.file("s") + " --seed -1 --per-class 1");
+  CHECK(seed.status == 2);
+  CHECK_THAT(seed.err, Contains("--seed '-1' is not a seed"));
+  auto empty_out = run_sfx("run " + std::string(SFX_SOURCE_DIR) + "/configs/demo.yaml --out ''");
+  CHECK(empty_out.status == 2);
+  CHECK_THAT(empty_out.err, Contains("--out needs a folder"));
 }
 
 TEST_CASE("sfx diagram shows a size function and converts between text and the binary forms", "[cli]") {
