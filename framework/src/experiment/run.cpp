@@ -122,9 +122,18 @@ RetrievalMetrics evaluate_subset(const DistanceMatrix& full, const std::vector<i
                                  const std::vector<std::size_t>& subset, const EvaluationConfig& evaluation) {
   const std::size_t n = subset.size();
   std::vector<double> d(n * n);
+  // Retrieval wants classes numbered densely within the collection it scores (a subset of 4
+  // models may hold classes 18 and 19): renumber, then give per_class back its dataset indices.
+  std::vector<int> present;
+  for (std::size_t a = 0; a < n; ++a)
+    if (labels_full[subset[a]] >= 0) present.push_back(labels_full[subset[a]]);
+  std::sort(present.begin(), present.end());
+  present.erase(std::unique(present.begin(), present.end()), present.end());
   std::vector<int> labels(n);
   for (std::size_t a = 0; a < n; ++a) {
-    labels[a] = labels_full[subset[a]];
+    const int label = labels_full[subset[a]];
+    labels[a] = label < 0 ? label
+                          : static_cast<int>(std::lower_bound(present.begin(), present.end(), label) - present.begin());
     for (std::size_t b = 0; b < n; ++b) d[a * n + b] = full(subset[a], subset[b]);
   }
   RetrievalInput in;
@@ -132,7 +141,12 @@ RetrievalMetrics evaluate_subset(const DistanceMatrix& full, const std::vector<i
   in.distances = d.data();
   in.labels = std::move(labels);
   in.ties = evaluation.ties;
-  return evaluate_retrieval(in, evaluation.recall_at);
+  RetrievalMetrics m = evaluate_retrieval(in, evaluation.recall_at);
+  std::vector<ClassMetrics> per_class(present.empty() ? 0 : static_cast<std::size_t>(present.back()) + 1);
+  for (std::size_t k = 0; k < m.per_class.size() && k < present.size(); ++k)
+    per_class[static_cast<std::size_t>(present[k])] = std::move(m.per_class[k]);
+  m.per_class = std::move(per_class);
+  return m;
 }
 
 std::vector<std::size_t> pick_training(const SweepConfig& sweep, const Dataset& ds,

@@ -399,3 +399,25 @@ TEST_CASE("dataset.max_faces refuses the same models whether or not their descri
     CHECK_THAT(uncached.result.failures[k].message, Catch::Contains("the limit of 30000"));
   }
 }
+
+TEST_CASE("a training set of listed models is scored whatever the dataset indices of its classes", "[pipeline]") {
+  // The two octopuses are class 2 of the dataset: a 2-model training set used to be refused
+  // because retrieval numbers classes within the collection it scores.
+  const sfx::testing::TempDir dir_scratch("pipeline-training-models");
+  const fs::path dir = dir_scratch.path();
+  small_classes(dir);
+  std::string text = experiment_text(dir);
+  const std::string training = "training: {per_class: 2, seed: 3}";
+  text.replace(text.find(training), training.size(),
+               "training: {models: [" + real_mesh(121) + ", " + real_mesh(122) + "]}");
+  const auto r = run(text, dir);
+  REQUIRE(r.result.exit_code == 0);
+  REQUIRE_FALSE(r.result.sweep.ranking.empty());
+  for (const auto& e : r.result.sweep.ranking) {
+    CHECK(e.training.queries == 2);
+    REQUIRE(e.training.per_class.size() == 3);
+    CHECK(e.training.per_class[2].queries == 2);  // the octopus class, at its dataset index
+    CHECK(e.training.per_class[0].queries == 0);
+    CHECK(e.test.queries == 10);
+  }
+}
