@@ -99,15 +99,15 @@ void filtration_order(const std::vector<double>& phi, std::size_t n, Workspace& 
   const double range = vmax - vmin;
   w.sorted.resize(n + 1);
   Entry* out = w.sorted.data() + 1;
-  if (n < 8 || !std::isfinite(range) || range == 0) {
+  // Twice as many buckets as values: fewer shared buckets, fewer moves in the insertion.
+  const std::size_t buckets = 2 * n;
+  const double last = static_cast<double>(buckets - 1);
+  const double scale = last / range;  // +inf for a subnormal range: sort instead
+  if (n < 8 || !std::isfinite(range) || range == 0 || !std::isfinite(scale)) {
     for (std::uint32_t u = 0; u < n; ++u) out[u] = {p[u], u};
     if (range != 0) std::sort(out, out + n, before);
     return;
   }
-  // Twice as many buckets as values: fewer shared buckets, fewer moves in the insertion.
-  const std::size_t buckets = 2 * n;
-  const double last = static_cast<double>(buckets - 1);
-  const double scale = last / range;
   w.bucket.resize(n);
   w.start.resize(buckets);
   std::uint32_t* start = w.start.data();

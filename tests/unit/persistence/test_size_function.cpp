@@ -95,6 +95,29 @@ TEST_CASE("size function of a path: the paper's Figure 1 pattern", "[persistence
   CHECK(sf.cornerlines == std::vector<Cornerline>{{1, 1}});
 }
 
+TEST_CASE("size function of values a few subnormals apart (the bucket scale would be infinite)",
+          "[persistence][size_function]") {
+  // φ on a path of 10 nodes: minima 0, 2d, 4d, ... separated by maxima, with d the smallest
+  // subnormal: the same pattern as with d = 1, scaled.
+  const double d = std::numeric_limits<double>::denorm_min();
+  Edges edges;
+  for (std::uint32_t u = 0; u + 1 < 10; ++u) edges.push_back({u, u + 1});
+  std::vector<double> phi(10), ones(10);
+  for (int u = 0; u < 10; ++u) {
+    ones[static_cast<std::size_t>(u)] = u % 2 ? 20 - u : u;  // 0, 19, 2, 17, 4, 15, 6, 13, 8, 11
+    phi[static_cast<std::size_t>(u)] = ones[static_cast<std::size_t>(u)] * d;
+  }
+  const SizeFunction tiny = sfx::size_function(10, edges, phi);
+  const SizeFunction unit = sfx::size_function(10, edges, ones);
+  REQUIRE(tiny.cornerpoints.size() == unit.cornerpoints.size());
+  for (std::size_t k = 0; k < unit.cornerpoints.size(); ++k) {
+    CHECK(tiny.cornerpoints[k].x == unit.cornerpoints[k].x * d);
+    CHECK(tiny.cornerpoints[k].y == unit.cornerpoints[k].y * d);
+    CHECK(tiny.cornerpoints[k].multiplicity == unit.cornerpoints[k].multiplicity);
+  }
+  CHECK(tiny.cornerlines == std::vector<Cornerline>{{0, 1}});
+}
+
 TEST_CASE("size function merges equal cornerpoints into multiplicities", "[persistence][size_function]") {
   // A star: centre φ = 4, three leaves at 1, 2, 2. The leaves at 2 both die at 4 (the elder
   // rule keeps the leaf at 1): cornerpoint (2, 4) twice.
