@@ -63,7 +63,8 @@ struct DatasetConfig {
   std::string generate;     // "synth": build the project's own dataset into root if missing
   std::size_t generate_per_class = 6;
   std::uint64_t generate_seed = 1;
-  SourceLocation where;
+  SourceLocation where;                    // of the dataset: section
+  SourceLocation root_where, classes_where;  // of its root: and classes: values
 };
 
 struct SkeletonConfig {

@@ -369,6 +369,8 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
     ex.dataset.root = P.path(d["root"], "dataset.root", base);
     if (!d["classes"]) P.fail(d, "dataset needs 'classes: <file>' (CSV file,class or a PSB .cla file)");
     ex.dataset.classes = P.path(d["classes"], "dataset.classes", fs::path(ex.dataset.root));
+    ex.dataset.root_where = P.at(d["root"]);
+    ex.dataset.classes_where = P.at(d["classes"]);
     if (d["include_classes"]) ex.dataset.include_classes = P.names(d["include_classes"], "dataset.include_classes");
     if (d["exclude_classes"]) ex.dataset.exclude_classes = P.names(d["exclude_classes"], "dataset.exclude_classes");
     if (d["max_per_class"]) ex.dataset.max_per_class = P.integer(d["max_per_class"], "dataset.max_per_class", 0, 1 << 30);
@@ -383,7 +385,8 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
       P.check_keys(g, {"kind", "per_class", "seed"}, "dataset.generate");
       ex.dataset.generate = g["kind"] ? P.name(g["kind"], "dataset.generate.kind") : "synth";
       if (ex.dataset.generate != "synth") P.fail(g["kind"], "dataset.generate.kind must be 'synth'");
-      if (g["per_class"]) ex.dataset.generate_per_class = P.integer(g["per_class"], "dataset.generate.per_class", 1, 1000);
+      // Two per class at least: a class of one model has no relevant item, so nothing is scored.
+      if (g["per_class"]) ex.dataset.generate_per_class = P.integer(g["per_class"], "dataset.generate.per_class", 2, 1000);
       if (g["seed"]) ex.dataset.generate_seed = P.integer(g["seed"], "dataset.generate.seed", 0, 1LL << 62);
     }
   }
@@ -435,6 +438,12 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
     sw.where = P.at(s);
     sw.mappings = expand_ids(P, s["mappings"] ? s["mappings"] : YAML::Node("all"), ex.mappings, "sweep.mappings");
     sw.measurings = expand_ids(P, s["measurings"] ? s["measurings"] : YAML::Node("all"), ex.measurings, "sweep.measurings");
+    // An empty list (or 'all' of an empty section) would leave the sweep nothing to compare.
+    if (sw.mappings.empty())
+      P.fail(s["mappings"] ? s["mappings"] : s, "sweep.mappings selects no mapping instance; name at least one (or 'all' with a 'mappings:' section)");
+    if (sw.measurings.empty())
+      P.fail(s["measurings"] ? s["measurings"] : s,
+             "sweep.measurings selects no measuring instance; name at least one (or 'all' with a 'measurings:' section)");
     if (!s["distance"]) {
       if (ex.distances.size() != 1) P.fail(s, "sweep needs 'distance: <instance>'");
       sw.distance = ex.distances.front().id;

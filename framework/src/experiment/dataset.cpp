@@ -160,13 +160,16 @@ std::vector<Entry> read_cla(const std::string& file, const std::string& root) {
 
 Dataset load_dataset(const DatasetConfig& config) {
   // Configuration mistakes (exit status 2), checked root first: a wrong root also moves the class file.
-  const std::string at = config.where.line ? " at " + config.where.str() : std::string();
+  auto at = [&](const SourceLocation& specific) {
+    const SourceLocation& w = specific.line ? specific : config.where;
+    return w.line ? " at " + w.str() : std::string();
+  };
   if (!fs::is_directory(config.root))
     throw ConfigError(config.root + ": dataset folder " + (fs::exists(config.root) ? "is a file" : "not found") +
-                      " (dataset.root" + at + "); give the folder that holds the meshes");
+                      " (dataset.root" + at(config.root_where) + "); give the folder that holds the meshes");
   if (!fs::is_regular_file(config.classes))
     throw ConfigError(config.classes + ": class file " + (fs::is_directory(config.classes) ? "is a folder" : "not found") +
-                      " (dataset.classes" + at + ")");
+                      " (dataset.classes" + at(config.classes_where) + ")");
   const bool cla = fs::path(config.classes).extension() == ".cla";
   std::vector<Entry> entries = cla ? read_cla(config.classes, config.root) : read_csv(config.classes, config.root);
   if (entries.empty()) throw DataError(config.classes + ": lists no models");

@@ -5,8 +5,8 @@
 #include <sfx/pipeline.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -36,6 +36,7 @@
 #include <sfx/registry.hpp>
 #include <sfx/skeleton.hpp>
 #include <sfx/synth.hpp>
+#include <sfx/text.hpp>
 
 #include "outputs.hpp"
 #include "progress.hpp"
@@ -284,6 +285,25 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
   r.stage_seconds["dataset"] = seconds_since(t);
   info("sfx: " + std::to_string(n) + " models in " + std::to_string(ds.class_names.size()) + " classes, " +
        std::to_string(ex.descriptors.size()) + " descriptors");
+  {
+    // A class of one model (often a misspelt class name) is ranked but never scored as a query.
+    std::vector<std::size_t> members(ds.class_names.size(), 0), example(ds.class_names.size(), 0);
+    for (std::size_t i = 0; i < n; ++i)
+      if (ds.models[i].label >= 0) {
+        const auto c = static_cast<std::size_t>(ds.models[i].label);
+        if (members[c]++ == 0) example[c] = i;
+      }
+    for (std::size_t c = 0; c < members.size(); ++c) {
+      if (members[c] != 1) continue;
+      std::vector<std::string> others;
+      for (std::size_t k = 0; k < ds.class_names.size(); ++k)
+        if (k != c && members[k] > 1) others.push_back(ds.class_names[k]);
+      const auto close = closest_names(ds.class_names[c], others, 1);
+      log("sfx: warning: class '" + ds.class_names[c] + "' has a single model (" + ds.models[example[c]].name +
+          "): it is ranked but not scored as a query" +
+          (close.empty() ? std::string() : "; did you mean '" + close.front() + "'?"));
+    }
+  }
 
   // ---- plugin objects (one per instance; stateless, shared by all threads)
   std::vector<std::unique_ptr<MappingFunction>> mappings;

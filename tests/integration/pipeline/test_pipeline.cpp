@@ -421,3 +421,29 @@ TEST_CASE("a training set of listed models is scored whatever the dataset indice
     CHECK(e.test.queries == 10);
   }
 }
+
+TEST_CASE("a class with a single model is reported, with the class name it probably meant", "[pipeline]") {
+  const sfx::testing::TempDir dir_scratch("pipeline-single-class");
+  const fs::path dir = dir_scratch.path();
+  small_classes(dir, {{real_mesh(25), "Cup"}});
+  std::string text = experiment_text(dir);
+  const std::size_t sweep = text.find("sweep:");
+  text.replace(sweep, text.find('\n', sweep) - sweep, "descriptors: [{mapping: f1, measuring: area, distance: match}]");
+  sfx::PluginRegistry registry;
+  registry.add_static(&sfx::testing::register_builtin_plugins);
+  auto ex = sfx::parse_experiment_text(text, (dir / "exp.yaml").string());
+  sfx::resolve_experiment(ex, registry);
+  sfx::RunOptions opts;
+  opts.quiet = true;
+  std::vector<std::string> lines;
+  opts.log = [&](const std::string& s) { lines.push_back(s); };
+  const auto r = sfx::run_experiment(ex, registry, opts);
+  CHECK(r.exit_code == 0);
+  std::size_t warnings = 0;
+  for (const auto& l : lines)
+    if (l.find("class 'Cup' has a single model") != std::string::npos) {
+      ++warnings;
+      CHECK_THAT(l, Catch::Contains("it is ranked but not scored as a query; did you mean 'cup'?"));
+    }
+  CHECK(warnings == 1);
+}

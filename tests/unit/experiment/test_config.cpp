@@ -1,8 +1,11 @@
 // Experiment-file validation: every error names file:line:column and what was expected.
 #include <catch2/catch.hpp>
 
+#include <sfx/dataset.hpp>
 #include <sfx/experiment.hpp>
 #include <sfx/registry.hpp>
+
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -335,4 +338,35 @@ TEST_CASE("sweep.distance must name exactly one instance (found while fuzzing th
   const std::string sweep = "sweep: {mappings: all, measurings: all, distance: []}\n";
   CHECK_THAT(error_of(std::string(kGood) + sweep, false),
              Contains("/tmp/exp.yaml:") && Contains("sweep.distance must name one distance instance, found 0"));
+}
+
+TEST_CASE("a sweep over an empty list and a generated dataset of one model per class are refused where written",
+          "[config]") {
+  CHECK_THAT(error_of(std::string(kGood) + "sweep: {mappings: all, measurings: [], distance: match}\n", false),
+             Contains("exp.yaml:17:") && Contains("sweep.measurings selects no measuring instance"));
+  CHECK_THAT(error_of(std::string(kGood) + "sweep: {mappings: [], distance: match}\n", false),
+             Contains("sweep.mappings selects no mapping instance"));
+  CHECK_THAT(error_of(replace(kGood, "  classes: classes.csv", "  classes: classes.csv\n  generate: {per_class: 1}"), false),
+             Contains("exp.yaml:6:") && Contains("dataset.generate.per_class"));
+}
+
+TEST_CASE("a missing class file is reported at the classes: line, a missing root at the root: line", "[config]") {
+  const sfx::testing::TempDir dir("config-dataset-lines");
+  auto ex = sfx::parse_experiment_text(
+      "sfx: 1\nname: t\ndataset:\n  root: " + dir.path() + "\n  classes: none.csv\nmappings: {f1: geo-test}\n"
+      "measurings: {a: area-test}\ndistances: {m: match-test}\ndescriptors: [{mapping: f1, measuring: a, distance: m}]\n",
+      "/tmp/exp.yaml");
+  try {
+    sfx::load_dataset(ex.dataset);
+    FAIL("no error");
+  } catch (const sfx::ConfigError& e) {
+    CHECK_THAT(std::string(e.what()), Contains("class file not found (dataset.classes at /tmp/exp.yaml:5:"));
+  }
+  ex.dataset.root = dir.file("nowhere");
+  try {
+    sfx::load_dataset(ex.dataset);
+    FAIL("no error");
+  } catch (const sfx::ConfigError& e) {
+    CHECK_THAT(std::string(e.what()), Contains("(dataset.root at /tmp/exp.yaml:4:"));
+  }
 }
