@@ -33,6 +33,14 @@ void resolve_steps(std::vector<StepConfig>& steps, StepKind kind) {
                         "into a mesh, and the steps after it repair that mesh");
     step.params = resolve_params_of(*schema, step.raw_params,
                                     std::string(pre ? "preprocess" : "degrade") + " step '" + step.name + "'", step.where);
+    // What the schema's per-parameter ranges cannot say, checked here rather than once per model.
+    if (!pre && step.name == "sample-points" && &step != &steps.back())
+      throw ConfigError(step.where.str() + ": degrade step 'sample-points' must be the last: it leaves a point "
+                        "cloud, with no faces for the steps after it (repair it with a preprocess step instead)");
+    if (!pre && step.name == "punch-holes" && step.params.get_real("min_radius") > step.params.get_real("max_radius"))
+      throw ConfigError(step.where.str() + ": degrade step 'punch-holes': min_radius " +
+                        format_param_value(step.params.get_real("min_radius")) + " is above max_radius " +
+                        format_param_value(step.params.get_real("max_radius")) + "; the radii spread over [min_radius, max_radius]");
   }
 }
 

@@ -313,6 +313,11 @@ TEST_CASE("robustness variants parse, resolve their degrade and repair steps, an
   CHECK_THAT(msg, Contains("did you mean 'f3/area/match'?"));
   msg = error_of(std::string(kGood) + replace(rob, "    simplified: {degrade:", "    simplified: {degrad:"), false);
   CHECK_THAT(msg, Contains("unknown key 'degrad' in robustness.variants.simplified; did you mean 'degrade'?"));
+  // Constraints between parameters and on the order of steps, at the step's line, not per model.
+  msg = error_of(std::string(kGood) + replace(rob, "{punch-holes: {count: 2}}", "{punch-holes: {min_radius: 0.5, max_radius: 0.1}}"));
+  CHECK_THAT(msg, Contains("exp.yaml:24:") && Contains("min_radius 0.5 is above max_radius 0.1"));
+  msg = error_of(std::string(kGood) + replace(rob, "[{punch-holes: {count: 2}}]", "[{sample-points: {}}, {noise: {}}]"));
+  CHECK_THAT(msg, Contains("exp.yaml:24:") && Contains("'sample-points' must be the last"));
 }
 
 TEST_CASE("command-line preprocess options parse name:param=value lists against the catalogue", "[config][preprocess]") {
