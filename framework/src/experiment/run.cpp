@@ -685,8 +685,15 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
     eval_seconds += seconds_since(te);
     r.descriptors.push_back(std::move(res));
   }
-  if (!r.skipped.empty() && r.skipped.size() == r.descriptors.size())
+  if (!r.skipped.empty() && r.skipped.size() == r.descriptors.size()) {
+    // Every descriptor failed on every model (e.g. explicit skeleton levels outside every f):
+    // the failures say why, the retrieval error would only say that nothing was left.
+    const bool none_computed = std::all_of(r.skipped.begin(), r.skipped.end(), [](const SkippedDescriptor& s) { return s.models == 0; });
+    if (none_computed && !r.failures.empty())
+      throw DataError("every descriptor failed on every model (" + std::to_string(r.failures.size()) +
+                      " failures, listed above; the first: " + r.failures.front().message + "); nothing is left to compare");
     throw DataError(r.skipped.front().retrieval_error);  // no descriptor at all: the dataset is the problem
+  }
   r.stage_seconds["distances"] = seconds_since(t) - eval_seconds;
   r.stage_seconds["evaluation"] = eval_seconds;
 

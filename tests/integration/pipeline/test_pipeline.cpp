@@ -447,3 +447,23 @@ TEST_CASE("a class with a single model is reported, with the class name it proba
     }
   CHECK(warnings == 1);
 }
+
+TEST_CASE("when every descriptor fails on every model the error gives the first failure, not a retrieval error",
+          "[pipeline]") {
+  const sfx::testing::TempDir dir_scratch("pipeline-all-fail");
+  const fs::path dir = dir_scratch.path();
+  small_classes(dir);
+  std::string text = experiment_text(dir);
+  const std::size_t sweep = text.find("sweep:");
+  text.replace(sweep, text.find('\n', sweep) - sweep,
+               "skeleton: {levels: [1e9]}\ndescriptors: [{mapping: f1, measuring: area, distance: match}]");
+  try {
+    run(text, dir);
+    FAIL("the run went through");
+  } catch (const sfx::DataError& e) {
+    const std::string what = e.what();
+    CHECK_THAT(what, Catch::Contains("every descriptor failed on every model (12 failures"));
+    CHECK_THAT(what, Catch::Contains("the first: "));
+    CHECK_THAT(what, !Catch::Contains("none of the 0 models"));
+  }
+}
