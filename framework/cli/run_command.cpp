@@ -9,6 +9,7 @@
 #include <sfx/pipeline.hpp>
 #include <sfx/preprocess.hpp>
 #include <sfx/registry.hpp>
+#include <sfx/text.hpp>
 
 #include "commands.hpp"
 
@@ -45,19 +46,24 @@ std::string command_help(const std::string& command) {
            "  normals) when the first step is from-points. Steps: from-points, orient (alias from-soup), stitch,\n"
            "  fill-holes, components, remesh, simplify; `sfx help preprocess-steps` lists their parameters.\n";
   if (command == "preprocess-steps") {
+    // One parameter: name (type, default, range or choices)  doc
+    auto describe = [](const ParamSpec& p) {
+      std::string line = "      " + p.name + " (" + to_string(p.type) + ", default " + format_param_value(p.default_value);
+      if (p.min || p.max)
+        line += ", range [" + (p.min ? format_param_value(*p.min) : std::string("-inf")) + ", " +
+                (p.max ? format_param_value(*p.max) : std::string("inf")) + "]";
+      if (!p.choices.empty()) line += ", one of " + join_alternatives(p.choices, ", ");
+      return line + ")  " + p.doc + "\n";
+    };
     std::string out = "preprocess steps (use in `preprocess:` lists, --preprocess and --step):\n";
     for (const auto& st : preprocess_steps()) {
       out += "  " + st.name + "  " + st.doc + "\n";
-      for (const auto& p : st.schema)
-        out += "      " + p.name + " (" + to_string(p.type) + ", default " + format_param_value(p.default_value) + ")  " +
-               p.doc + "\n";
+      for (const auto& p : st.schema) out += describe(p);
     }
     out += "degrade steps (use in robustness variants):\n";
     for (const auto& st : degrade_steps()) {
       out += "  " + st.name + "  " + st.doc + "\n";
-      for (const auto& p : st.schema)
-        out += "      " + p.name + " (" + to_string(p.type) + ", default " + format_param_value(p.default_value) + ")  " +
-               p.doc + "\n";
+      for (const auto& p : st.schema) out += describe(p);
     }
     return out;
   }

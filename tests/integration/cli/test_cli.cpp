@@ -339,6 +339,9 @@ TEST_CASE("commands refuse stray arguments and a negative seed", "[cli]") {
   auto help = run_sfx("help run extra");
   CHECK(help.status == 2);
   CHECK_THAT(help.err, Contains("'extra' is extra"));
+  auto steps = run_sfx("help preprocess-steps");
+  CHECK(steps.status == 0);
+  CHECK_THAT(steps.out, Contains("min_radius (real, default 0.01, range [0, 1])"));
   auto seed = run_sfx("synth --out " + dir.file("s") + " --seed -1 --per-class 1");
   CHECK(seed.status == 2);
   CHECK_THAT(seed.err, Contains("--seed '-1' is not a seed"));
