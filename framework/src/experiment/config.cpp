@@ -312,6 +312,43 @@ void refuse_second_document(const std::string& text, const std::string& path) {
   }
 }
 
+// yaml-cpp accepts a quoted scalar whose closing quote never comes (it ends it at the end of the
+// file), so `dir: "out/q` became a folder named "out/q " and `name: "base` swallowed the rest of
+// the file. Every quoted scalar is checked against the text from its opening quote.
+void refuse_unterminated_quotes(const YAML::Node& node, const std::string& text, const std::string& path) {
+  if (!node.IsDefined()) return;
+  if (node.IsMap()) {
+    for (const auto& kv : node) {
+      refuse_unterminated_quotes(kv.first, text, path);
+      refuse_unterminated_quotes(kv.second, text, path);
+    }
+    return;
+  }
+  if (node.IsSequence()) {
+    for (const auto& child : node) refuse_unterminated_quotes(child, text, path);
+    return;
+  }
+  if (!node.IsScalar() || node.Tag() != "!") return;  // "!": a quoted (non-plain) scalar
+  const YAML::Mark mark = node.Mark();
+  if (mark.pos < 0 || static_cast<std::size_t>(mark.pos) >= text.size()) return;
+  const char quote = text[static_cast<std::size_t>(mark.pos)];
+  if (quote != '"' && quote != '\'') return;
+  for (std::size_t i = static_cast<std::size_t>(mark.pos) + 1; i < text.size(); ++i) {
+    if (quote == '"' && text[i] == '\\') {
+      ++i;  // an escape: the next character is not the closing quote
+    } else if (text[i] == quote) {
+      if (quote == '\'' && i + 1 < text.size() && text[i + 1] == '\'') {
+        ++i;  // '' is a quote inside a single-quoted scalar
+        continue;
+      }
+      return;
+    }
+  }
+  throw ConfigError(path + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1) +
+                    ": YAML syntax error: the " + (quote == '"' ? "double" : "single") +
+                    " quote opened here is never closed; add the closing " + std::string(1, quote));
+}
+
 }  // namespace
 
 Experiment parse_experiment_text(const std::string& text, const std::string& path) {
@@ -336,6 +373,7 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
                       ": YAML syntax error: " + e.msg + hint);
   }
   if (root.IsNull()) throw ConfigError(path + ": the experiment file is empty");
+  refuse_unterminated_quotes(root, text, path);
   const fs::path base = fs::absolute(fs::path(path)).parent_path();
 
   Experiment ex;

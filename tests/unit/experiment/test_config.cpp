@@ -128,6 +128,17 @@ TEST_CASE("an unknown top-level section is refused", "[config]") {
   CHECK_THAT(msg, Contains("did you mean 'evaluation'?"));
 }
 
+TEST_CASE("a quote that is never closed is a syntax error at the quote", "[config]") {
+  // yaml-cpp itself runs such a scalar to the end of the file.
+  CHECK_THAT(error_of(std::string(kGood) + "output:\n  dir: \"out/q\n", false),
+             Contains("exp.yaml:18:8: YAML syntax error: the double quote opened here is never closed"));
+  CHECK_THAT(error_of(replace(kGood, "name: t", "name: 'base"), false),
+             Contains("exp.yaml:2:7: YAML syntax error: the single quote opened here is never closed"));
+  // Escapes and doubled quotes inside closed scalars are fine.
+  CHECK(error_of(replace(kGood, "name: t", "name: \"a\\\"b\""), false).find("never closed") == std::string::npos);
+  CHECK(error_of(replace(kGood, "name: t", "name: 'it''s'"), false).find("never closed") == std::string::npos);
+}
+
 TEST_CASE("YAML syntax errors give line and column", "[config]") {
   const auto msg = error_of("sfx: 1\ndataset: {root: [a, b\n", false);
   CHECK_THAT(msg, Contains("/tmp/exp.yaml:"));
