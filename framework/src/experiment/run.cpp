@@ -691,7 +691,8 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
     const bool none_computed = std::all_of(r.skipped.begin(), r.skipped.end(), [](const SkippedDescriptor& s) { return s.models == 0; });
     if (none_computed && !r.failures.empty())
       throw DataError("every descriptor failed on every model (" + std::to_string(r.failures.size()) +
-                      " failures, listed above; the first: " + r.failures.front().message + "); nothing is left to compare");
+                      " failures, listed above; the first: " + r.failures.front().model + " (" +
+                      r.failures.front().stage + "): " + r.failures.front().message + "); nothing is left to compare");
     throw DataError(r.skipped.front().retrieval_error);  // no descriptor at all: the dataset is the problem
   }
   r.stage_seconds["distances"] = seconds_since(t) - eval_seconds;

@@ -251,7 +251,7 @@ TEST_CASE("a plugin that fails on every model costs its descriptors only, also i
       "output: {dir: out-all}\n");
   const Result a = sfx_run(dir, all.string() + " --quiet");
   CHECK(a.status == 1);
-  CHECK_THAT(a.err, Contains("none of the 0 models is a query"));
+  CHECK_THAT(a.err, Contains("every descriptor failed on every model (6 failures") && Contains("refusing this mesh on purpose"));
   fs::remove_all(dir);
 }
 
