@@ -2,6 +2,7 @@
 // show it, or convert it between the text form and the binary forms.
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include <boost/program_options.hpp>
 
@@ -58,11 +59,14 @@ int diagram_command(const std::vector<std::string>& args) {
   std::optional<DescriptorEncoding> found;
   const SizeFunction sf = read_size_function_file(file, &found);
   if (vm.count("info")) {
-    std::cout << file << ": " << describe(found) << ", " << cornerpoint_count(sf) << " cornerpoints ("
-              << sf.cornerpoints.size() << " distinct), " << cornerline_count(sf) << " cornerlines; "
-              << encode_size_function(sf).size() << " bytes exact, "
-              << encode_size_function(sf, DescriptorEncoding::compact_single).size()
-              << " bytes compact (binary32, moves no point more than " << compact_single_error_bound(sf) << ")\n";
+    // Composed first: an error on the way (e.g. a re-encoding refused) must not leave half a line.
+    std::ostringstream line;
+    line << file << ": " << describe(found) << ", " << cornerpoint_count(sf) << " cornerpoints ("
+         << sf.cornerpoints.size() << " distinct), " << cornerline_count(sf) << " cornerlines; "
+         << encode_size_function(sf).size() << " bytes exact, "
+         << encode_size_function(sf, DescriptorEncoding::compact_single).size()
+         << " bytes compact (binary32, moves no point more than " << compact_single_error_bound(sf) << ")\n";
+    std::cout << line.str();
     return 0;
   }
   if (to == "text") {

@@ -27,7 +27,7 @@ SizeFunction read_size_function_file(const std::string& path, std::optional<Desc
     SizeFunction sf = decode_size_function(bytes, &found);
     if (encoding) *encoding = found;
     return sf;
-  } catch (const DataError& e) {
+  } catch (const Error& e) {  // DataError, or canonicalize's merged-multiplicity overflow
     throw DataError(path + ": " + e.what());
   }
 }

@@ -396,6 +396,8 @@ SizeFunction parse_diagram_text(const std::string& text, const std::string& sour
     std::string line = text.substr(pos, end - pos);
     pos = end + 1;
     ++line_no;
+    // Editors on Windows save UTF-8 with a byte-order mark.
+    if (line_no == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
     const std::size_t hash = line.find('#');
     if (hash != std::string::npos) line.resize(hash);
 
@@ -439,7 +441,11 @@ SizeFunction parse_diagram_text(const std::string& text, const std::string& sour
     else if (death > birth)
       sf.cornerpoints.push_back({birth, death, 1});
   }
-  canonicalize(sf);
+  try {
+    canonicalize(sf);
+  } catch (const Error& e) {  // merged multiplicities beyond 2^32 - 1
+    throw DataError(source_name + ": " + e.what());
+  }
   return sf;
 }
 

@@ -120,6 +120,8 @@ TEST_CASE("diagram text parser accepts comments and blanks and spacing and infin
   CHECK(sf.cornerpoints == std::vector<sfx::Cornerpoint>{{1.5, 2.5, 2}});
   CHECK(sf.cornerlines == std::vector<sfx::Cornerline>{{0, 1}, {2.5, 1}});
   CHECK(sfx::parse_diagram_text("", "empty.txt").empty());
+  // A UTF-8 byte-order mark at the start is not part of the first number.
+  CHECK(sfx::parse_diagram_text("\xEF\xBB\xBF" "1 2\n", "bom.txt").cornerpoints == std::vector<sfx::Cornerpoint>{{1, 2, 1}});
 }
 
 TEST_CASE("diagram text: a size function too large for text is refused, not expanded", "[persistence][diagram_io]") {
