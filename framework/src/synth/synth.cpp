@@ -253,6 +253,12 @@ std::vector<SynthModel> generate_dataset(const std::string& out_dir, const Synth
   check_target(options.target_faces);
   if (out_dir.empty()) throw ConfigError("synth: no output folder given; name the folder to write the dataset to");
   const fs::path root(out_dir);
+  {
+    std::error_code ec;
+    if (fs::exists(root, ec) && !fs::is_directory(root, ec))
+      throw ConfigError(out_dir + ": is a file, not a folder; the generated dataset needs a folder of its own "
+                        "(sfx synth --out, or dataset.root with dataset.generate)");
+  }
   const std::vector<std::string> classes = synth_classes();
   for (const std::string& c : classes) {
     std::error_code ec;

@@ -11,6 +11,7 @@
 #include <sfx/mesh_io.hpp>
 #include <sfx/synth.hpp>
 
+#include "support/temp_dir.hpp"
 #include "synth_test_support.hpp"
 
 using namespace synth_test;
@@ -132,4 +133,8 @@ TEST_CASE("synth: bad requests get specific errors", "[synth]") {
   CHECK_THAT(message_of<sfx::ConfigError>([&] { (void)sfx::generate_shape("cup", 1, 50000000); }),
              Catch::Matchers::Contains("target_faces = 50000000"));
   CHECK_THROWS_AS(sfx::synth_class_genus("dragon"), sfx::ConfigError);
+  const sfx::testing::TempDir dir("synth-root-file");
+  const std::string file = dir.write("data", "not a folder");
+  CHECK_THAT(message_of<sfx::ConfigError>([&] { (void)sfx::generate_dataset(file, sfx::SynthOptions{}); }),
+             Catch::Matchers::Contains("is a file, not a folder"));
 }
