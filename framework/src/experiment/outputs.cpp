@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -383,10 +384,41 @@ ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<s
 
 namespace {
 
+// The file stem of each model's diagrams: its file name up to the first '.', unless two models
+// share it (cup/1.off and biped/1.off), then its whole name with '/' as "__" (and, should that
+// still collide, "~<index>"), so no model's diagram overwrites another's.
+std::vector<std::string> diagram_stems(const Dataset& ds) {
+  auto short_stem = [](const std::string& name) {
+    const std::string file = fs::path(name).filename().string();
+    return file.substr(0, file.find('.'));
+  };
+  auto long_stem = [](const std::string& name) {
+    std::string s;
+    for (char c : name) s += (c == '/' || c == '\\') ? std::string("__") : std::string(1, c);
+    const auto last = s.rfind("__");
+    const auto dot = s.find('.', last == std::string::npos ? 0 : last + 2);
+    return dot == std::string::npos ? s : s.substr(0, dot);
+  };
+  std::map<std::string, int> uses;
+  for (const auto& m : ds.models) ++uses[short_stem(m.name)];
+  std::vector<std::string> stems;
+  std::set<std::string> taken;
+  for (std::size_t i = 0; i < ds.models.size(); ++i) {
+    std::string stem = short_stem(ds.models[i].name);
+    if (uses[stem] > 1) stem = long_stem(ds.models[i].name);
+    if (!taken.insert(stem).second) {
+      stem += "~" + std::to_string(i);
+      taken.insert(stem);
+    }
+    stems.push_back(stem);
+  }
+  return stems;
+}
+
 // diagrams/<descriptor>/<model stem>, without extension.
-fs::path diagram_base(const fs::path& out, const DescriptorResult& d, const Dataset& ds, std::size_t model) {
-  const std::string name = fs::path(ds.models[model].name).filename().string();
-  return out / "diagrams" / descriptor_file_stem(d.descriptor.id()) / name.substr(0, name.find('.'));
+fs::path diagram_base(const fs::path& out, const DescriptorResult& d, const std::vector<std::string>& stems,
+                      std::size_t model) {
+  return out / "diagrams" / descriptor_file_stem(d.descriptor.id()) / stems[model];
 }
 
 // An earlier run's outputs that this run does not produce (a descriptor dropped, a model that now
@@ -522,10 +554,11 @@ std::size_t write_outputs(const Experiment& ex, const RunResult& r,
   if (ex.output.diagrams || !ex.output.binary_diagrams.empty()) {
     const auto encoding = ex.output.binary_diagrams == "compact" ? DescriptorEncoding::compact_single
                                                                  : DescriptorEncoding::exact;
+    const std::vector<std::string> stems = diagram_stems(ds);
     for (const auto& d : r.descriptors) {
       fs::create_directories(out / "diagrams" / descriptor_file_stem(d.descriptor.id()));
       for (std::size_t m : d.models) {
-        const std::string base = diagram_base(out, d, ds, m).string();
+        const std::string base = diagram_base(out, d, stems, m).string();
         if (ex.output.diagrams) written.insert(base + ".txt");
         if (!ex.output.binary_diagrams.empty()) written.insert(base + ".sfxd");
       }
@@ -533,7 +566,7 @@ std::size_t write_outputs(const Experiment& ex, const RunResult& r,
     parallel_each(r.descriptors.size(), threads, [&](std::size_t i) {
       const auto& d = r.descriptors[i];
       for (std::size_t k = 0; k < d.models.size(); ++k) {
-        const fs::path base = diagram_base(out, d, ds, d.models[k]);
+        const fs::path base = diagram_base(out, d, stems, d.models[k]);
         if (ex.output.diagrams)
           write_file_atomic(base.string() + ".txt", to_diagram_text(d.size_functions[k]));
         if (!ex.output.binary_diagrams.empty())

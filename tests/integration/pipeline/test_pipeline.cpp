@@ -17,9 +17,11 @@
 #include <sfx/diagram_io.hpp>
 #include <sfx/distances.hpp>
 #include <sfx/experiment.hpp>
+#include <sfx/mesh_io.hpp>
 #include <sfx/pipeline.hpp>
 #include <sfx/registry.hpp>
 
+#include "support/shapes.hpp"
 #include "support/temp_dir.hpp"
 
 namespace sfx::testing {
@@ -465,5 +467,35 @@ TEST_CASE("when every descriptor fails on every model the error gives the first 
     CHECK_THAT(what, Catch::Contains("every descriptor failed on every model (12 failures"));
     CHECK_THAT(what, Catch::Contains("the first: "));
     CHECK_THAT(what, !Catch::Contains("none of the 0 models"));
+  }
+}
+
+TEST_CASE("models with the same file name in different folders keep their own diagram files", "[pipeline]") {
+  const sfx::testing::TempDir dir_scratch("pipeline-same-names");
+  const fs::path dir = dir_scratch.path();
+  fs::create_directories(dir / "round");
+  fs::create_directories(dir / "long");
+  sfx::write_mesh(sfx::testing::icosphere(3), (dir / "round" / "m.off").string());
+  sfx::write_mesh(sfx::testing::uv_sphere(24, 12, 2.0), (dir / "round" / "n.off").string());
+  sfx::write_mesh(sfx::testing::capsule(0.3, 2.0), (dir / "long" / "m.off").string());
+  sfx::write_mesh(sfx::testing::capsule(0.25, 2.5), (dir / "long" / "n.off").string());
+  std::ofstream((dir / "classes.csv").string()) << "file,class\nround/m.off,round\nround/n.off,round\n"
+                                                   "long/m.off,long\nlong/n.off,long\n";
+  const std::string text =
+      "sfx: 1\nname: t\ndataset: {root: " + dir.string() + ", classes: classes.csv}\n"
+      "mappings: {f1: barycenter-distance}\nmeasurings: {area: area}\ndistances: {match: matching}\n"
+      "descriptors: [{mapping: f1, measuring: area, distance: match}]\n"
+      "output: {dir: " + (dir / "out").string() + ", report: false, diagrams: true}\n";
+  const auto r = run(text, dir);
+  REQUIRE(r.result.exit_code == 0);
+  const fs::path diagrams = dir / "out" / "diagrams" / "f1__area__match";
+  for (const char* stem : {"round__m", "round__n", "long__m", "long__n"}) CHECK(fs::exists(diagrams / (std::string(stem) + ".txt")));
+  // Each file holds its own model's size function.
+  const auto& d = descriptor(r.result, "f1/area/match");
+  for (std::size_t k = 0; k < d.models.size(); ++k) {
+    std::string name = r.result.dataset.models[d.models[k]].name;
+    name.replace(name.find('/'), 1, "__");
+    name.resize(name.size() - 4);  // ".off"
+    CHECK(sfx::testing::read_bytes((diagrams / (name + ".txt")).string()) == sfx::to_diagram_text(d.size_functions[k]));
   }
 }
