@@ -4,12 +4,15 @@
 // what depends on it.
 #include <sfx/pipeline.hpp>
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <numeric>
 #include <optional>
@@ -55,8 +58,30 @@ struct StrictStop : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-std::string plugin_key(const PluginInstance& inst) {
-  return inst.plugin + "@" + inst.resolved->descriptor.version + "{" + inst.params.canonical() + "}";
+// The code behind cached results: the content hash of the library holding sfx's own stages
+// (libsfx, or the executable it is linked into), and of each plugin library. A rebuilt library
+// keeps its name and version but not its bytes, so the old build's results are not reused.
+std::string framework_code_hash() {
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<const void*>(&run_experiment), &info) == 0 || !info.dli_fname) return "unknown";
+  try {
+    return file_content_hash(info.dli_fname);
+  } catch (const std::exception&) {
+    return "unknown";
+  }
+}
+
+std::string library_code_hash(const RegisteredPlugin& plugin) {
+  if (plugin.library_path.empty() || plugin.library_path[0] == '<') return "static";  // linked in: the framework's hash covers it
+  try {
+    return file_content_hash(plugin.library_path);
+  } catch (const std::exception&) {
+    return "unknown:" + plugin.library_path;
+  }
+}
+
+std::string plugin_key(const PluginInstance& inst, const std::string& code) {
+  return inst.plugin + "@" + inst.resolved->descriptor.version + "{" + inst.params.canonical() + "}#" + code;
 }
 
 std::string encode_field(const ScalarField& f) {
@@ -340,6 +365,18 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
     }
     pair_of_descriptor.push_back(static_cast<std::size_t>(it - pairs.begin()));
   }
+  // Cache keys of the plugin instances, with the code they run (see framework_code_hash).
+  const std::string framework_code = framework_code_hash();
+  std::map<std::string, std::string> library_hashes;
+  auto instance_key = [&](const PluginInstance& inst) {
+    auto it = library_hashes.find(inst.resolved->library_path);
+    if (it == library_hashes.end())
+      it = library_hashes.emplace(inst.resolved->library_path, library_code_hash(*inst.resolved)).first;
+    return plugin_key(inst, framework_code + "/" + it->second);
+  };
+  std::vector<std::string> mapping_keys, measuring_keys;
+  for (const auto& m : ex.mappings) mapping_keys.push_back(instance_key(m));
+  for (const auto& m : ex.measurings) measuring_keys.push_back(instance_key(m));
   const std::string skeleton_key = ex.skeleton.canonical();
   SkeletonSettings settings;
   settings.levels = ex.skeleton.levels;
@@ -436,10 +473,9 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
           std::vector<char> hit(pairs.size(), 0);
           for (std::size_t p = 0; p < pairs.size(); ++p) {
             if (!needed[p]) continue;
-            const auto& mi = ex.mappings[pairs[p].mapping];
-            const auto& si = ex.measurings[pairs[p].measuring];
-            keys[p] = cache_key({"size-function/1", hash, plugin_key(mi), skeleton_key, plugin_key(si)});
-            graph_keys[pairs[p].mapping] = cache_key({"graph/1", hash, plugin_key(mi), skeleton_key});
+            const std::string& mapping_key = mapping_keys[pairs[p].mapping];
+            keys[p] = cache_key({"size-function/1", hash, mapping_key, skeleton_key, measuring_keys[pairs[p].measuring]});
+            graph_keys[pairs[p].mapping] = cache_key({"graph/1", hash, mapping_key, skeleton_key});
             if (cache) {
               if (auto bytes = cache->get("size-function", keys[p])) {
                 try {
@@ -518,7 +554,7 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
             const auto& mi = ex.mappings[m];
             ScalarField f;
             try {
-              const std::string fkey = cache_key({"field/1", hash, plugin_key(mi)});
+              const std::string fkey = cache_key({"field/1", hash, mapping_keys[m]});
               std::optional<ScalarField> hit;
               if (cache && ex.cache.fields)
                 if (auto bytes = cache->get("field", fkey)) hit = decode_field(*bytes, mesh.vertex_count());

@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -288,4 +289,35 @@ TEST_CASE("a distance plugin returning NaN, a negative value or throwing stops t
     CHECK(!fs::exists(dir / "out" / "results.json"));
     fs::remove_all(dir);
   }
+}
+
+TEST_CASE("a rebuilt plugin library is not served the old build's cached results", "[plugin_faults]") {
+  // Same plugin name and version, different bytes (as after editing and rebuilding without
+  // raising the version): its descriptors are computed again, the built-in ones stay cached.
+  const fs::path dir = make_dataset("rebuilt");
+  fs::create_directories(dir / "plugins");
+  const fs::path lib = dir / "plugins" / "fault_mappings.so";
+  fs::copy_file(fs::path(SFX_FAULT_PLUGIN_DIR) / "fault_mappings.so", lib);
+  const fs::path exp = dir / "exp.yaml";
+  std::ofstream(exp.string()) << "sfx: 1\nname: rebuilt\nplugin_paths: [plugins]\n"
+                                 "dataset: {root: data, classes: classes.csv}\nskeleton: {levels: 6}\n"
+                                 "mappings:\n  z: {plugin: fault-throw, params: {on_vertices: 999}}\n"
+                                 "  f1: barycenter-distance\n"
+                                 "measurings:\n  area: area\ndistances:\n  match: matching\n"
+                                 "descriptors: [{mapping: [z, f1], measuring: area, distance: match}]\n"
+                                 "output: {dir: out, report: false}\n";
+  auto counts = [&] {
+    const std::string cmd = "SFX_PLUGIN_PATH= " + std::string(SFX_EXECUTABLE) + " run " + exp.string() + " > " +
+                            (dir / "stdout").string() + " 2> " + (dir / "stderr").string() + " < /dev/null";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    std::smatch m;
+    const std::string err = slurp(dir / "stderr");
+    REQUIRE(std::regex_search(err, m, std::regex("size functions: ([0-9]+) cached, ([0-9]+) computed")));
+    return std::make_pair(std::stoi(m[1]), std::stoi(m[2]));
+  };
+  CHECK(counts() == std::make_pair(0, 12));
+  CHECK(counts() == std::make_pair(12, 0));
+  std::ofstream(lib.string(), std::ios::app | std::ios::binary) << '\0';  // new bytes, same code
+  CHECK(counts() == std::make_pair(6, 6));
+  fs::remove_all(dir);
 }
