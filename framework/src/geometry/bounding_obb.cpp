@@ -3,9 +3,12 @@
 #include <sfx/bounding.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
+
+#include <Eigen/Eigenvalues>
 
 #include <CGAL/Aff_transformation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -71,28 +74,81 @@ std::array<Vec3, 3> small_set_frame(const std::vector<Vec3>& points) {
   return {a, b, cross(a, b)};
 }
 
+// A frame fixed by the point set itself: its principal axes (by decreasing variance), each
+// pointed where the third moment along it is positive (else towards the farthest point), made
+// right-handed. CGAL's optimizer is a randomized search from the input frame and found different
+// local optima for the same shape in different poses (up to 0.37 of face-centre movement on a
+// SHREC human); handed the points in this frame it sees the same input whatever the pose.
+// Shapes whose variances tie (a cube) keep a pose-dependent frame.
+std::array<Vec3, 3> principal_frame(const std::vector<Vec3>& pts, Vec3& centroid) {
+  centroid = Vec3{};
+  for (const Vec3& p : pts) centroid += p;
+  centroid = centroid / static_cast<double>(pts.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const Vec3& p : pts) {
+    const Eigen::Vector3d d(p.x - centroid.x, p.y - centroid.y, p.z - centroid.z);
+    cov += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(cov);
+  std::array<Vec3, 3> axes;
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector3d e = eigen.eigenvectors().col(2 - i);  // decreasing variance
+    Vec3 a{e.x(), e.y(), e.z()};
+    double skew = 0, far = 0, far_t = 0;
+    for (const Vec3& p : pts) {
+      const double t = dot(p - centroid, a);
+      skew += t * t * t;
+      if (std::abs(t) > far) far = std::abs(t), far_t = t;
+    }
+    if (skew < 0 || (skew == 0 && far_t < 0)) a = a * -1.0;
+    axes[static_cast<std::size_t>(i)] = normalized(a);
+  }
+  axes[1] = normalized(axes[1] - axes[0] * dot(axes[1], axes[0]));
+  axes[2] = cross(axes[0], axes[1]);
+  return axes;
+}
+
 }  // namespace
 
 OrientedBox oriented_bounding_box(const std::vector<Vec3>& points) {
   detail::require_finite(points, "oriented_bounding_box");
   if (points.size() < 4) return box_in_frame(points, small_set_frame(points));
 
+  // The points in their principal frame, snapped to a grid of 2^-32 of their largest magnitude:
+  // the optimizer's search is chaotic, and rounding-level differences between two poses (of the
+  // frame, or of which nearly coplanar points the hull keeps) sent it to another optimum.
+  // Snapped, two poses give the same bits except for a coordinate within rounding of a grid
+  // line's midpoint. The optimizer then runs on their hull's vertices; thinning those (tried: 256
+  // by a stride) made it 3-10x faster but broke rotation invariance, so all are kept, and the
+  // framework computes one box per mesh (LazyMeshContext) instead.
+  Vec3 centroid;
+  const std::array<Vec3, 3> frame = principal_frame(points, centroid);
+  std::vector<Vec3> local;
+  local.reserve(points.size());
+  double extent = 0;
+  for (const Vec3& p : points) {
+    const Vec3 d = p - centroid;
+    local.push_back({dot(d, frame[0]), dot(d, frame[1]), dot(d, frame[2])});
+    extent = std::max({extent, std::abs(local.back().x), std::abs(local.back().y), std::abs(local.back().z)});
+  }
+  const double step = extent > 0 ? std::ldexp(extent, -32) : 1.0;
+  auto snap = [step](double v) { return std::round(v / step) * step; };
   std::vector<Point> pts;
-  pts.reserve(points.size());
-  for (const Vec3& p : points) pts.emplace_back(p.x, p.y, p.z);
-  // The optimizer runs on the hull's vertices. Thinning them (tried: 256 by a stride) made it
-  // 3-10x faster but broke rotation invariance of the box, so all are kept; the framework computes
-  // one box per mesh (LazyMeshContext) instead.
-  std::vector<Point> hull;
-  CGAL::extreme_points_3(pts, std::back_inserter(hull));
-  if (hull.size() < 4) hull = pts;
-  CGAL::Aff_transformation_3<Kernel> rotation;  // world -> box frame
+  pts.reserve(local.size());
+  for (const Vec3& q : local) pts.emplace_back(snap(q.x), snap(q.y), snap(q.z));
+  std::vector<Point> canonical;
+  CGAL::extreme_points_3(pts, std::back_inserter(canonical));
+  if (canonical.size() < 4) canonical = pts;
+  CGAL::Aff_transformation_3<Kernel> rotation;  // canonical frame -> box frame
   // A fixed seed: the optimizer is randomized, and cached results must be reproducible.
-  CGAL::oriented_bounding_box(hull, rotation, CGAL::parameters::random_seed(1).use_convex_hull(true));
+  CGAL::oriented_bounding_box(canonical, rotation, CGAL::parameters::random_seed(1).use_convex_hull(true));
 
   std::array<Vec3, 3> axes;
-  for (int i = 0; i < 3; ++i)
-    axes[i] = normalized(Vec3{rotation.m(i, 0), rotation.m(i, 1), rotation.m(i, 2)});
+  for (int i = 0; i < 3; ++i) {
+    // Row i of the rotation is a box axis in canonical coordinates; back to world coordinates.
+    const Vec3 c{rotation.m(i, 0), rotation.m(i, 1), rotation.m(i, 2)};
+    axes[i] = normalized(frame[0] * c.x + frame[1] * c.y + frame[2] * c.z);
+  }
   // Re-orthonormalize against rounding and make the frame right-handed.
   axes[1] = normalized(axes[1] - axes[0] * dot(axes[1], axes[0]));
   axes[2] = cross(axes[0], axes[1]);

@@ -7,6 +7,7 @@
 
 #include <sfx/bounding.hpp>
 #include <sfx/error.hpp>
+#include <sfx/synth.hpp>
 
 using sfx::Vec3;
 
@@ -210,5 +211,34 @@ TEST_CASE("face centres are ordered by increasing face area, opposite faces pair
     CHECK(sfx::distance(g[0], g[1]) == Approx(6.0).epsilon(1e-6));
     CHECK(sfx::distance(g[2], g[3]) == Approx(3.0).epsilon(1e-6));
     CHECK(sfx::distance(g[4], g[5]) == Approx(1.0).epsilon(1e-6));
+  }
+}
+
+TEST_CASE("oriented bounding box of an articulated shape turns with it, to rounding, and ignores vertex order",
+          "[bounding]") {
+  // CGAL's optimizer alone found other local optima in other poses (SHREC human 1: box volumes
+  // 0.486374 and 0.486309, face centres 0.37 apart); it now searches in the shape's own frame.
+  const sfx::TriangleMesh shape = sfx::generate_shape("biped", 7, 6000);
+  const sfx::OrientedBox ref = sfx::oriented_bounding_box(shape.vertices);
+  const double volume = 8 * ref.half_extents[0] * ref.half_extents[1] * ref.half_extents[2];
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g;
+  for (int trial = 0; trial < 6; ++trial) {
+    const Vec3 axis = Vec3{g(rng), g(rng), g(rng)} / 1.0;
+    const Vec3 k = axis / sfx::norm(axis);
+    const double angle = 0.4 + trial;
+    const Vec3 shift{trial * 1.5, -2.0, 0.5};
+    std::vector<Vec3> pts;
+    for (const Vec3& p : shape.vertices) pts.push_back(rotate(p, k, angle) + shift);
+    if (trial % 2) std::reverse(pts.begin(), pts.end());
+    const sfx::OrientedBox b = sfx::oriented_bounding_box(pts);
+    INFO("trial " << trial);
+    CHECK(8 * b.half_extents[0] * b.half_extents[1] * b.half_extents[2] == Approx(volume).epsilon(1e-12));
+    CHECK(sfx::distance(b.center, rotate(ref.center, k, angle) + shift) < 1e-12);
+    for (int i = 0; i < 3; ++i) {  // each axis turned with the shape (up to sign)
+      double best = 0;
+      for (int j = 0; j < 3; ++j) best = std::max(best, std::abs(sfx::dot(b.axes[j], rotate(ref.axes[i], k, angle))));
+      CHECK(best == Approx(1.0).epsilon(1e-12));
+    }
   }
 }
