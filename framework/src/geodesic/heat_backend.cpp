@@ -1,13 +1,20 @@
-// GeodesicMethod::heat: the heat method of Crane et al. on CGAL's intrinsic Delaunay
-// triangulation, with the arithmetic of CGAL's Surface_mesh_geodesic_distances_3 (same
-// matrices, same per-face formulas in the same order, same Eigen SimplicialLDLT), so the values
-// agree with CGAL's to rounding (tests/plugins/mapping/test_heat_backend.cpp compares them).
+// GeodesicMethod::heat: the heat method of Crane et al. on an intrinsic Delaunay triangulation,
+// with the matrices and per-face formulas of CGAL's Surface_mesh_geodesic_distances_3 (same
+// Eigen SimplicialLDLT), so the values agree with CGAL's to rounding on meshes without
+// cocircular edges (tests/plugins/mapping/test_heat_backend.cpp compares them).
 //
 // Why not CGAL's class itself: its per-query work reads every face's corners through the
 // intrinsic triangulation's property maps (halfedge lookups, hash maps for vertex ids) and
 // assembles the right-hand sides as sparse triplet matrices. f3 asks 48 queries per mesh, so that
 // overhead dominated. Here the intrinsic geometry is read once into flat arrays; a query is two
 // back-substitutions and two passes over those arrays.
+//
+// Why not CGAL's intrinsic triangulation either: it flips every edge whose cotan weight is
+// negative, and on an edge whose quad is cocircular (the weight is 0: grids, lathe-made and CAD
+// meshes; 3161 edges of SHREC 102) the sign is the rounding's, so a rotated or renumbered mesh got
+// another triangulation and f3/f4 moved by 0.5% of their range, enough to change G^f. Here an
+// edge is flipped only when its weight is below -1e-10: a tie keeps the mesh's own edge, which
+// does not depend on the pose or the numbering.
 //
 // The result is clamped between two rigorous bounds of the geodesic distance to the nearest
 // source: the Euclidean distance (below) and the edge-path (Dijkstra) distance (above). A clamped
@@ -25,7 +32,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
-#include <CGAL/Heat_method_3/internal/Intrinsic_Delaunay_triangulation_3.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/Weights/utils.h>
 
 #include "geodesic/backend.hpp"
@@ -34,15 +41,111 @@
 namespace sfx::detail {
 namespace {
 
-using Idt = CGAL::Heat_method_3::Intrinsic_Delaunay_triangulation_3<CgalMesh, CgalKernel>;
 using Point = CgalKernel::Point_3;
 using Vector3 = CgalKernel::Vector_3;
 using SparseMatrix = Eigen::SparseMatrix<double>;
 using Solver = Eigen::SimplicialLDLT<SparseMatrix>;
 
+// The intrinsic Delaunay triangulation of a mesh: its connectivity after the flips, and the
+// length of every edge (by edge index; a flipped edge keeps its index).
+struct IntrinsicDelaunay {
+  CgalMesh tm;
+  std::vector<double> length;
+};
+
+// Twice the area of a triangle of side lengths a, b, c (Heron, in the form that is stable for
+// needles: sides sorted a >= b >= c), 0 if they violate the triangle inequality by rounding.
+double twice_area(double a, double b, double c) {
+  if (a < b) std::swap(a, b);
+  if (a < c) std::swap(a, c);
+  if (b < c) std::swap(b, c);
+  const double q = (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
+  return q > 0 ? 0.5 * std::sqrt(q) : 0.0;
+}
+
+// cot of the angle opposite side a in the triangle (a, b, c).
+double cot_opposite(double a, double b, double c) {
+  const double area2 = twice_area(a, b, c);
+  return area2 > 0 ? (b * b + c * c - a * a) / (2 * area2) : 0.0;
+}
+
+constexpr double kFlipTolerance = 1e-10;  // cotan weights within this of 0 count as Delaunay
+
+IntrinsicDelaunay intrinsic_delaunay(const TriangleMesh& mesh, const std::string& context) {
+  IntrinsicDelaunay idt{to_cgal_mesh(mesh, context), {}};
+  CgalMesh& tm = idt.tm;
+  auto& len = idt.length;
+  len.resize(tm.number_of_edges());
+  double shortest = std::numeric_limits<double>::infinity();
+  for (CgalMesh::Edge_index e : tm.edges()) {
+    len[e.idx()] = std::sqrt(CGAL::squared_distance(tm.point(tm.vertex(e, 0)), tm.point(tm.vertex(e, 1))));
+    if (len[e.idx()] > 0) shortest = std::min(shortest, len[e.idx()]);
+  }
+  // Intrinsic mollification (Sharp & Crane 2020), as CGAL does when a face is degenerate: the
+  // smallest epsilon added to every length so that each triangle inequality holds by delta.
+  bool degenerate = false;
+  for (CgalMesh::Face_index f : tm.faces()) {
+    const auto h = tm.halfedge(f);
+    const CgalKernel::Vector_3 n = CGAL::cross_product(tm.point(tm.target(tm.next(h))) - tm.point(tm.target(h)),
+                                                       tm.point(tm.target(tm.prev(h))) - tm.point(tm.target(h)));
+    if (n * n == 0) degenerate = true;
+  }
+  if (degenerate && std::isfinite(shortest)) {
+    const double delta = shortest * 1e-4;
+    double epsilon = 0;
+    for (CgalMesh::Halfedge_index h : tm.halfedges()) {
+      if (tm.is_border(h)) continue;
+      const double slack = len[tm.edge(tm.next(h)).idx()] + len[tm.edge(tm.prev(h)).idx()] - len[tm.edge(h).idx()];
+      epsilon = std::max(epsilon, delta - slack);
+    }
+    for (double& l : len) l += epsilon;
+  }
+
+  // Flip while some edge has a negative cotan weight (beyond the tolerance); every edge is
+  // checked once, and the four around a flip again. The Delaunay triangulation is unique up to
+  // ties, so the order does not change the result.
+  std::vector<CgalMesh::Edge_index> stack(tm.edges().begin(), tm.edges().end());
+  std::reverse(stack.begin(), stack.end());
+  std::vector<char> queued(tm.number_of_edges(), 1);
+  auto length_of = [&](CgalMesh::Halfedge_index h) { return len[tm.edge(h).idx()]; };
+  std::size_t flips = 0;
+  const std::size_t max_flips = 100 * tm.number_of_edges() + 1000;
+  while (!stack.empty()) {
+    const CgalMesh::Edge_index e = stack.back();
+    stack.pop_back();
+    queued[e.idx()] = 0;
+    if (tm.is_border(e)) continue;
+    const CgalMesh::Halfedge_index h = tm.halfedge(e), o = tm.opposite(h);
+    const double a = len[e.idx()];
+    // The quad: h runs i -> j with k ahead of it in its face, o runs j -> i with l in its face.
+    const double jk = length_of(tm.next(h)), ki = length_of(tm.prev(h));
+    const double il = length_of(tm.next(o)), lj = length_of(tm.prev(o));
+    const double weight = cot_opposite(a, jk, ki) + cot_opposite(a, il, lj);
+    if (!(weight < -kFlipTolerance)) continue;
+    if (tm.target(tm.next(h)) == tm.target(tm.next(o))) continue;  // k == l: a flip would fold
+    // Lay the quad out in the plane (i at 0, j on the x axis, k above, l below): the new
+    // diagonal's length is |k - l|.
+    const double x_k = (ki * ki + a * a - jk * jk) / (2 * a), y_k = twice_area(a, jk, ki) / a;
+    const double x_l = (il * il + a * a - lj * lj) / (2 * a), y_l = -twice_area(a, il, lj) / a;
+    const double diagonal = std::hypot(x_k - x_l, y_k - y_l);
+    if (!(diagonal > 0) || !std::isfinite(diagonal)) continue;
+    CGAL::Euler::flip_edge(h, tm);
+    len[e.idx()] = diagonal;
+    if (++flips > max_flips)
+      throw MeshError(context + "the intrinsic Delaunay flips did not terminate; the mesh is too degenerate");
+    for (CgalMesh::Halfedge_index around : {tm.next(h), tm.prev(h), tm.next(o), tm.prev(o)}) {
+      const auto n = tm.edge(around);
+      if (!queued[n.idx()]) {
+        queued[n.idx()] = 1;
+        stack.push_back(n);
+      }
+    }
+  }
+  return idt;
+}
+
 // One intrinsic triangle: its corners' unknown indices and their positions in the triangle's own
-// 2D layout (z = 0), as CGAL's vertex point map of the triangulation returns them, plus the
-// three cotangents used by the divergence.
+// 2D layout (z = 0), plus the three cotangents used by the divergence.
 struct Face {
   int i, j, k;
   Point pi, pj, pk;
@@ -80,20 +183,12 @@ class HeatBackend final : public GeodesicSolver::Backend {
 
  private:
   void build() {
-    const CgalMesh input = to_cgal_mesh(mesh_, context_);
-    const Idt idt(input);  // copies the mesh, flips to intrinsic Delaunay, lays out each face
-    const CgalMesh& tm = idt.triangle_mesh();
-    const auto vpm = idt.vertex_point_map();
+    const IntrinsicDelaunay idt = intrinsic_delaunay(mesh_, context_);
+    const CgalMesh& tm = idt.tm;
     const int n = static_cast<int>(tm.number_of_vertices());
-    // Unknown index of intrinsic vertex v is v's position (CGAL numbers them in iteration order);
-    // the input vertex it stands for comes from the triangulation's copy map.
-    to_unknown_.assign(mesh_.vertex_count(), -1);
-    for (CgalMesh::Vertex_index v : tm.vertices()) {
-      const auto input_vertex = idt.v2v.at(v);
-      to_unknown_.at(static_cast<std::size_t>(input_vertex)) = static_cast<int>(v.idx());
-    }
-    for (int u : to_unknown_)
-      if (u < 0) throw MeshError(context_ + "the intrinsic triangulation lost a vertex");
+    // The triangulation keeps the input's vertices and their numbering: unknown i is vertex i.
+    to_unknown_.resize(mesh_.vertex_count());
+    for (std::size_t v = 0; v < to_unknown_.size(); ++v) to_unknown_[v] = static_cast<int>(v);
 
     const CgalKernel traits;
     std::vector<Eigen::Triplet<double>> cotan, mass;
@@ -107,9 +202,13 @@ class HeatBackend final : public GeodesicSolver::Backend {
       face.i = static_cast<int>(tm.target(h).idx());
       face.j = static_cast<int>(tm.target(h2).idx());
       face.k = static_cast<int>(tm.target(h3).idx());
-      face.pi = get(vpm, Idt::Vertex_descriptor(h));
-      face.pj = get(vpm, Idt::Vertex_descriptor(h2));
-      face.pk = get(vpm, Idt::Vertex_descriptor(h3));
+      // Layout: corner i at the origin, j on the x axis, k above it (counter-clockwise).
+      const double ij = idt.length[tm.edge(h2).idx()], jk = idt.length[tm.edge(h3).idx()],
+                   ki = idt.length[tm.edge(h).idx()];
+      const double x = (ki * ki + ij * ij - jk * jk) / (2 * ij);
+      face.pi = Point(0, 0, 0);
+      face.pj = Point(ij, 0, 0);
+      face.pk = Point(x, twice_area(ij, jk, ki) / ij, 0);
       const Point &pi = face.pi, &pj = face.pj, &pk = face.pk;
       const int i = face.i, j = face.j, k = face.k;
       // Mean edge length (CGAL's summation_of_edges: the face loop starts at the third corner).

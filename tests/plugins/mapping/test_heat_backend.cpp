@@ -1,8 +1,9 @@
 // The heat backend of GeodesicSolver re-implements the per-query work of CGAL's
-// Surface_mesh_geodesic_distances_3 (intrinsic Delaunay) on flat arrays for speed; these cases
-// hold it to CGAL's own class, clamped the same way, on shapes that exercise every branch:
-// smooth, bumpy (many intrinsic flips), genus 2, a long tube where CGAL's kernel underflows,
-// needle-like triangles (marching tetrahedra) and multi-source queries.
+// Surface_mesh_geodesic_distances_3 (intrinsic Delaunay) on flat arrays for speed, on its own
+// intrinsic Delaunay triangulation (ties kept); these cases hold it to CGAL's own class, clamped
+// the same way, on shapes that exercise every branch: smooth, bumpy (many intrinsic flips),
+// genus 2, a long tube where CGAL's kernel underflows, needle-like triangles (marching
+// tetrahedra) and multi-source queries; and they check that ties do not break the invariances.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -60,9 +61,27 @@ double worst_difference(const std::vector<double>& a, const std::vector<double>&
   return worst;
 }
 
+// Every vertex moved by up to 1e-4 of the mean edge length (a fixed hash of its index): no quad
+// stays cocircular, so every edge has a clear Delaunay decision.
+TriangleMesh jittered(TriangleMesh mesh) {
+  double sum = 0;
+  for (const Triangle& t : mesh.triangles) sum += distance(mesh.vertices[t[0]], mesh.vertices[t[1]]);
+  const double step = 1e-4 * sum / static_cast<double>(mesh.triangles.size());
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+    auto u = [&](int k) { return std::sin(12.9898 * static_cast<double>(v) + 78.233 * k) * 43758.5453; };
+    auto frac = [](double x) { return x - std::floor(x) - 0.5; };
+    mesh.vertices[v] += Vec3{frac(u(1)), frac(u(2)), frac(u(3))} * step;
+  }
+  return mesh;
+}
+
 }  // namespace
 
 TEST_CASE("heat backend agrees with CGAL's heat method to rounding", "[geodesic][heat]") {
+  // On meshes without cocircular quads: where the angles opposite an edge sum to exactly pi,
+  // CGAL flips by the sign of the rounding and sfx keeps the mesh's edge (see heat_backend.cpp).
+  // The tube, the genus-2 surface and the star are made with symmetric rings and grids, so they
+  // are jittered.
   struct Case {
     std::string name;
     TriangleMesh mesh;
@@ -70,9 +89,9 @@ TEST_CASE("heat backend agrees with CGAL's heat method to rounding", "[geodesic]
   std::vector<Case> cases;
   cases.push_back({"icosphere(4)", sfx::testing::icosphere(4)});
   cases.push_back({"deformed uv sphere", sfx::testing::deformed(sfx::testing::uv_sphere(40, 20), 0.1)});
-  cases.push_back({"genus 2", sfx::testing::genus_surface(2)});
-  cases.push_back({"star with 5 arms", sfx::testing::star(5)});
-  cases.push_back({"tube 1300 edges long", sfx::testing::capsule(0.05, 60, 8, 2, 1200)});
+  cases.push_back({"genus 2", jittered(sfx::testing::genus_surface(2))});
+  cases.push_back({"star with 5 arms", jittered(sfx::testing::star(5))});
+  cases.push_back({"tube 1300 edges long", jittered(sfx::testing::capsule(0.05, 60, 8, 2, 1200))});
   for (const Case& c : cases) {
     const GeodesicSolver solver(c.mesh, GeodesicMethod::heat);
     const std::size_t n = c.mesh.vertex_count();
@@ -84,6 +103,35 @@ TEST_CASE("heat backend agrees with CGAL's heat method to rounding", "[geodesic]
                   << ": worst relative difference " << worst);
       CHECK(worst <= 1e-9);
     }
+  }
+}
+
+TEST_CASE("heat distances do not depend on the pose or the numbering, also on cocircular meshes", "[geodesic][heat]") {
+  // A latitude/longitude sphere and a capsule: every quad between two rings is an isosceles
+  // trapezoid, hence cocircular. CGAL's triangulation flipped such edges by rounding, so a
+  // rotated or renumbered copy got other distances (0.5% of f3's range on SHREC 187).
+  const double angle = 0.83;
+  const Vec3 axis = Vec3{0.3, -0.5, 0.81} / norm(Vec3{0.3, -0.5, 0.81});
+  auto rotate = [&](const Vec3& p) {
+    return p * std::cos(angle) + cross(axis, p) * std::sin(angle) + axis * (dot(axis, p) * (1 - std::cos(angle)));
+  };
+  for (const TriangleMesh& mesh : {sfx::testing::uv_sphere(40, 20), sfx::testing::capsule(0.3, 2.0, 24, 6, 20)}) {
+    const std::size_t n = mesh.vertex_count();
+    const std::vector<double> reference = GeodesicSolver(mesh, GeodesicMethod::heat).distances_from(VertexId{5});
+    TriangleMesh turned = mesh;
+    for (Vec3& p : turned.vertices) p = rotate(p) + Vec3{3, -1, 2};
+    const std::vector<double> after_turn = GeodesicSolver(turned, GeodesicMethod::heat).distances_from(VertexId{5});
+    CHECK(worst_difference(after_turn, reference) < 1e-9);
+    // Renumbered: vertex v becomes n - 1 - v.
+    TriangleMesh renumbered = mesh;
+    for (std::size_t v = 0; v < n; ++v) renumbered.vertices[n - 1 - v] = mesh.vertices[v];
+    for (Triangle& t : renumbered.triangles)
+      for (VertexId& v : t) v = static_cast<VertexId>(n - 1 - v);
+    const std::vector<double> after_renumbering =
+        GeodesicSolver(renumbered, GeodesicMethod::heat).distances_from(static_cast<VertexId>(n - 1 - 5));
+    std::vector<double> back(n);
+    for (std::size_t v = 0; v < n; ++v) back[v] = after_renumbering[n - 1 - v];
+    CHECK(worst_difference(back, reference) < 1e-9);
   }
 }
 
