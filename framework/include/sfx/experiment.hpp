@@ -71,7 +71,7 @@ struct SkeletonConfig {
   int levels = 15;
   std::vector<double> explicit_levels;
   bool refine = true;
-  int max_refinement_rounds = 8;
+  int max_refinement_rounds = 16;
   std::string canonical() const;  // part of cache keys
 };
 

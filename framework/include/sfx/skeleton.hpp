@@ -15,7 +15,7 @@ struct SkeletonSettings {
   int levels = 15;                      // nv: uniform levels strictly inside (f_min, f_max)
   std::vector<double> explicit_levels;  // if non-empty, used instead of `levels`
   bool refine = true;                   // insert levels until no region has a handle (§4.1)
-  int max_refinement_rounds = 8;
+  int max_refinement_rounds = 16;
 };
 
 // The level values f_i = f_min + i (f_max - f_min) / (count + 1), i = 1..count.

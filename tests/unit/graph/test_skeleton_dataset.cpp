@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include <sfx/error.hpp>
+#include <sfx/features.hpp>
 #include <sfx/mesh_io.hpp>
 #include <sfx/skeleton.hpp>
 
@@ -88,4 +89,17 @@ TEST_CASE("skeletal graph cycles equal the genus on SHREC 2007 watertight", "[sk
             << seconds << " s total\n"
             << failures.str() << notes.str();
   CHECK(matched * 100 >= entries.size() * 99);
+}
+
+TEST_CASE("the default refinement resolves a handle that needs nine rounds (SHREC 5, f4, 3 levels)", "[skeleton][dataset]") {
+  // With 8 rounds (the former default) the region f4 in (-1.13634, -1.13495) kept its handle and
+  // G^f had no cycle for this genus-1 mesh.
+  const TriangleMesh mesh = load_mesh(std::string(SFX_DATASET_DIR) + "/meshes/5.off.gz");
+  const ScalarField f = curvature_geodesic_distance(mesh, 0.3, 0.3, GeodesicMethod::heat);
+  SkeletonSettings s;
+  s.levels = 3;
+  const auto g = build_skeletal_graph(mesh, f, s);
+  CHECK(independent_cycles(g) == 1);
+  CHECK(g.refinement_rounds > 8);
+  CHECK(g.warnings.empty());
 }
