@@ -10,10 +10,13 @@ target_include_directories(sfx PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_include_directories(sfx PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
+# Public: the headers use C++17 (std::variant, std::optional), Boost (plugin.hpp) and nlohmann/json
+# (pipeline.hpp, report.hpp), so targets linking sfx::sfx get them too.
+target_compile_features(sfx PUBLIC cxx_std_17)
 target_link_libraries(sfx
-  PUBLIC Boost::headers
+  PUBLIC Boost::headers nlohmann_json::nlohmann_json
   PRIVATE Boost::filesystem Boost::iostreams OpenMeshCore CGAL::CGAL Eigen3::Eigen
-          yaml-cpp nlohmann_json::nlohmann_json TBB::tbb SQLite::SQLite3 ZLIB::ZLIB ${CMAKE_DL_LIBS})
+          yaml-cpp TBB::tbb SQLite::SQLite3 ZLIB::ZLIB ${CMAKE_DL_LIBS})
 target_compile_definitions(sfx PRIVATE SFX_PLUGIN_INSTALL_DIR="${SFX_PLUGIN_INSTALL_DIR}")
 
 foreach(concern core mesh geometry geodesic graph measures persistence retrieval cache report synth preprocess experiment)

@@ -78,6 +78,10 @@ void validate_descriptor(const PluginDescriptor& d, const std::string& origin) {
   if (!std::regex_match(d.name, kebab_case()))
     throw PluginError(who + ": plugin names must be kebab-case ([a-z0-9] words joined by '-')");
   if (d.version.empty()) throw PluginError(who + ": declares no version");
+  // Versions are compared and recorded (results.json, cache keys) as MAJOR.MINOR.PATCH.
+  static const std::regex semantic(R"(\d+\.\d+\.\d+([-+][0-9A-Za-z.-]+)?)");
+  if (!std::regex_match(d.version, semantic))
+    throw PluginError(who + ": version '" + d.version + "' is not of the form MAJOR.MINOR.PATCH (e.g. \"1.0.0\")");
   if (d.summary.empty()) throw PluginError(who + ": declares no summary");
   bool has_factory = std::visit([](const auto& f) { return static_cast<bool>(f); }, d.factory);
   if (!has_factory) throw PluginError(who + ": has no factory");
@@ -87,6 +91,15 @@ void validate_descriptor(const PluginDescriptor& d, const std::string& origin) {
     if (!std::regex_match(spec.name, snake_case()))
       throw PluginError(where + ": parameter names must be snake_case");
     if (!seen.insert(spec.name).second) throw PluginError(where + ": declared twice");
+    if (spec.min && spec.max && *spec.min > *spec.max)
+      throw PluginError(where + ": its range is empty (min " + format_param_value(*spec.min) + " > max " +
+                        format_param_value(*spec.max) + ")");
+    if (spec.type == ParamType::choice && spec.choices.empty())
+      throw PluginError(where + ": a choice parameter needs at least one choice");
+    if (spec.type == ParamType::choice) {
+      std::set<std::string> distinct(spec.choices.begin(), spec.choices.end());
+      if (distinct.size() != spec.choices.size()) throw PluginError(where + ": lists a choice twice");
+    }
     bool type_ok = false;
     switch (spec.type) {
       case ParamType::integer:

@@ -267,3 +267,40 @@ TEST_CASE("the built-in plugin files load and match the statically linked plugin
     CHECK(shared.plugins()[i]->library_path == std::string(SFX_PLUGIN_BUILD_DIR) + "/" + a.name + ".so");
   }
 }
+
+namespace {
+
+// Registers one measuring plugin with the given version and single parameter, through add_static.
+std::string registration_error(const std::string& version, const sfx::ParamSpec& spec) {
+  static std::string s_version;
+  static std::vector<sfx::ParamSpec> s_params;
+  s_version = version;
+  s_params = {spec};
+  sfx::PluginRegistry registry;
+  try {
+    registry.add_static([](sfx::Registrar& r) {
+      r.add(sfx::make_measuring_plugin<ReadsUndeclared>({"checked", s_version, "test fixture", "", s_params}));
+    });
+  } catch (const sfx::PluginError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("registration names what is wrong with a version, a range or a choice list", "[registry]") {
+  const auto ok = sfx::ParamSpec::real("a", 0.5, 0.0, 1.0, "a");
+  CHECK(registration_error("1.0.0", ok).empty());
+  CHECK(registration_error("2.10.3-rc.1", ok).empty());
+  CHECK(contains(registration_error("v1", ok), "version 'v1' is not of the form MAJOR.MINOR.PATCH"));
+  CHECK(contains(registration_error("1.0", ok), "version '1.0'"));
+  CHECK(contains(registration_error("1.0.0", sfx::ParamSpec::real("a", 0.5, 2.0, 1.0, "a")),
+                 "parameter 'a': its range is empty (min 2 > max 1)"));
+  CHECK(contains(registration_error("1.0.0", sfx::ParamSpec::choice("m", "x", {}, "m")),
+                 "a choice parameter needs at least one choice"));
+  CHECK(contains(registration_error("1.0.0", sfx::ParamSpec::choice("m", "x", {"x", "y", "x"}, "m")),
+                 "lists a choice twice"));
+  CHECK(contains(registration_error("1.0.0", sfx::ParamSpec::choice("m", "z", {"x", "y"}, "m")),
+                 "its default does not match"));
+}
