@@ -28,6 +28,7 @@ struct RawParam {
   std::string name;
   std::string text;         // scalar text
   bool is_scalar = true;    // false for a sequence or map (always a type error)
+  bool is_null = false;     // written without a value (`k:` or `k: ~`; always an error)
   bool quoted = false;      // written as a quoted string
   SourceLocation where;     // of the value
   SourceLocation key_where; // of the parameter's name

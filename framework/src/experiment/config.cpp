@@ -42,6 +42,19 @@ std::string SkeletonConfig::canonical() const {
 
 namespace {
 
+// YAML's boolean spellings (1.1, as yaml-cpp reads them): true/yes/on and false/no/off, each
+// lower-case, capitalized or upper-case. Used for framework keys and plugin parameters alike.
+bool parse_yaml_bool(const std::string& s, bool& value) {
+  static const char* const kTrue[] = {"true", "True", "TRUE", "yes", "Yes", "YES", "on", "On", "ON"};
+  static const char* const kFalse[] = {"false", "False", "FALSE", "no", "No", "NO", "off", "Off", "OFF"};
+  for (const char* t : kTrue)
+    if (s == t) return value = true, true;
+  for (const char* f : kFalse)
+    if (s == f) return value = false, true;
+  return false;
+}
+
+
 const PluginInstance* find_instance(const std::vector<PluginInstance>& v, const std::string& id) {
   for (const auto& p : v)
     if (p.id == id) return &p;
@@ -122,8 +135,8 @@ class Parser {
 
   bool boolean(const YAML::Node& n, const std::string& what) const {
     const std::string s = scalar(n, what);
-    if (s == "true" || s == "yes" || s == "on") return true;
-    if (s == "false" || s == "no" || s == "off") return false;
+    bool value = false;
+    if (parse_yaml_bool(s, value)) return value;
     fail(n, what + " must be true or false, found '" + s + "'");
   }
 
@@ -163,7 +176,10 @@ std::vector<RawParam> raw_params(const Parser& P, const YAML::Node& params) {
       rp.text = pkv.second.Scalar();
       rp.quoted = pkv.second.Tag() == "!";
     }
-    if (pkv.second.IsNull()) rp.where = P.at(pkv.first);
+    if (pkv.second.IsNull()) {
+      rp.where = P.at(pkv.first);
+      rp.is_null = true;
+    }
     out.push_back(std::move(rp));
   }
   return out;
@@ -660,6 +676,8 @@ Params resolve_params_of(const std::vector<ParamSpec>& schema, const std::vector
     }
     const ParamSpec& spec = *it;
     const std::string what = here + ", parameter '" + spec.name + "': expected " + to_string(spec.type);
+    if (rp.is_null)
+      throw ConfigError(what + ", found nothing (null); give a value, or leave the parameter out for its default");
     if (!rp.is_scalar) throw ConfigError(what + ", found a list or mapping");
     const std::string& s = rp.text;
     auto range_check = [&](double v) {
@@ -691,8 +709,8 @@ Params resolve_params_of(const std::vector<ParamSpec>& schema, const std::vector
         break;
       }
       case ParamType::boolean: {
-        if (!rp.quoted && (s == "true" || s == "yes" || s == "on")) params.set(spec.name, true);
-        else if (!rp.quoted && (s == "false" || s == "no" || s == "off")) params.set(spec.name, false);
+        bool value = false;
+        if (!rp.quoted && parse_yaml_bool(s, value)) params.set(spec.name, value);
         else throw ConfigError(what + " (true or false), found '" + s + "'");
         break;
       }

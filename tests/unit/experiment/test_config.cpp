@@ -169,6 +169,18 @@ TEST_CASE("wrong parameter types are reported with expected and found", "[config
   CHECK_THAT(error_of(replace(kGood, "scale: 0.25", "scale: .nan")), Contains("expected real (a finite number)"));
 }
 
+TEST_CASE("booleans take YAML's spellings in any case; a parameter without a value is named as such", "[config]") {
+  for (const char* yes : {"true", "True", "TRUE", "yes", "On"}) {
+    INFO(yes);
+    CHECK(error_of(replace(kGood, "exact: true", std::string("exact: ") + yes)).empty());
+  }
+  CHECK_THAT(error_of(replace(kGood, "exact: true", "exact: tru")), Contains("expected boolean (true or false), found 'tru'"));
+  CHECK_THAT(error_of(replace(kGood, "scale: 0.25", "scale: ~")),
+             Contains("parameter 'scale': expected real") && Contains("found nothing (null)"));
+  CHECK_THAT(error_of(replace(kGood, "skeleton:\n  levels: 15", "skeleton:\n  levels: 15\n  refine: FALSE"), false),
+             !Contains("must be true or false"));
+}
+
 TEST_CASE("out-of-range parameters name the range", "[config]") {
   const auto msg = error_of(replace(kGood, "samples: 64", "samples: 5000"));
   CHECK_THAT(msg, Contains("/tmp/exp.yaml:9:"));
