@@ -8,6 +8,7 @@
 #include <regex>
 #include <set>
 
+#include <boost/core/demangle.hpp>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 #include <boost/filesystem.hpp>
@@ -164,6 +165,13 @@ void PluginRegistry::load_library(const std::string& path) {
       if (end != std::string::npos && end > b + tag.size()) why = why.substr(b + tag.size(), end - b - tag.size());
     }
     if (why.compare(0, path.size() + 2, path + ": ") == 0) why.erase(0, path.size() + 2);
+    // "undefined symbol: _Z14missing_helperd" -> "... missing_helper(double) (_Z14missing_helperd)"
+    static const std::regex mangled(R"(_Z[A-Za-z0-9_]+)");
+    std::smatch m;
+    if (std::regex_search(why, m, mangled)) {
+      const std::string plain = boost::core::demangle(m.str().c_str());
+      if (plain != m.str()) why.replace(static_cast<std::size_t>(m.position()), m.str().size(), plain + " (" + m.str() + ")");
+    }
     throw PluginError(path + ": cannot be loaded: " + why);
   }
   if (!lib->handle.has(SFX_PLUGIN_ENTRY_NAME))

@@ -1,5 +1,7 @@
 #include <sfx/mesh_context.hpp>
 
+#include <boost/core/demangle.hpp>
+
 #include <sfx/bounding.hpp>
 #include <sfx/error.hpp>
 
@@ -20,8 +22,8 @@ std::shared_ptr<const void> LazyMeshContext::shared_object(const std::string& ke
     slot = entry;
   }
   if (slot->type != std::type_index(type))
-    throw PluginError("mesh context: the shared object '" + key + "' was made as " + slot->type.name() +
-                      " and is now asked for as " + type.name() + "; one key must name one type");
+    throw PluginError("mesh context: the shared object '" + key + "' was made as " + boost::core::demangle(slot->type.name()) +
+                      " and is now asked for as " + boost::core::demangle(type.name()) + "; one key must name one type");
   // Outside the map's lock: make() may be slow and may itself ask for other shared objects.
   const std::lock_guard<std::mutex> lock(slot->mutex);
   if (!slot->value) {

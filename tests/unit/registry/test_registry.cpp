@@ -159,6 +159,9 @@ TEST_CASE("a library the dynamic loader rejects is reported with the loader's te
   CHECK(contains(msg, fixture("unloadable")));
   CHECK(contains(msg, "sfx_fixture_symbol_that_does_not_exist"));
   CHECK(contains(msg, "undefined symbol"));
+  // A C++ symbol is named as the programmer wrote it, with the mangled form after it.
+  const std::string cpp = load_error(registry, fixture("unloadable_cpp"));
+  CHECK(contains(cpp, "sfx_fixture_missing_helper(double) (_Z26sfx_fixture_missing_helperd)"));
 }
 
 TEST_CASE("a shared library without the sfx entry is reported", "[registry]") {
