@@ -421,10 +421,17 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
     ex.dataset.where = P.at(d);
     if (!d["root"]) P.fail(d, "dataset needs 'root: <folder>'");
     ex.dataset.root = P.path(d["root"], "dataset.root", base);
-    if (!d["classes"]) P.fail(d, "dataset needs 'classes: <file>' (CSV file,class or a PSB .cla file)");
-    ex.dataset.classes = P.path(d["classes"], "dataset.classes", fs::path(ex.dataset.root));
+    // A generated dataset writes its own classes.csv, which is then the default.
+    if (!d["classes"] && !d["generate"])
+      P.fail(d, "dataset needs 'classes: <file>' (CSV file,class or a PSB .cla file)");
     ex.dataset.root_where = P.at(d["root"]);
-    ex.dataset.classes_where = P.at(d["classes"]);
+    if (d["classes"]) {
+      ex.dataset.classes = P.path(d["classes"], "dataset.classes", fs::path(ex.dataset.root));
+      ex.dataset.classes_where = P.at(d["classes"]);
+    } else {
+      ex.dataset.classes = (fs::path(ex.dataset.root) / "classes.csv").lexically_normal().string();
+      ex.dataset.classes_where = P.at(d);
+    }
     if (d["include_classes"]) ex.dataset.include_classes = P.names(d["include_classes"], "dataset.include_classes");
     if (d["exclude_classes"]) ex.dataset.exclude_classes = P.names(d["exclude_classes"], "dataset.exclude_classes");
     if (d["max_per_class"]) ex.dataset.max_per_class = P.integer(d["max_per_class"], "dataset.max_per_class", 0, 1 << 30);

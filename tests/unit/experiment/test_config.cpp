@@ -398,3 +398,10 @@ TEST_CASE("a missing class file is reported at the classes: line, a missing root
     CHECK_THAT(std::string(e.what()), Contains("(dataset.root at /tmp/exp.yaml:4:"));
   }
 }
+
+TEST_CASE("a generated dataset's class file defaults to the classes.csv it writes", "[config]") {
+  const auto ex = sfx::parse_experiment_text(
+      replace(kGood, "  classes: classes.csv", "  generate: {per_class: 2}"), "/tmp/exp.yaml");
+  CHECK(ex.dataset.classes == "/tmp/data/classes.csv");
+  CHECK_THAT(error_of(replace(kGood, "  classes: classes.csv\n", ""), false), Contains("dataset needs 'classes: <file>'"));
+}
