@@ -307,6 +307,29 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
                           "' is not a model of the dataset; models are named as in the class file (e.g. " +
                           examples + ")");
       }
+  if (ex.sweep.enabled && ex.sweep.training.mode != TrainingConfig::Mode::none) {
+    // Before any work: a training or test set with no class of two models scores nothing, which
+    // the sweep would only find out after computing every descriptor.
+    std::vector<std::size_t> all(n);
+    std::iota(all.begin(), all.end(), 0);
+    const std::vector<std::size_t> training = pick_training(ex.sweep, ds, all);
+    std::vector<std::size_t> test;
+    std::set_difference(all.begin(), all.end(), training.begin(), training.end(), std::back_inserter(test));
+    auto scorable = [&](const std::vector<std::size_t>& models) {
+      std::map<int, std::size_t> members;
+      for (std::size_t i : models)
+        if (ds.models[i].label >= 0 && ++members[ds.models[i].label] == 2) return true;
+      return false;
+    };
+    if (!scorable(training))
+      throw ConfigError(ex.sweep.where.str() + ": sweep: the training set (" + std::to_string(training.size()) +
+                        " models) has no class with two models, so no query can be scored; choose at least 2 "
+                        "training models per class");
+    if (!scorable(test))
+      throw ConfigError(ex.sweep.where.str() + ": sweep: the test set (" + std::to_string(test.size()) +
+                        " models left after training) has no class with two models; leave at least 2 models per "
+                        "class outside the training set");
+  }
   r.stage_seconds["dataset"] = seconds_since(t);
   info("sfx: " + std::to_string(n) + " models in " + std::to_string(ds.class_names.size()) + " classes, " +
        std::to_string(ex.descriptors.size()) + " descriptors");

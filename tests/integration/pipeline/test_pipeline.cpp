@@ -499,3 +499,15 @@ TEST_CASE("models with the same file name in different folders keep their own di
     CHECK(sfx::testing::read_bytes((diagrams / (name + ".txt")).string()) == sfx::to_diagram_text(d.size_functions[k]));
   }
 }
+
+TEST_CASE("a sweep whose test set would have no class of two models is refused before any work", "[pipeline]") {
+  const sfx::testing::TempDir dir_scratch("pipeline-sweep-sizes");
+  const fs::path dir = dir_scratch.path();
+  small_classes(dir);  // four models per class
+  std::string text = experiment_text(dir);
+  const std::string training = "training: {per_class: 2, seed: 3}";
+  text.replace(text.find(training), training.size(), "training: {per_class: 3, seed: 3}");
+  CHECK_THROWS_WITH(run(text, dir), Catch::Contains("exp.yaml:12:") &&
+                                        Catch::Contains("the test set (3 models left after training) has no class with two models"));
+  CHECK_FALSE(fs::exists(dir / "out" / "diagrams"));  // nothing was computed
+}
