@@ -55,6 +55,20 @@ std::string experiment_text(const fs::path& dir, const std::string& samples = "8
          "output: {dir: " + (dir / "out").string() + ", report: false, binary_diagrams: compact}\n";
 }
 
+// `text` with its first `from` replaced by `to` (which must be there).
+std::string edited(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+// experiment_text() with its sweep line replaced by `replacement` (e.g. a descriptors: list).
+std::string without_sweep(const fs::path& dir, const std::string& replacement) {
+  const std::string text = experiment_text(dir);
+  const std::size_t sweep = text.find("sweep:");
+  return edited(text, text.substr(sweep, text.find('\n', sweep) - sweep), replacement);
+}
+
 struct Run {
   sfx::RunResult result;
   nlohmann::json json;
@@ -367,10 +381,9 @@ TEST_CASE("a plugin's own parameter check is reported at its entry in the experi
   const sfx::testing::TempDir dir_scratch("pipeline-plugin-check");
   const fs::path dir = dir_scratch.path();
   small_classes(dir);
-  std::string text = experiment_text(dir);
   const std::string distances = "distances:\n  match: matching\n";
-  text.replace(text.find(distances), distances.size(),
-               distances + "  w: {plugin: wasserstein, params: {internal_p: 0.5}}\n");
+  const std::string text =
+      edited(experiment_text(dir), distances, distances + "  w: {plugin: wasserstein, params: {internal_p: 0.5}}\n");
   CHECK_THROWS_WITH(run(text, dir), Catch::Contains("exp.yaml:12:") && Catch::Contains("w (plugin wasserstein)") &&
                                         Catch::Contains("internal_p") && Catch::Contains("use 0 (max-norm)"));
 }
@@ -379,15 +392,11 @@ TEST_CASE("dataset.max_faces refuses the same models whether or not their descri
   const sfx::testing::TempDir dir_scratch("pipeline-max-faces");
   const fs::path dir = dir_scratch.path();
   small_classes(dir);
-  std::string text = experiment_text(dir);
-  const std::size_t sweep = text.find("sweep:");
-  text.replace(sweep, text.find('\n', sweep) - sweep, "descriptors: [{mapping: f1, measuring: all, distance: match}]");
+  const std::string text = without_sweep(dir, "descriptors: [{mapping: f1, measuring: all, distance: match}]");
   REQUIRE(run(text, dir).result.exit_code == 0);
   // Of the twelve meshes, the four cups (30004 to 30492 triangles) and octopus 123 (30982) have
   // more than 30000 triangles.
-  std::string limited = text;
-  const std::string classes = "classes: classes.csv}";
-  limited.replace(limited.find(classes), classes.size(), "classes: classes.csv, max_faces: 30000}");
+  const std::string limited = edited(text, "classes: classes.csv}", "classes: classes.csv, max_faces: 30000}");
   const auto cached = run(limited, dir);
   CHECK(cached.result.exit_code == 3);
   REQUIRE(cached.result.failures.size() == 5);
@@ -408,10 +417,8 @@ TEST_CASE("a training set of listed models is scored whatever the dataset indice
   const sfx::testing::TempDir dir_scratch("pipeline-training-models");
   const fs::path dir = dir_scratch.path();
   small_classes(dir);
-  std::string text = experiment_text(dir);
-  const std::string training = "training: {per_class: 2, seed: 3}";
-  text.replace(text.find(training), training.size(),
-               "training: {models: [" + real_mesh(121) + ", " + real_mesh(122) + "]}");
+  const std::string text = edited(experiment_text(dir), "training: {per_class: 2, seed: 3}",
+                                  "training: {models: [" + real_mesh(121) + ", " + real_mesh(122) + "]}");
   const auto r = run(text, dir);
   REQUIRE(r.result.exit_code == 0);
   REQUIRE_FALSE(r.result.sweep.ranking.empty());
@@ -428,9 +435,7 @@ TEST_CASE("a class with a single model is reported, with the class name it proba
   const sfx::testing::TempDir dir_scratch("pipeline-single-class");
   const fs::path dir = dir_scratch.path();
   small_classes(dir, {{real_mesh(25), "Cup"}});
-  std::string text = experiment_text(dir);
-  const std::size_t sweep = text.find("sweep:");
-  text.replace(sweep, text.find('\n', sweep) - sweep, "descriptors: [{mapping: f1, measuring: area, distance: match}]");
+  const std::string text = without_sweep(dir, "descriptors: [{mapping: f1, measuring: area, distance: match}]");
   sfx::PluginRegistry registry;
   registry.add_static(&sfx::testing::register_builtin_plugins);
   auto ex = sfx::parse_experiment_text(text, (dir / "exp.yaml").string());
@@ -455,10 +460,8 @@ TEST_CASE("when every descriptor fails on every model the error gives the first 
   const sfx::testing::TempDir dir_scratch("pipeline-all-fail");
   const fs::path dir = dir_scratch.path();
   small_classes(dir);
-  std::string text = experiment_text(dir);
-  const std::size_t sweep = text.find("sweep:");
-  text.replace(sweep, text.find('\n', sweep) - sweep,
-               "skeleton: {levels: [1e9]}\ndescriptors: [{mapping: f1, measuring: area, distance: match}]");
+  const std::string text =
+      without_sweep(dir, "skeleton: {levels: [1e9]}\ndescriptors: [{mapping: f1, measuring: area, distance: match}]");
   try {
     run(text, dir);
     FAIL("the run went through");
@@ -504,9 +507,7 @@ TEST_CASE("a sweep whose test set would have no class of two models is refused b
   const sfx::testing::TempDir dir_scratch("pipeline-sweep-sizes");
   const fs::path dir = dir_scratch.path();
   small_classes(dir);  // four models per class
-  std::string text = experiment_text(dir);
-  const std::string training = "training: {per_class: 2, seed: 3}";
-  text.replace(text.find(training), training.size(), "training: {per_class: 3, seed: 3}");
+  const std::string text = edited(experiment_text(dir), "training: {per_class: 2, seed: 3}", "training: {per_class: 3, seed: 3}");
   CHECK_THROWS_WITH(run(text, dir), Catch::Contains("exp.yaml:12:") &&
                                         Catch::Contains("the test set (3 models left after training) has no class with two models"));
   CHECK_FALSE(fs::exists(dir / "out" / "diagrams"));  // nothing was computed
