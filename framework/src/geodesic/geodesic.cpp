@@ -17,6 +17,10 @@
 
 namespace sfx {
 
+namespace {
+constexpr double kIntegralGeodesicConstantSpread = 0.02;
+}  // namespace
+
 const char* to_string(GeodesicMethod method) {
   switch (method) {
     case GeodesicMethod::heat: return "heat";
@@ -187,11 +191,13 @@ ScalarField integral_geodesic_distance(const GeodesicSolver& solver, std::size_t
   for (std::size_t i = 0; i < basis.size(); ++i)
     for (std::size_t v = 0; v < n; ++v) f.values[v] += g[i][v] * cell_area[i];
 
-  // A spread at rounding level (a regular octahedron, every vertex alike) is a constant field:
-  // rescaled to [0, 1] it would turn summation-order noise into levels and graph nodes.
+  // A spread within the discretization's own error is a constant field: rescaled to [0, 1] it
+  // would turn noise into levels and graph nodes, different in every pose. On a sphere, where f3
+  // is constant, the 48-sample estimate varies by 0.6% of its largest value; the least varied
+  // SHREC 2007 mesh (334, a bearing) spreads 12.6%. Below 2% counts as constant.
   const auto [lo, hi] = std::minmax_element(f.values.begin(), f.values.end());
   const double min = *lo, range = *hi - *lo;
-  const bool constant = !(range > 1e-12 * std::max(std::abs(*lo), std::abs(*hi)));
+  const bool constant = !(range > kIntegralGeodesicConstantSpread * std::max(std::abs(*lo), std::abs(*hi)));
   for (double& x : f.values) x = constant ? 0.0 : (x - min) / range;
   return f;
 }

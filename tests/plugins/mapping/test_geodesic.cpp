@@ -308,6 +308,22 @@ TEST_CASE("integral geodesic distance of a shape whose vertices are all alike is
   CHECK(*std::max_element(g.values.begin(), g.values.end()) == 1.0);
 }
 
+TEST_CASE("integral geodesic distance of a sphere is constant in every pose, not its discretization noise",
+          "[geodesic][f3]") {
+  // The 48-sample estimate varies by ~0.6% over a sphere; rescaled to [0, 1] that noise gave G^f
+  // 69 nodes in one pose and 233 in another.
+  const TriangleMesh sphere = sfx::testing::icosphere(4);
+  TriangleMesh turned = sphere;
+  for (Vec3& p : turned.vertices) p = Vec3{0.6 * p.x - 0.8 * p.z, p.y, 0.8 * p.x + 0.6 * p.z} * 3.7 + Vec3{1, 2, 3};
+  for (const TriangleMesh* mesh : {&sphere, static_cast<const TriangleMesh*>(&turned)}) {
+    const ScalarField f = integral_geodesic_distance(sfx::testing::normalize_copy(*mesh), 48, GeodesicMethod::heat);
+    CHECK(*std::max_element(f.values.begin(), f.values.end()) == 0.0);
+  }
+  // A capsule twice as long as wide is far from constant and still spans [0, 1].
+  const ScalarField g = integral_geodesic_distance(sfx::testing::normalize_copy(sfx::testing::capsule(0.5, 1.0)), 48, GeodesicMethod::heat);
+  CHECK(*std::max_element(g.values.begin(), g.values.end()) == 1.0);
+}
+
 TEST_CASE("integral geodesic distance converges as the samples grow", "[geodesic][f3]") {
   const TriangleMesh star = sfx::testing::renormalize(sfx::testing::deformed(sfx::testing::star(4, 0.07)));
   const ScalarField ref = integral_geodesic_distance(star, 256, GeodesicMethod::heat);
