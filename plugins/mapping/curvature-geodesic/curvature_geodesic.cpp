@@ -31,7 +31,7 @@ class CurvatureGeodesic final : public MappingFunction {
 
 SFX_PLUGIN_LIBRARY(curvature_geodesic, "1.0.0") {
   registrar.add(sfx::make_mapping_plugin<CurvatureGeodesic>({
-      "curvature-geodesic", "1.0.0",
+      "curvature-geodesic", "1.1.0",  // 1.1.0: ties kept in the intrinsic triangulation
       "minus the geodesic distance from the nearest protrusion tip (paper 4.2, f4)",
       "f4(v) = -min_i g(v, p_i), g the geodesic distance, {p_i} the tips of the protrusions at "
       "scale r = `scale` (the mesh is normalized into the unit sphere, so r is a fraction of the "
@@ -56,6 +56,6 @@ SFX_PLUGIN_LIBRARY(curvature_geodesic, "1.0.0") {
        ParamSpec::real("threshold", 0.3, 0.01, 1.0,
                        "minimum cap-likeness (1 - area / (pi r^2)) of a protrusion tip"),
        ParamSpec::choice("geodesic", "heat", geodesic_method_names(),
-                         "geodesic distance: heat (CGAL heat method, intrinsic Delaunay), exact "
+                         "geodesic distance: heat (heat method, intrinsic Delaunay), exact "
                          "(CGAL exact shortest paths; slow) or dijkstra (along edges, as in the paper)")}}));
 }

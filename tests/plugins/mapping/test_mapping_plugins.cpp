@@ -57,7 +57,7 @@ TEST_CASE("the four mapping plugins are registered with documented schemas", "[m
     REQUIRE(d != nullptr);
     CHECK(d->kind() == PluginKind::mapping);
     // Bumped when the values change (cache keys hold the version): f3 1.0.1 turns rounding-level spreads into a constant.
-    CHECK(d->version == (std::string(name) == "integral-geodesic" ? "1.0.1" : "1.0.0"));
+    CHECK(d->version == (std::string(name) == "integral-geodesic" || std::string(name) == "curvature-geodesic" ? "1.1.0" : "1.0.0"));
     CHECK_THAT(d->doc, Catch::Contains("nvariances"));
     CHECK_FALSE(d->summary.empty());
     for (const ParamSpec& p : d->params) CHECK_FALSE(p.doc.empty());

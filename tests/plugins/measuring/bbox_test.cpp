@@ -87,7 +87,7 @@ TEST_CASE("bbox-pair plugin descriptors are complete", "[measuring][plugins]") {
     INFO(name);
     const auto* d = sfx::test::find_plugin(PluginKind::measuring, name);
     REQUIRE(d != nullptr);
-    CHECK(d->version == "1.0.0");
+    CHECK(d->version == "1.1.0");  // 1.1.0: the box searched in the principal frame
     CHECK(d->doc.find("nvarian") != std::string::npos);
     CHECK(d->params.empty());
   }
