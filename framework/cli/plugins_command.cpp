@@ -42,9 +42,7 @@ void print_text(const RegisteredPlugin& p) {
             << "    library: " << p.library_path << "\n";
   for (const auto& s : d.params) {
     std::cout << "    - " << s.name << " (" << to_string(s.type) << ", default " << format_param_value(s.default_value);
-    if (s.min || s.max)
-      std::cout << ", range [" << (s.min ? format_param_value(*s.min) : "-inf") << ", "
-                << (s.max ? format_param_value(*s.max) : "inf") << "]";
+    if (s.min || s.max) std::cout << ", range " << format_param_range(s);
     if (!s.choices.empty()) {
       std::cout << ", one of";
       for (const auto& c : s.choices) std::cout << " " << c;

@@ -49,9 +49,7 @@ std::string command_help(const std::string& command) {
     // One parameter: name (type, default, range or choices)  doc
     auto describe = [](const ParamSpec& p) {
       std::string line = "      " + p.name + " (" + to_string(p.type) + ", default " + format_param_value(p.default_value);
-      if (p.min || p.max)
-        line += ", range [" + (p.min ? format_param_value(*p.min) : std::string("-inf")) + ", " +
-                (p.max ? format_param_value(*p.max) : std::string("inf")) + "]";
+      if (p.min || p.max) line += ", range " + format_param_range(p);
       if (!p.choices.empty()) line += ", one of " + join_alternatives(p.choices, ", ");
       return line + ")  " + p.doc + "\n";
     };

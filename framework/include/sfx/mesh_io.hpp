@@ -93,6 +93,10 @@ std::size_t flip_zero_area_caps(TriangleMesh& mesh);
 // normalizes. Throws MeshError listing every problem.
 TriangleMesh build_mesh(const PolygonSoup& soup, const MeshLoadOptions& options = {});
 
+// Throws MeshError naming `name` when `triangles` exceeds `max_faces` (0: no limit): the
+// dataset.max_faces check of build_mesh, also applied to cached models by `sfx run`.
+void check_face_limit(const std::string& name, std::size_t triangles, std::size_t max_faces);
+
 // read_polygon_soup + build_mesh.
 TriangleMesh load_mesh(const std::string& path, const MeshLoadOptions& options = {});
 

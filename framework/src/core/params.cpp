@@ -85,6 +85,11 @@ const std::string& Params::get_string(const std::string& name) const {
   wrong_type(name, "get_string", v);
 }
 
+std::string format_param_range(const ParamSpec& spec) {
+  return "[" + (spec.min ? format_param_value(*spec.min) : std::string("-inf")) + ", " +
+         (spec.max ? format_param_value(*spec.max) : std::string("inf")) + "]";
+}
+
 std::string format_param_value(const ParamValue& value) {
   struct Visitor {
     std::string operator()(bool b) const { return b ? "true" : "false"; }

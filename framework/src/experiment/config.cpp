@@ -689,9 +689,8 @@ Params resolve_params_of(const std::vector<ParamSpec>& schema, const std::vector
     const std::string& s = rp.text;
     auto range_check = [&](double v) {
       if ((spec.min && v < *spec.min) || (spec.max && v > *spec.max)) {
-        std::string range = "[" + (spec.min ? format_param_value(*spec.min) : std::string("-inf")) + ", " +
-                            (spec.max ? format_param_value(*spec.max) : std::string("inf")) + "]";
-        throw ConfigError(here + ", parameter '" + spec.name + "': expected a value in " + range + ", found " + s);
+        throw ConfigError(here + ", parameter '" + spec.name + "': expected a value in " + format_param_range(spec) +
+                          ", found " + s);
       }
     };
     switch (spec.type) {

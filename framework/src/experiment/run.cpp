@@ -523,13 +523,14 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
             std::size_t count = 0;
             if (!faces || std::from_chars(faces->data(), faces->data() + faces->size(), count).ec != std::errc()) {
               all_cached = false;
-            } else if (ex.dataset.max_faces != 0 && count > ex.dataset.max_faces) {
-              fail(i, variant ? "variant" : "load", variant ? variant->name : "",
-                   model.path + ": " + std::to_string(count) + " triangles exceed the limit of " +
-                       std::to_string(ex.dataset.max_faces) +
-                       " (dataset.max_faces in an experiment); simplify the mesh or raise the limit");
-              progress.tick();
-              continue;
+            } else {
+              try {
+                check_face_limit(model.path, count, ex.dataset.max_faces);
+              } catch (const MeshError& e) {
+                fail(i, variant ? "variant" : "load", variant ? variant->name : "", e.what());
+                progress.tick();
+                continue;
+              }
             }
           }
           if (all_cached) {

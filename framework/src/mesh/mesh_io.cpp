@@ -168,15 +168,19 @@ PolygonSoup read_polygon_soup(const std::string& path, const MeshLoadOptions& op
   return parse_content(read_content(path), format, path, detail::read_limits(options));
 }
 
+void check_face_limit(const std::string& name, std::size_t triangles, std::size_t max_faces) {
+  if (max_faces != 0 && triangles > max_faces)
+    throw MeshError(name + ": " + std::to_string(triangles) + " triangles exceed the limit of " +
+                    std::to_string(max_faces) + " (dataset.max_faces in an experiment); simplify the mesh or "
+                    "raise the limit");
+}
+
 TriangleMesh build_mesh(const PolygonSoup& soup, const MeshLoadOptions& options) {
   const std::string name = soup.source.empty() ? std::string("mesh") : soup.source;
   if (options.max_faces != 0) {
     std::size_t triangles = 0;
     for (const auto& f : soup.faces) triangles += f.size() > 2 ? f.size() - 2 : 1;
-    if (triangles > options.max_faces)
-      throw MeshError(name + ": " + std::to_string(triangles) + " triangles exceed the limit of " +
-                      std::to_string(options.max_faces) + " (dataset.max_faces in an experiment); simplify the mesh or "
-                      "raise the limit");
+    check_face_limit(name, triangles, options.max_faces);
   }
   const MeshValidation check = validate_mesh(soup, options);
   // Zero-area caps are the one problem repaired here; everything else is refused with the full list.

@@ -39,8 +39,7 @@ Params complete(const PreprocessStepInfo& info, const Params& given, const std::
         throw ConfigError(where + ": expected " + to_string(spec.type));
       const double v = real ? *real : static_cast<double>(*integer);
       if (!std::isfinite(v) || (spec.min && v < *spec.min) || (spec.max && v > *spec.max))
-        throw ConfigError(where + ": outside [" + (spec.min ? format_param_value(*spec.min) : std::string("-inf")) +
-                          ", " + (spec.max ? format_param_value(*spec.max) : std::string("inf")) + "]");
+        throw ConfigError(where + ": outside " + format_param_range(spec));
     } else if (spec.type == ParamType::choice) {
       const std::string* choice = std::get_if<std::string>(&value);
       if (!choice || std::find(spec.choices.begin(), spec.choices.end(), *choice) == spec.choices.end()) {
