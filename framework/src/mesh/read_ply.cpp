@@ -206,6 +206,30 @@ std::string canonical_header(const PlyHeader& h) {
 
 std::string record_name(const PlyElement& e, std::uint64_t i) { return e.name + " " + std::to_string(i); }
 
+bool is_index_list(const PlyElement& e, const PlyProperty& p) {
+  return e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index");
+}
+
+// Indices are checked here, where the line or byte is known: OpenMesh reads them into an int, so
+// one beyond 2^31 would reach the validation as another number, and in ASCII it also derails the
+// rest of the line.
+struct VertexCount {
+  std::uint64_t count = 0;
+  std::size_t line = 0;
+};
+
+VertexCount declared_vertices(const PlyHeader& h) {
+  for (const PlyElement& e : h.elements)
+    if (e.name == "vertex") return {e.count, e.line};
+  return {};
+}
+
+std::string index_out_of_range(const std::string& index, const VertexCount& vertices) {
+  return "vertex index " + index + " is out of range: the header declares " + std::to_string(vertices.count) +
+         " vertices (line " + std::to_string(vertices.line) + "), so indices run from 0 to " +
+         std::to_string(vertices.count == 0 ? 0 : vertices.count - 1);
+}
+
 void check_ascii_body(const std::string& content, const PlyHeader& h, const std::string& source) {
   TextScanner in(std::string_view(content).substr(h.body_offset), source, '\0');
   // Line numbers continue from the header.
@@ -214,11 +238,11 @@ void check_ascii_body(const std::string& content, const PlyHeader& h, const std:
     throw MeshError(source + ":" + std::to_string(line0 + in.line()) + ": " + what);
   };
   const std::size_t available = content.size() - h.body_offset;
+  const VertexCount vertices = declared_vertices(h);
   for (const PlyElement& e : h.elements)
     check_declared_count(e.count, 2 * std::max<std::size_t>(1, e.properties.size()), available,
                          (e.name + " elements").c_str(), source + ":" + std::to_string(e.line));
   for (const PlyElement& e : h.elements) {
-    const bool is_face = e.name == "face";
     for (std::uint64_t i = 0; i < e.count; ++i) {
       if (!in.advance_to_content())
         fail("the file ends after " + std::to_string(i) + " of the " + std::to_string(e.count) + " " + e.name +
@@ -232,7 +256,7 @@ void check_ascii_body(const std::string& content, const PlyHeader& h, const std:
             fail(record_name(e, i) + ": the list length " + quote(t) + " of '" + p.name +
                  "' is not a non-negative integer");
         }
-        const bool index = is_face && (p.name == "vertex_indices" || p.name == "vertex_index");
+        const bool index = is_index_list(e, p);
         for (std::uint64_t k = 0; k < n; ++k) {
           const std::string_view t = in.token_on_line();
           if (t.empty()) fail(record_name(e, i) + ": the line ends before property '" + p.name + "' is complete");
@@ -246,6 +270,8 @@ void check_ascii_body(const std::string& content, const PlyHeader& h, const std:
             fail(record_name(e, i) + ": " + quote(t) + " (property '" + p.name + "') is not an integer");
           if (index && value < 0)
             fail(record_name(e, i) + ": vertex index " + std::string(t) + " is negative; PLY indices are 0-based");
+          if (index && !(value < static_cast<double>(vertices.count)))
+            fail(record_name(e, i) + ": " + index_out_of_range(std::string(t), vertices));
         }
       }
       if (in.line_has_more())
@@ -269,6 +295,7 @@ void check_binary_body(const std::string& content, const PlyHeader& h, const std
   const auto* bytes = reinterpret_cast<const unsigned char*>(content.data());
   const std::size_t end = content.size();
   const bool big = h.format == PlyFormat::binary_be;
+  const VertexCount vertices = declared_vertices(h);
   std::size_t pos = h.body_offset;
   for (const PlyElement& e : h.elements) {
     std::size_t min_record = 0;
@@ -291,6 +318,18 @@ void check_binary_body(const std::string& content, const PlyHeader& h, const std
         if ((end - pos) / p.size < n)
           throw MeshError(source + ": the file ends inside " + record_name(e, i) + " (byte " + std::to_string(pos) +
                           "); the file is truncated or the header count is wrong");
+        if (is_index_list(e, p) && !p.is_float)
+          for (std::uint64_t k = 0; k < n; ++k) {
+            const std::size_t at = pos + static_cast<std::size_t>(k) * p.size;
+            bool negative = false;
+            const std::uint64_t v = read_count(bytes + at, p.size, p.is_signed, big, negative);
+            if (negative)
+              throw MeshError(source + ": " + record_name(e, i) + " (byte " + std::to_string(at) +
+                              "): a vertex index is negative; PLY indices are 0-based");
+            if (v >= vertices.count)
+              throw MeshError(source + ": " + record_name(e, i) + " (byte " + std::to_string(at) +
+                              "): " + index_out_of_range(std::to_string(v), vertices));
+          }
         pos += static_cast<std::size_t>(n) * p.size;
       }
     }

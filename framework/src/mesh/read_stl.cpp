@@ -81,10 +81,20 @@ PolygonSoup parse_binary(std::string_view content, const std::string& source, co
   const auto* bytes = reinterpret_cast<const unsigned char*>(content.data());
   const std::uint64_t n = read_u32_le(bytes + 80);
   const std::uint64_t expected = 84 + 50 * n;
-  if (content.size() != expected)
+  if (content.size() != expected) {
+    const std::uint64_t size = content.size(), records = (size - 84) / 50;
+    std::string why;
+    if (size < expected)
+      why = "the file is truncated, the count is wrong, or it is not an STL file";
+    else if ((size - 84) % 50 == 0)
+      why = "the file holds " + std::to_string(records) + " whole 50-byte triangle records, so the count (bytes "
+            "80-83) is probably wrong; rewrite it as " + std::to_string(records) + " if the data is intact";
+    else
+      why = std::to_string(size - expected) + " bytes follow the last declared triangle: the count is wrong, data "
+            "was appended, or it is not an STL file";
     throw MeshError(source + ": binary STL header declares " + std::to_string(n) + " triangles (" +
-                    std::to_string(expected) + " bytes) but the file has " + std::to_string(content.size()) +
-                    " bytes; the file is truncated or not an STL file");
+                    std::to_string(expected) + " bytes) but the file has " + std::to_string(size) + " bytes; " + why);
+  }
   check_limit(n, limits, false, source, 0, "the binary STL header declares");
   std::vector<Vec3> corners;
   corners.reserve(3 * n);

@@ -139,6 +139,13 @@ TEST_CASE("PLY syntax and structure errors", "[mesh_io][errors]") {
              Contains("longline.ply:10: vertex 0: unexpected '7' after the declared properties"));
   CHECK_THAT(error_for(dir, "negative.ply", header + vertices + "3 0 2 -1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"),
              Contains("negative.ply:14: face 0: vertex index -1 is negative"));
+  // Out-of-range indices are located here: OpenMesh reads them into an int, so 5000000000 used to
+  // reach the validation as 4294967295 and derail the rest of its line.
+  CHECK_THAT(error_for(dir, "range.ply", header + vertices + "3 0 2 1\n3 0 1 4\n3 0 3 2\n3 1 2 3\n"),
+             Contains("range.ply:15: face 1: vertex index 4 is out of range: the header declares 4 vertices "
+                      "(line 3), so indices run from 0 to 3"));
+  CHECK_THAT(error_for(dir, "range64.ply", header + vertices + "3 0 2 1\n3 0 1 3\n3 0 3 5000000000\n3 1 2 3\n"),
+             Contains("range64.ply:16: face 2: vertex index 5000000000 is out of range"));
 
   // Binary bodies: the byte layout must match the header exactly.
   const std::string binary = sfx_test::to_binary_ply(sfx_test::tetrahedron(), false);
@@ -150,6 +157,18 @@ TEST_CASE("PLY syntax and structure errors", "[mesh_io][errors]") {
   std::string huge = binary;
   huge.replace(huge.find("element face 4"), 14, "element face 9999999");
   CHECK_THAT(error_for(dir, "huge_binary.ply", huge), Contains("declares 9999999 face elements"));
+  for (const bool big : {false, true}) {
+    sfx::TriangleMesh bad = sfx_test::tetrahedron();
+    bad.triangles[2][1] = 4;
+    const std::string name = big ? "range_be.ply" : "range_le.ply";
+    const std::string body = sfx_test::to_binary_ply(bad, big);
+    // Face 2's second index: 4 faces of 13 bytes after 4 vertices of 24, then 1 + 4 bytes in.
+    const std::size_t byte = body.find("end_header\n") + 11 + 4 * 24 + 2 * 13 + 1 + 4;
+    CHECK_THAT(error_for(dir, name, body),
+               Contains(name + ": face 2 (byte " + std::to_string(byte) + "): vertex index 4 is out of range"));
+    bad.triangles[2][1] = 0xFFFFFFFFu;  // -1 as a signed int
+    CHECK_THAT(error_for(dir, name, sfx_test::to_binary_ply(bad, big)), Contains("a vertex index is negative"));
+  }
 }
 
 TEST_CASE("STL syntax and structure errors", "[mesh_io][errors]") {
@@ -170,7 +189,15 @@ TEST_CASE("STL syntax and structure errors", "[mesh_io][errors]") {
 
   const std::string binary = sfx_test::to_binary_stl(sfx_test::tetrahedron());
   CHECK_THAT(error_for(dir, "cut_binary.stl", binary.substr(0, binary.size() - 10)),
-             Contains("binary STL header declares 4 triangles (284 bytes) but the file has 274 bytes"));
+             Contains("binary STL header declares 4 triangles (284 bytes) but the file has 274 bytes") &&
+                 Contains("truncated"));
+  std::string undercount = binary;
+  undercount[80] = 3;  // 4 records follow, the count says 3
+  CHECK_THAT(error_for(dir, "undercount.stl", undercount),
+             Contains("the file holds 4 whole 50-byte triangle records, so the count (bytes 80-83) is probably "
+                      "wrong; rewrite it as 4") && !Contains("truncated"));
+  CHECK_THAT(error_for(dir, "appended.stl", binary + "tail"),
+             Contains("4 bytes follow the last declared triangle") && !Contains("truncated"));
   CHECK_THAT(error_for(dir, "tiny.stl", std::string(30, '\x01')), Contains("shorter than its 84-byte header"));
 }
 
