@@ -32,9 +32,12 @@ struct RunOptions {
 
 struct ModelFailure {
   std::string model;
-  std::string stage;        // load, mapping, skeleton, measuring, size-function
-  std::string what;         // plugin instance, when one is involved
+  std::string stage;        // load, variant, mapping, skeleton, measuring
+  std::string what;         // for messages: the instance involved ("f1", "area on f1", a variant's name)
   std::string message;
+  std::string instance;     // the failing mapping or measuring instance's id, or the variant's name
+  std::string plugin;       // that instance's plugin, when a plugin failed
+  std::string mapping;      // the mapping instance whose G^f was involved (skeleton, measuring)
 };
 
 struct DescriptorResult {

@@ -124,6 +124,7 @@ namespace {
 
 // JSON has no infinity: +inf distances are written as null with a note in the schema.
 ojson number(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
+ojson or_null(const std::string& s) { return s.empty() ? ojson(nullptr) : ojson(s); }
 
 ojson scores_json(const RetrievalScores& s) {
   ojson j;
@@ -274,7 +275,12 @@ ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<s
 
   ojson failures = ojson::array();
   for (const auto& f : r.failures)
-    failures.push_back({{"model", f.model}, {"stage", f.stage}, {"plugin", f.what}, {"message", f.message}});
+    failures.push_back({{"model", f.model},
+                        {"stage", f.stage},
+                        {"instance", or_null(f.instance)},
+                        {"plugin", or_null(f.plugin)},
+                        {"mapping", or_null(f.mapping)},
+                        {"message", f.message}});
   j["failures"] = failures;
   ojson skipped = ojson::array();
   for (const auto& d : r.skipped)

@@ -456,9 +456,10 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
   std::mutex failures_mutex;
   std::atomic<std::size_t> cached{0}, computed{0}, graphs_cached{0}, graphs_built{0};
   std::atomic<bool> stop{false};
-  auto fail = [&](std::size_t it, const std::string& stage, const std::string& what, const std::string& message) {
+  auto fail = [&](std::size_t it, const std::string& stage, const std::string& what, const std::string& message,
+                  const std::string& instance = "", const std::string& plugin = "", const std::string& mapping = "") {
     std::lock_guard<std::mutex> lock(failures_mutex);
-    r.failures.push_back({item_name(it), stage, what, message});
+    r.failures.push_back({item_name(it), stage, what, message, instance, plugin, mapping});
     log("sfx: model " + item_name(it) + " failed (" + stage + (what.empty() ? "" : ", " + what) + "): " + message);
     if (options.strict) stop = true;
   };
@@ -527,7 +528,7 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
               try {
                 check_face_limit(model.path, count, ex.dataset.max_faces);
               } catch (const MeshError& e) {
-                fail(i, variant ? "variant" : "load", variant ? variant->name : "", e.what());
+                fail(i, variant ? "variant" : "load", variant ? variant->name : "", e.what(), variant ? variant->name : "");
                 progress.tick();
                 continue;
               }
@@ -559,11 +560,12 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
           } catch (const std::bad_alloc&) {
             fail(i, variant ? "variant" : "load", variant ? variant->name : "",
                  model.path + ": out of memory while loading; the file (or its header counts) asks for more "
-                 "than this machine has; simplify or split the mesh");
+                 "than this machine has; simplify or split the mesh",
+                 variant ? variant->name : "");
             progress.tick();
             continue;
           } catch (const std::exception& e) {
-            fail(i, variant ? "variant" : "load", variant ? variant->name : "", e.what());
+            fail(i, variant ? "variant" : "load", variant ? variant->name : "", e.what(), variant ? variant->name : "");
             progress.tick();
             continue;
           }
@@ -590,10 +592,11 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
                 if (cache && ex.cache.fields) new_fields.emplace_back(fkey, encode_field(f));
               }
             } catch (const std::exception& e) {
-              fail(i, "mapping", mi.id, e.what());
+              fail(i, "mapping", mi.id, e.what(), mi.id, mi.plugin);
               continue;
             } catch (...) {  // a plugin may throw anything; it must not take the run down
-              fail(i, "mapping", mi.id, "mapping plugin '" + mi.plugin + "' threw an exception that is not a std::exception");
+              fail(i, "mapping", mi.id, "mapping plugin '" + mi.plugin + "' threw an exception that is not a std::exception",
+                   mi.id, mi.plugin);
               continue;
             }
             SkeletalGraph graph;
@@ -614,7 +617,7 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
                 graph = build_skeletal_graph(mesh, f, settings);
                 ++graphs_built;
               } catch (const std::exception& e) {
-                fail(i, "skeleton", mi.id, e.what());
+                fail(i, "skeleton", mi.id, e.what(), "", "", mi.id);
                 continue;
               }
               if (keep_graphs) {
@@ -643,10 +646,11 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
                 if (cache) new_entries.emplace_back(keys[p], encode_size_function(*sf[i][p]));
                 ++computed;
               } catch (const std::exception& e) {
-                fail(i, "measuring", si.id + " on " + mi.id, e.what());
+                fail(i, "measuring", si.id + " on " + mi.id, e.what(), si.id, si.plugin, mi.id);
               } catch (...) {
                 fail(i, "measuring", si.id + " on " + mi.id,
-                     "measuring plugin '" + si.plugin + "' threw an exception that is not a std::exception");
+                     "measuring plugin '" + si.plugin + "' threw an exception that is not a std::exception", si.id,
+                     si.plugin, mi.id);
               }
             }
           }

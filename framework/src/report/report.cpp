@@ -441,11 +441,17 @@ void PageBuilder::failures_section() {
   }
   body_ << "<p class=\"note\">" << failures->size() << (failures->size() == 1 ? " model" : " models")
         << " failed; a failed model is left out of every descriptor that needs it.</p>\n"
-        << "<table><thead><tr><th>model</th><th>stage</th><th>plugin</th><th>reason</th></tr></thead><tbody>\n";
-  for (const auto& f : *failures)
+        << "<table><thead><tr><th>model</th><th>stage</th><th>instance (plugin)</th><th>reason</th></tr></thead><tbody>\n";
+  for (const auto& f : *failures) {
+    // "area (area) on f1": the instance, its plugin, and the mapping whose G^f it measured.
+    std::string where = text_of(f, "instance");
+    if (const std::string plugin = text_of(f, "plugin"); !plugin.empty()) where += " (" + plugin + ")";
+    if (const std::string mapping = text_of(f, "mapping"); !mapping.empty())
+      where += where.empty() ? mapping : " on " + mapping;
     body_ << "<tr><td>" << html_escape(text_of(f, "model")) << "</td><td>" << html_escape(text_of(f, "stage"))
-          << "</td><td>" << html_escape(text_of(f, "plugin")) << "</td><td class=\"msg\">"
-          << html_escape(text_of(f, "message")) << "</td></tr>\n";
+          << "</td><td>" << html_escape(where) << "</td><td class=\"msg\">" << html_escape(text_of(f, "message"))
+          << "</td></tr>\n";
+  }
   body_ << "</tbody></table></section>\n";
 }
 

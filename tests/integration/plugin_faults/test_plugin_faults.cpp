@@ -166,12 +166,15 @@ TEST_CASE("faulty plugins are reported with plugin and model, the rest is comput
     CHECK(named);
     bool in_json = false;
     for (const auto& j : json["failures"]) {
-      const auto model = j["model"].get<std::string>(), plugin = j["plugin"].get<std::string>(),
-                 message = j["message"].get<std::string>();
+      const auto model = j["model"].get<std::string>(), message = j["message"].get<std::string>();
       if (model.find(f.model) == std::string::npos) continue;
       in_json = true;
       CHECK(j["stage"] == f.kind);
-      CHECK_THAT(plugin, Contains(f.instance));
+      // Instance, plugin and (for a measuring function) the mapping under it, each in its field.
+      CHECK(j["instance"] == f.instance);
+      CHECK(j["plugin"] == f.plugin);
+      if (std::string(f.kind) == "measuring") CHECK(j["mapping"] == "bary");
+      else CHECK(j["mapping"].is_null());
       CHECK_THAT(message, Contains(std::string("'") + f.plugin + "'"));
     }
     CHECK(in_json);

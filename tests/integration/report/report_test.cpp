@@ -114,6 +114,7 @@ TEST_CASE("report: header, tables and failures are escaped HTML with the run's f
   // Failures: the model, the stage and the reason.
   CHECK(html.find("<td>extra/broken.off</td><td>load</td>") != std::string::npos);
   CHECK(html.find("face 12 refers to vertex 99 of 40") != std::string::npos);
+  CHECK(html.find("<td>measuring</td><td>rmin (radius-min) on f2</td>") != std::string::npos);
   // Sweep ranking in the order of the results, the first row marked, the combined row spelled out.
   std::size_t last = 0;
   for (const auto& e : s.results.at("sweep").at("ranking")) {
@@ -356,6 +357,7 @@ TEST_CASE("report: a run in which every model failed still gives a page", "[repo
   CHECK(html.find("No distance matrix to show") != std::string::npos);
   CHECK(html.find("No size function to show.") != std::string::npos);
   CHECK(html.find("face 12 refers to vertex 99 of 40") != std::string::npos);
+  CHECK(html.find("<td>measuring</td><td>rmin (radius-min) on f2</td>") != std::string::npos);
 }
 
 TEST_CASE("report: large collections are sampled in the heatmap", "[report]") {

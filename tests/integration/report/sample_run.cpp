@@ -65,7 +65,9 @@ SampleRun make_sample_run(bool sweep, std::size_t per_class) {
   ds.models.push_back({"extra/distractor.off", "", -1});
   ds.models.push_back({"extra/broken.off", "", 0});
   const std::size_t broken = ds.models.size() - 1;
-  r.failures.push_back({ds.models[broken].name, "load", "", "extra/broken.off: face 12 refers to vertex 99 of 40"});
+  r.failures.push_back({ds.models[broken].name, "load", "", "extra/broken.off: face 12 refers to vertex 99 of 40", "", "", ""});
+  r.failures.push_back({ds.models[0].name, "measuring", "rmin on f2", "measuring plugin 'radius-min' returned NaN",
+                        "rmin", "radius-min", "f2"});
 
   std::vector<std::size_t> ok;
   for (std::size_t i = 0; i < ds.models.size(); ++i)
