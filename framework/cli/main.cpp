@@ -24,7 +24,7 @@ const char* const kUsage =
     "commands:\n"
     "  run EXPERIMENT.yaml [-j N] [--out DIR] [--quiet] [--strict] [--no-cache]\n"
     "                           run an experiment: descriptors, distances, evaluation, sweep, report\n"
-    "  plugins [--kind K] [--json] [--doc]\n"
+    "  plugins [--kind K] [--json] [--doc] [--plugin-path DIR]... [--experiment FILE]\n"
     "                           list the loaded plugins with their parameters\n"
     "  skeleton MESH --mapping NAME [--levels N] [--param k=v]... --out PREFIX\n"
     "                           write a mesh's skeletal graph (OBJ) and its regions (PLY)\n"

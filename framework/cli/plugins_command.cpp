@@ -5,7 +5,11 @@
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
+#include <sfx/error.hpp>
+#include <sfx/experiment.hpp>
 #include <sfx/registry.hpp>
+
+#include <filesystem>
 
 #include "commands.hpp"
 
@@ -53,11 +57,24 @@ void print_text(const RegisteredPlugin& p) {
 
 }  // namespace
 
+void load_plugins(PluginRegistry& registry, const std::vector<std::string>& folders) {
+  registry.load_default_paths();
+  for (const auto& dir : folders) {
+    if (!std::filesystem::is_directory(dir))
+      throw ConfigError("plugin folder '" + dir + "' is not a folder (--plugin-path or the experiment's plugin_paths)");
+    registry.load_directory(dir);
+  }
+  for (const auto& problem : registry.problems()) std::cerr << "sfx: warning: " << problem.message << "\n";
+}
+
 int plugins_command(const std::vector<std::string>& args) {
   po::options_description opts("sfx plugins options");
-  std::string kind;
+  std::string kind, experiment;
+  std::vector<std::string> folders;
   opts.add_options()("kind", po::value(&kind), "only this kind: mapping, measuring or distance")(
-      "json", "print JSON")("doc", "include each plugin's long documentation");
+      "json", "print JSON")("doc", "include each plugin's long documentation")(
+      "plugin-path", po::value(&folders), "also load the plugins in this folder")(
+      "experiment", po::value(&experiment), "also load the folders of this experiment's plugin_paths");
   po::variables_map vm;
   // No positional arguments: a stray word is an error, not silently ignored.
   po::store(po::command_line_parser(args).options(opts).positional({}).run(), vm);
@@ -74,9 +91,12 @@ int plugins_command(const std::vector<std::string>& args) {
     }
   }
 
+  if (!experiment.empty()) {
+    const Experiment ex = parse_experiment(experiment);  // paths resolved against its folder
+    folders.insert(folders.end(), ex.plugin_paths.begin(), ex.plugin_paths.end());
+  }
   PluginRegistry registry;
-  registry.load_default_paths();
-  for (const auto& problem : registry.problems()) std::cerr << "sfx: warning: " << problem.message << "\n";
+  load_plugins(registry, folders);
 
   if (vm.count("json")) {
     nlohmann::json out = nlohmann::json::array();
@@ -95,6 +115,7 @@ int plugins_command(const std::vector<std::string>& args) {
   if (shown == 0) {
     std::cerr << "sfx: no plugins found; searched:";
     for (const auto& d : PluginRegistry::default_search_paths()) std::cerr << " " << d;
+    for (const auto& d : folders) std::cerr << " " << d;
     std::cerr << "\n";
   }
   return 0;

@@ -31,11 +31,13 @@ std::string command_help(const std::string& command) {
            "exit status: 0 success, 1 failure, 2 configuration error, 3 finished with failed models or descriptors\n";
   if (command == "plugins")
     return "usage: sfx plugins [--kind mapping|measuring|distance] [--json] [--doc]\n"
+           "                   [--plugin-path DIR]... [--experiment EXPERIMENT.yaml]\n"
            "  Lists the plugins found in the built-in plugin folder and in $SFX_PLUGIN_PATH (colon-separated),\n"
-           "  with version, library file and every parameter (type, default, range or choices, doc).\n";
+           "  then in each --plugin-path folder and in the experiment's plugin_paths (as `sfx run` loads\n"
+           "  them), with version, library file and every parameter (type, default, range or choices, doc).\n";
   if (command == "skeleton")
     return "usage: sfx skeleton MESH --mapping NAME [--levels N] [--param name=value]...\n"
-           "                    [--preprocess STEP[:name=value,...]]... --out PREFIX\n"
+           "                    [--preprocess STEP[:name=value,...]]... [--plugin-path DIR]... --out PREFIX\n"
            "  Writes PREFIX.graph.obj (nodes at region barycenters, one line per arc, plus the contours) and\n"
            "  PREFIX.regions.ply (the mesh coloured by region), to open in any mesh viewer.\n";
   if (command == "preprocess")

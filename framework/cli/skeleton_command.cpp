@@ -18,8 +18,8 @@ int skeleton_command(const std::vector<std::string>& args) {
   po::options_description opts("sfx skeleton options");
   std::string mesh_path, mapping, out;
   int levels = 15;
-  std::vector<std::string> params, preprocess;
-  opts.add_options()("preprocess", po::value(&preprocess), "step")("mesh", po::value(&mesh_path), "mesh file")("mapping", po::value(&mapping), "mapping plugin")(
+  std::vector<std::string> params, preprocess, folders;
+  opts.add_options()("plugin-path", po::value(&folders), "plugin folder")("preprocess", po::value(&preprocess), "step")("mesh", po::value(&mesh_path), "mesh file")("mapping", po::value(&mapping), "mapping plugin")(
       "levels", po::value(&levels), "levels")("param", po::value(&params), "name=value")("out", po::value(&out), "prefix");
   po::positional_options_description pos;
   pos.add("mesh", 1);
@@ -36,7 +36,7 @@ int skeleton_command(const std::vector<std::string>& args) {
     return 2;
   }
   PluginRegistry registry;
-  registry.load_default_paths();
+  load_plugins(registry, folders);
   const RegisteredPlugin& plugin = registry.get(PluginKind::mapping, mapping);
   std::vector<RawParam> raw;
   for (const auto& p : params) {

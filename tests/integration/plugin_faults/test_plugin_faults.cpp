@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -322,5 +323,57 @@ TEST_CASE("a rebuilt plugin library is not served the old build's cached results
   CHECK(counts() == std::make_pair(12, 0));
   std::ofstream(lib.string(), std::ios::app | std::ios::binary) << '\0';  // new bytes, same code
   CHECK(counts() == std::make_pair(6, 6));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("sfx plugins and sfx skeleton load the folders an experiment would", "[plugin_faults]") {
+  // With SFX_PLUGIN_PATH empty, the fixtures are found only through --plugin-path or the
+  // experiment's plugin_paths (relative to the experiment's folder, as `sfx run` reads them).
+  const fs::path dir = make_dataset("plugin-paths");
+  fs::create_directories(dir / "plugins");
+  fs::copy_file(fs::path(SFX_FAULT_PLUGIN_DIR) / "fault_mappings.so", dir / "plugins" / "fault_mappings.so");
+  const fs::path exp = dir / "exp.yaml";
+  std::ofstream(exp.string()) << "sfx: 1\nplugin_paths: [plugins]\ndataset: {root: data, classes: classes.csv}\n"
+                                 "mappings: {z: fault-throw}\nmeasurings: {area: area}\ndistances: {match: matching}\n"
+                                 "descriptors: [{mapping: z, measuring: area, distance: match}]\n";
+  auto sfx = [&](const std::string& args) {
+    const std::string cmd = "SFX_PLUGIN_PATH= " + std::string(SFX_EXECUTABLE) + " " + args + " > " +
+                            (dir / "stdout").string() + " 2> " + (dir / "stderr").string() + " < /dev/null";
+    const int raw = std::system(cmd.c_str());
+    return Result{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir / "stdout"), slurp(dir / "stderr"), 0};
+  };
+  auto names = [](const std::string& json) {
+    std::vector<std::string> out;
+    for (const auto& p : nlohmann::json::parse(json)) out.push_back(p["name"].get<std::string>());
+    return out;
+  };
+  auto has = [](const std::vector<std::string>& v, const char* name) {
+    return std::find(v.begin(), v.end(), name) != v.end();
+  };
+
+  const auto plain = sfx("plugins --kind mapping --json");
+  REQUIRE(plain.status == 0);
+  CHECK_FALSE(has(names(plain.out), "fault-throw"));
+  const auto by_folder = sfx("plugins --kind mapping --json --plugin-path " + (dir / "plugins").string());
+  REQUIRE(by_folder.status == 0);
+  CHECK(has(names(by_folder.out), "fault-throw"));
+  CHECK(has(names(by_folder.out), "barycenter-distance"));  // the built-in ones too
+  const auto by_experiment = sfx("plugins --kind mapping --json --experiment " + exp.string());
+  REQUIRE(by_experiment.status == 0);
+  CHECK(has(names(by_experiment.out), "fault-throw"));
+
+  const auto missing = sfx("plugins --plugin-path " + (dir / "nowhere").string());
+  CHECK(missing.status == 2);
+  CHECK_THAT(missing.err, Contains((dir / "nowhere").string() + "' is not a folder"));
+
+  // sfx skeleton finds the plugin through --plugin-path (fault-throw throws only on on_vertices).
+  const fs::path mesh = dir / "data" / "round-a.off";
+  REQUIRE(fs::exists(mesh));
+  const std::string skeleton = "skeleton " + mesh.string() + " --mapping fault-throw --levels 4 --out " +
+                               (dir / "sk").string();
+  CHECK_THAT(sfx(skeleton).err, Contains("unknown mapping") && Contains("fault-throw"));
+  const auto found = sfx(skeleton + " --plugin-path " + (dir / "plugins").string() + " --param on_vertices=1");
+  CHECK(found.status == 0);
+  CHECK(fs::exists(dir / "sk.graph.obj"));
   fs::remove_all(dir);
 }
