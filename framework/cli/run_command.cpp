@@ -151,12 +151,12 @@ int run_command(const std::vector<std::string>& args) {
     }
     if (result.sweep.enabled && !result.sweep.ranking.empty()) {
       const auto& best = result.sweep.ranking.front();
-      const auto level = std::count_if(result.sweep.ranking.begin(), result.sweep.ranking.end(),
-                                       [&](const SweepEntry& e) { return e.training_score == best.training_score; });
+      const std::size_t ties = result.sweep.selection_ties;
       std::cout << "sweep: selected " << best.descriptor << " (training " << result.sweep.criterion << " "
                 << best.training_score
-                << (level > 1 ? ", tied with " + std::to_string(level - 1) + " more: the first in experiment order"
-                              : std::string())
+                << (criterion_lower_is_better(result.sweep.criterion) ? ", lower is better" : "")
+                << (ties > 0 ? ", tied with " + std::to_string(ties) + " more: the first in experiment order"
+                             : std::string())
                 << "; test PR area " << best.test.pr_area << ")\n";
       if (!result.sweep.combined_of.empty())
         std::cout << "sweep: combined top " << result.sweep.combined_of.size() << ": test PR area "

@@ -60,7 +60,7 @@ struct SkippedDescriptor {
 
 struct SweepEntry {
   std::string descriptor;               // Descriptor::id()
-  double training_score = 0;            // the criterion on the training set
+  double training_score = 0;            // the criterion's value on the training set
   RetrievalMetrics training, test;
 };
 
@@ -68,7 +68,9 @@ struct SweepResult {
   bool enabled = false;
   std::string criterion;
   std::vector<std::size_t> training_models, test_models;  // indices into Dataset::models
-  std::vector<SweepEntry> ranking;      // best first
+  bool held_out = true;                 // false: no training set given, both sets are every model
+  std::vector<SweepEntry> ranking;      // best first; ties in experiment order
+  std::size_t selection_ties = 0;       // descriptors after the first with the same training score
   std::vector<std::string> combined_of; // descriptors merged by `combine`
   std::vector<double> combined_weights;
   RetrievalMetrics combined_test;
@@ -126,7 +128,12 @@ struct RunResult {
 
 RunResult run_experiment(const Experiment& experiment, const PluginRegistry& registry, const RunOptions& options);
 
-// Score used to rank descriptors in a sweep (higher is better; average_rank is negated).
+// The sweep criterion's value on a set of scores (average_rank as it is: lower is better).
 double criterion_value(const RetrievalScores& scores, const std::string& criterion);
+// Whether a lower value of the criterion is better (average_rank), else a higher one.
+bool criterion_lower_is_better(const std::string& criterion);
+// Whether a is strictly better than b under the criterion (exact comparison: scores do not depend
+// on the order of the models, so equal values are true ties).
+bool criterion_better(double a, double b, const std::string& criterion);
 
 }  // namespace sfx

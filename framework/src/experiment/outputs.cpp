@@ -320,6 +320,8 @@ ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<s
     const auto& sw = r.sweep;
     ojson sj;
     sj["criterion"] = sw.criterion;
+    sj["criterion_better"] = criterion_lower_is_better(sw.criterion) ? "lower" : "higher";
+    sj["held_out"] = sw.held_out;  // false: no training set was given, both sets are every model
     auto names = [&](const std::vector<std::size_t>& idx) {
       std::vector<std::string> out;
       for (auto i : idx) out.push_back(ds.models[i].name);
@@ -335,7 +337,14 @@ ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<s
                          {"training", scores_json(sw.ranking[k].training)},
                          {"test", scores_json(sw.ranking[k].test)}});
     sj["ranking"] = ranking;
-    if (!sw.ranking.empty()) sj["selected"] = sw.ranking.front().descriptor;
+    if (!sw.ranking.empty()) {
+      sj["selected"] = sw.ranking.front().descriptor;
+      // The descriptors with exactly the selected one's training score: the first in experiment
+      // order was taken.
+      std::vector<std::string> tied;
+      for (std::size_t k = 1; k <= sw.selection_ties; ++k) tied.push_back(sw.ranking[k].descriptor);
+      sj["selected_tied_with"] = tied;
+    }
     if (!sw.combined_of.empty())
       sj["combined"] = {{"of", sw.combined_of}, {"weights", sw.combined_weights}, {"test", scores_json(sw.combined_test)}};
     j["sweep"] = sj;

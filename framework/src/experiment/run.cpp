@@ -137,9 +137,15 @@ double criterion_value(const RetrievalScores& s, const std::string& c) {
   if (c == "st") return s.second_tier;
   if (c == "e") return s.e_measure;
   if (c == "dcg") return s.dcg;
-  if (c == "average_rank") return -s.average_rank;
+  if (c == "average_rank") return s.average_rank;
   if (c == "last_place") return s.last_place;
   throw ConfigError("unknown criterion '" + c + "'");
+}
+
+bool criterion_lower_is_better(const std::string& criterion) { return criterion == "average_rank"; }
+
+bool criterion_better(double a, double b, const std::string& criterion) {
+  return criterion_lower_is_better(criterion) ? a < b : a > b;
 }
 
 namespace {
@@ -790,6 +796,7 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
     if (sw.training_models.empty()) {
       sw.training_models = common;  // no training set given: rank on everything (stated in the report)
       sw.test_models = common;
+      sw.held_out = false;
     } else {
       std::set_difference(common.begin(), common.end(), sw.training_models.begin(), sw.training_models.end(),
                           std::back_inserter(sw.test_models));
@@ -823,8 +830,11 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
       e.training_score = criterion_value(e.training, sw.criterion);
       sw.ranking.push_back(std::move(e));
     }
-    std::stable_sort(sw.ranking.begin(), sw.ranking.end(),
-                     [](const SweepEntry& a, const SweepEntry& b) { return a.training_score > b.training_score; });
+    std::stable_sort(sw.ranking.begin(), sw.ranking.end(), [&](const SweepEntry& a, const SweepEntry& b) {
+      return criterion_better(a.training_score, b.training_score, sw.criterion);
+    });
+    for (std::size_t j = 1; j < sw.ranking.size() && sw.ranking[j].training_score == sw.ranking[0].training_score; ++j)
+      ++sw.selection_ties;
 
     // combine (beyond the paper, its §8.2): the top-k descriptors' distances, each divided by its
     // mean finite training distance, mixed with weights chosen on the training set.
@@ -876,7 +886,9 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
             q[j] = left;
             std::vector<double> w(k);
             for (std::size_t x = 0; x < k; ++x) w[x] = q[x] / 10.0;
-            const double s = criterion_value(evaluate_subset(mix(w), common_labels, train_pos, ex.evaluation), sw.criterion);
+            // Oriented so that higher is better; a new best must win by more than rounding.
+            const double value = criterion_value(evaluate_subset(mix(w), common_labels, train_pos, ex.evaluation), sw.criterion);
+            const double s = criterion_lower_is_better(sw.criterion) ? -value : value;
             if (s > best + 1e-12) best = s, best_w = w;
             return;
           }
@@ -887,9 +899,14 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
         };
         search(0, 10);
       } else {
+        // Proportional to the training score (to its inverse when lower is better).
+        auto merit = [&](std::size_t j) {
+          const double v = sw.ranking[j].training_score;
+          return std::max(1e-9, criterion_lower_is_better(sw.criterion) ? 1.0 / std::max(v, 1e-9) : v);
+        };
         double total = 0;
-        for (std::size_t j = 0; j < k; ++j) total += std::max(1e-9, sw.ranking[j].training_score);
-        for (std::size_t j = 0; j < k; ++j) best_w[j] = std::max(1e-9, sw.ranking[j].training_score) / total;
+        for (std::size_t j = 0; j < k; ++j) total += merit(j);
+        for (std::size_t j = 0; j < k; ++j) best_w[j] = merit(j) / total;
       }
       sw.combined_weights = best_w;
       sw.combined_matrix = mix(best_w);

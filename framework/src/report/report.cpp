@@ -213,9 +213,19 @@ void PageBuilder::sweep_section() {
   body_ << "<section id=\"sweep\"><h2>Sweep</h2>\n<p class=\"note\">Descriptors ranked by <b>"
         << html_escape(text_of(sw, "criterion", "?")) << "</b> on " << ntrain << " training models, then scored on "
         << html_escape(text_of(sw, "test_models", "?")) << " test models";
-  if (ntrain && text_of(sw, "test_models") == std::to_string(ntrain))
+  // Equal counts are the usual 50/50 split of small classes: only the flag says there was none.
+  if (const ojson* held_out = member(sw, "held_out"); held_out && held_out->is_boolean() && !held_out->get<bool>())
     body_ << " (no training set was given: ranked and scored on the same models)";
-  body_ << ". Selected: <b>" << html_escape(text_of(sw, "selected", "none")) << "</b>.</p>\n";
+  if (text_of(sw, "criterion_better") == "lower") body_ << "; for this criterion lower is better";
+  body_ << ". Selected: <b>" << html_escape(text_of(sw, "selected", "none")) << "</b>";
+  if (const ojson* tied = member(sw, "selected_tied_with"); tied && tied->is_array() && !tied->empty()) {
+    std::string names;
+    for (std::size_t k = 0; k < tied->size(); ++k)
+      names += (k ? ", " : "") + ((*tied)[k].is_string() ? (*tied)[k].get<std::string>() : std::string("?"));
+    body_ << ", tied on the training set with " << tied->size() << " more (" << html_escape(names)
+          << "): the first in experiment order was taken";
+  }
+  body_ << ".</p>\n";
   body_ << "<table><thead><tr><th>rank</th><th>descriptor</th><th>training score</th><th>training PR area</th>"
         << kScoreHeader << "</tr></thead><tbody>\n";
   const ojson* ranking = member(sw, "ranking");

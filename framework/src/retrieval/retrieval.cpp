@@ -251,6 +251,20 @@ struct Level {
   std::size_t num, den;
 };
 
+// The mean of one quantity over the queries, summed in increasing order of value: the result then
+// depends only on the multiset of per-query values, not on the order of the models (that of the
+// class file). Summed in query order, two orders of the same collection gave scores one ulp apart,
+// which flipped the sweep's selection between two descriptors that tie exactly.
+template <typename Value>
+double mean_of(const std::vector<const QueryMetrics*>& qs, Value value, std::vector<double>& scratch) {
+  scratch.clear();
+  for (const QueryMetrics* q : qs) scratch.push_back(value(*q));
+  std::sort(scratch.begin(), scratch.end());
+  double sum = 0;
+  for (double v : scratch) sum += v;
+  return sum / static_cast<double>(qs.size());
+}
+
 RetrievalScores average(const std::vector<const QueryMetrics*>& qs, std::size_t skipped,
                         const std::vector<std::size_t>& recall_ranks) {
   RetrievalScores s;
@@ -261,24 +275,20 @@ RetrievalScores average(const std::vector<const QueryMetrics*>& qs, std::size_t 
   s.recall_at.assign(recall_ranks.size(), 0.0);
   if (qs.empty()) return s;
 
-  for (const QueryMetrics* q : qs) {
-    s.nn += q->nn;
-    s.first_tier += q->first_tier;
-    s.second_tier += q->second_tier;
-    s.e_measure += q->e_measure;
-    s.dcg += q->dcg;
-    s.pr_area += q->pr_area;
-    s.average_rank += q->average_rank;
-    s.last_place += q->last_place;
-    for (std::size_t j = 0; j < 11; ++j) s.precision_11[j] += q->precision_11[j];
-    for (std::size_t i = 0; i < recall_ranks.size(); ++i) s.recall_at[i] += q->recall_at[i];
-  }
-  const double count = static_cast<double>(qs.size());
-  for (double* v : {&s.nn, &s.first_tier, &s.second_tier, &s.e_measure, &s.dcg, &s.pr_area,
-                    &s.average_rank, &s.last_place})
-    *v /= count;
-  for (double& v : s.precision_11) v /= count;
-  for (double& v : s.recall_at) v /= count;
+  std::vector<double> scratch;
+  scratch.reserve(qs.size());
+  s.nn = mean_of(qs, [](const QueryMetrics& q) { return q.nn; }, scratch);
+  s.first_tier = mean_of(qs, [](const QueryMetrics& q) { return q.first_tier; }, scratch);
+  s.second_tier = mean_of(qs, [](const QueryMetrics& q) { return q.second_tier; }, scratch);
+  s.e_measure = mean_of(qs, [](const QueryMetrics& q) { return q.e_measure; }, scratch);
+  s.dcg = mean_of(qs, [](const QueryMetrics& q) { return q.dcg; }, scratch);
+  s.pr_area = mean_of(qs, [](const QueryMetrics& q) { return q.pr_area; }, scratch);
+  s.average_rank = mean_of(qs, [](const QueryMetrics& q) { return q.average_rank; }, scratch);
+  s.last_place = mean_of(qs, [](const QueryMetrics& q) { return q.last_place; }, scratch);
+  for (std::size_t j = 0; j < 11; ++j)
+    s.precision_11[j] = mean_of(qs, [j](const QueryMetrics& q) { return q.precision_11[j]; }, scratch);
+  for (std::size_t i = 0; i < recall_ranks.size(); ++i)
+    s.recall_at[i] = mean_of(qs, [i](const QueryMetrics& q) { return q.recall_at[i]; }, scratch);
 
   std::vector<Level> levels;
   for (const QueryMetrics* q : qs)
@@ -294,13 +304,11 @@ RetrievalScores average(const std::vector<const QueryMetrics*>& qs, std::size_t 
       levels.end());
   s.pr_curve.reserve(levels.size());
   for (const Level& level : levels) {
-    double sum = 0;
-    for (const QueryMetrics* q : qs) {
-      const std::size_t k = (level.num * q->relevant + level.den - 1) / level.den;  // ceil
-      sum += q->precision[k - 1];
-    }
-    s.pr_curve.emplace_back(static_cast<double>(level.num) / static_cast<double>(level.den),
-                            sum / count);
+    const double mean = mean_of(qs, [&](const QueryMetrics& q) {
+      const std::size_t k = (level.num * q.relevant + level.den - 1) / level.den;  // ceil
+      return q.precision[k - 1];
+    }, scratch);
+    s.pr_curve.emplace_back(static_cast<double>(level.num) / static_cast<double>(level.den), mean);
   }
   return s;
 }

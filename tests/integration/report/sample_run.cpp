@@ -120,7 +120,9 @@ SampleRun make_sample_run(bool sweep, std::size_t per_class) {
       sw.ranking.push_back(e);
     }
     std::stable_sort(sw.ranking.begin(), sw.ranking.end(),
-                     [](const SweepEntry& a, const SweepEntry& b) { return a.training_score > b.training_score; });
+                     [&](const SweepEntry& a, const SweepEntry& b) {
+                       return criterion_better(a.training_score, b.training_score, sw.criterion);
+                     });
     sw.combined_of = {sw.ranking[0].descriptor, sw.ranking[1].descriptor};
     sw.combined_weights = {0.6, 0.4};
     const auto find = [&](const std::string& id) {

@@ -722,3 +722,48 @@ TEST_CASE("under TieRule::expected the scores do not depend on the order of the 
   const auto ai = sfx::evaluate_retrieval(c.in), bi = sfx::evaluate_retrieval(reversed.in);
   CHECK(ai.per_class[0].nn != bi.per_class[0].nn);  // the bias the expected rule removes
 }
+
+TEST_CASE("scores are bit-identical under any order of the models", "[retrieval]") {
+  // Not only close: the sweep ranks descriptors by exact score, so two orders of one collection
+  // (two class files) must give the same bits, or an exact tie is broken by rounding. Summed in
+  // query order, these collections differed in the last bit for some permutations.
+  std::mt19937 rng(2007);
+  std::uniform_int_distribution<int> level(1, 6);
+  std::size_t compared = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const std::size_t n = 12 + static_cast<std::size_t>(trial);
+    std::vector<int> labels(n);
+    for (std::size_t i = 0; i < n; ++i) labels[i] = static_cast<int>(i % 5);
+    Collection c(n, labels);
+    for (std::size_t i = 0; i < n; ++i)  // few distinct values: ties and irregular fractions
+      for (std::size_t j = i + 1; j < n; ++j) c.set(i, j, level(rng));
+    const auto base = sfx::evaluate_retrieval(c.in, {1, 3, 7});
+    for (int shuffle = 0; shuffle < 10; ++shuffle) {
+      std::vector<std::size_t> pi(n);
+      std::iota(pi.begin(), pi.end(), std::size_t{0});
+      std::shuffle(pi.begin(), pi.end(), rng);
+      std::vector<int> moved(n);
+      for (std::size_t i = 0; i < n; ++i) moved[pi[i]] = labels[i];
+      Collection p(n, moved);
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n; ++j) p.set(pi[i], pi[j], c.d[i * n + j]);
+      const auto other = sfx::evaluate_retrieval(p.in, {1, 3, 7});
+      for (const auto& [a, b] : {std::pair<const sfx::RetrievalScores*, const sfx::RetrievalScores*>{&base, &other},
+                                 {&base.per_class[0], &other.per_class[0]}}) {
+        REQUIRE(a->nn == b->nn);
+        REQUIRE(a->first_tier == b->first_tier);
+        REQUIRE(a->second_tier == b->second_tier);
+        REQUIRE(a->e_measure == b->e_measure);
+        REQUIRE(a->dcg == b->dcg);
+        REQUIRE(a->pr_area == b->pr_area);
+        REQUIRE(a->average_rank == b->average_rank);
+        REQUIRE(a->last_place == b->last_place);
+        REQUIRE(a->precision_11 == b->precision_11);
+        REQUIRE(a->recall_at == b->recall_at);
+        REQUIRE(a->pr_curve == b->pr_curve);
+      }
+      ++compared;
+    }
+  }
+  CHECK(compared == 300);
+}
