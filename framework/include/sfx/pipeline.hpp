@@ -62,6 +62,7 @@ struct SweepEntry {
   std::string descriptor;               // Descriptor::id()
   double training_score = 0;            // the criterion's value on the training set
   RetrievalMetrics training, test;
+  bool tested = true;                   // among sweep.top_k: reported on the test set
 };
 
 struct SweepResult {

@@ -521,6 +521,13 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
       if (t["models"]) {
         sw.training.mode = TrainingConfig::Mode::models;
         sw.training.models = P.names(t["models"], "sweep.training.models");
+        // A model listed twice would be two training queries, each finding the other at distance 0.
+        if (t["models"].IsSequence())
+          for (std::size_t k = 0; k < sw.training.models.size(); ++k)
+            for (std::size_t j = 0; j < k; ++j)
+              if (sw.training.models[j] == sw.training.models[k])
+                P.fail(t["models"][k], "sweep.training.models lists '" + sw.training.models[k] + "' twice (entries " +
+                                           std::to_string(j + 1) + " and " + std::to_string(k + 1) + "); name each model once");
       } else if (t["per_class"]) {
         sw.training.mode = TrainingConfig::Mode::per_class;
         sw.training.per_class = P.integer(t["per_class"], "sweep.training.per_class", 1, 1 << 20);

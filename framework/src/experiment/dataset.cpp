@@ -38,7 +38,7 @@ std::vector<std::string> csv_fields(const std::string& line, const std::string& 
     if (i < line.size() && line[i] == '"') {
       ++i;
       for (;;) {
-        if (i >= line.size()) throw DataError(where + ": a quoted field is not closed (a '\"' is missing)");
+        if (i >= line.size()) throw ConfigError(where + ": a quoted field is not closed (a '\"' is missing)");
         if (line[i] == '"') {
           if (i + 1 < line.size() && line[i + 1] == '"') {
             field += '"';
@@ -52,7 +52,7 @@ std::vector<std::string> csv_fields(const std::string& line, const std::string& 
       }
       while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
       if (i < line.size() && line[i] != ',')
-        throw DataError(where + ": unexpected text after a quoted field: '" + line.substr(i) + "'");
+        throw ConfigError(where + ": unexpected text after a quoted field: '" + line.substr(i) + "'");
     } else {
       const std::size_t comma = line.find(',', i);
       field = trim(line.substr(i, comma == std::string::npos ? std::string::npos : comma - i));
@@ -79,15 +79,15 @@ std::vector<Entry> read_csv(const std::string& file, const std::string& root) {
     if (t.empty() || t[0] == '#') continue;
     const std::vector<std::string> fields = csv_fields(t, file + ":" + std::to_string(lineno));
     if (fields.size() < 2)
-      throw DataError(file + ":" + std::to_string(lineno) + ": expected 'file,class', found '" + t + "'");
+      throw ConfigError(file + ":" + std::to_string(lineno) + ": expected 'file,class', found '" + t + "'");
     std::string name = fields[0], klass = fields[1];
     if (!header_seen) {
       header_seen = true;
       if (name == "file" && klass == "class") continue;
     }
     if (fields.size() > 2)
-      throw DataError(file + ":" + std::to_string(lineno) + ": expected two columns 'file,class', found '" + t + "'");
-    if (name.empty()) throw DataError(file + ":" + std::to_string(lineno) + ": empty file name");
+      throw ConfigError(file + ":" + std::to_string(lineno) + ": expected two columns 'file,class', found '" + t + "'");
+    if (name.empty()) throw ConfigError(file + ":" + std::to_string(lineno) + ": empty file name");
     fs::path p(name);
     if (p.is_relative()) p = fs::path(root) / p;
     out.push_back({name, p.lexically_normal().string(), klass, lineno});
@@ -113,17 +113,17 @@ std::vector<Entry> read_cla(const std::string& file, const std::string& root) {
   }
   std::size_t i = 0;
   auto next = [&](const char* what) -> std::string {
-    if (i >= tokens.size()) throw DataError(file + ": truncated .cla file: expected " + what + " after line " + std::to_string(lineno));
+    if (i >= tokens.size()) throw ConfigError(file + ": truncated .cla file: expected " + what + " after line " + std::to_string(lineno));
     return tokens[i++];
   };
   auto number = [&](const char* what) -> long {
     const std::string t = next(what);
     char* end = nullptr;
     long v = std::strtol(t.c_str(), &end, 10);
-    if (*end || v < 0) throw DataError(file + ":" + std::to_string(token_line[i - 1]) + ": expected " + what + ", found '" + t + "'");
+    if (*end || v < 0) throw ConfigError(file + ":" + std::to_string(token_line[i - 1]) + ": expected " + what + ", found '" + t + "'");
     return v;
   };
-  if (next("'PSB'") != "PSB") throw DataError(file + ":1: not a PSB .cla file (it must start with 'PSB 1')");
+  if (next("'PSB'") != "PSB") throw ConfigError(file + ":1: not a PSB .cla file (it must start with 'PSB 1')");
   number("the format version");
   const long classes = number("the number of classes");
   number("the number of models");
@@ -172,7 +172,7 @@ Dataset load_dataset(const DatasetConfig& config) {
                       " (dataset.classes" + at(config.classes_where) + ")");
   const bool cla = fs::path(config.classes).extension() == ".cla";
   std::vector<Entry> entries = cla ? read_cla(config.classes, config.root) : read_csv(config.classes, config.root);
-  if (entries.empty()) throw DataError(config.classes + ": lists no models");
+  if (entries.empty()) throw ConfigError(config.classes + ": lists no models");
 
   auto listed = [](const std::vector<std::string>& v, const std::string& s) {
     return std::find(v.begin(), v.end(), s) != v.end();
@@ -196,6 +196,15 @@ Dataset load_dataset(const DatasetConfig& config) {
                           "its classes: " + classes + ")");
       }
 
+  // A class both kept (or dropped) and turned into distractors is a contradiction: distractors won
+  // silently, and the class's queries were gone.
+  for (const auto& c : config.distractor_classes)
+    for (const auto* filter : {&config.include_classes, &config.exclude_classes})
+      if (listed(*filter, c))
+        throw ConfigError(config.classes + ": class '" + c + "' is in dataset.distractors.classes and also in dataset." +
+                          (filter == &config.include_classes ? "include_classes" : "exclude_classes") +
+                          "; a class is either queried, left out, or used as distractors: name it in one list");
+
   Dataset ds;
   ds.root = config.root;
   std::map<std::string, std::size_t> per_class;
@@ -206,13 +215,13 @@ Dataset load_dataset(const DatasetConfig& config) {
   auto describe = [](const Entry& e) { return "'" + e.name + "' (" + (e.klass.empty() ? "no class" : "class '" + e.klass + "'") + ")"; };
   for (const auto& e : entries) {
     if (auto [it, fresh] = seen_names.emplace(e.name, &e); !fresh)
-      throw DataError(line_of(e) + ": model " + describe(e) + " is listed twice; first at " + line_of(*it->second) +
+      throw ConfigError(line_of(e) + ": model " + describe(e) + " is listed twice; first at " + line_of(*it->second) +
                       " as " + describe(*it->second) + "; keep one line per model");
     boost::system::error_code canonical_ec;
     fs::path file = fs::weakly_canonical(e.path, canonical_ec);
     if (canonical_ec) file = e.path;
     if (auto [it, fresh] = seen_files.emplace(file.string(), &e); !fresh)
-      throw DataError(line_of(e) + ": model " + describe(e) + " is the same file as " + describe(*it->second) +
+      throw ConfigError(line_of(e) + ": model " + describe(e) + " is the same file as " + describe(*it->second) +
                       " at " + line_of(*it->second) + " (" + file.string() + "); keep one line per mesh");
     bool distractor = e.klass.empty();
     if (!distractor && listed(config.distractor_classes, e.klass)) {
@@ -236,7 +245,7 @@ Dataset load_dataset(const DatasetConfig& config) {
     }
     ds.models.push_back(std::move(m));
   }
-  if (ds.models.empty()) throw DataError(config.classes + ": no model is left after the class filters");
+  if (ds.models.empty()) throw ConfigError(config.classes + ": no model is left after the class filters");
   return ds;
 }
 

@@ -329,13 +329,14 @@ ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<s
     };
     sj["training_models"] = names(sw.training_models);
     sj["test_models"] = sw.test_models.size();
+    sj["top_k"] = ex.sweep.top_k;  // ranking entries beyond it have "test": null
     ojson ranking = ojson::array();
     for (std::size_t k = 0; k < sw.ranking.size(); ++k)
       ranking.push_back({{"rank", k + 1},
                          {"descriptor", sw.ranking[k].descriptor},
                          {"training_score", number(sw.ranking[k].training_score)},
                          {"training", scores_json(sw.ranking[k].training)},
-                         {"test", scores_json(sw.ranking[k].test)}});
+                         {"test", sw.ranking[k].tested ? scores_json(sw.ranking[k].test) : ojson(nullptr)}});
     sj["ranking"] = ranking;
     if (!sw.ranking.empty()) {
       sj["selected"] = sw.ranking.front().descriptor;
@@ -511,10 +512,13 @@ std::size_t write_outputs(const Experiment& ex, const RunResult& r,
     sweep << "rank,descriptor,training_score,training_" << "pr_area,test_queries,test_pr_area,test_nn,test_ft,test_st,test_e,test_dcg\n";
     for (std::size_t k = 0; k < r.sweep.ranking.size(); ++k) {
       const auto& e = r.sweep.ranking[k];
-      sweep << k + 1 << "," << csv_escape(e.descriptor) << "," << fmt(e.training_score) << ","
-            << fmt(e.training.pr_area) << "," << e.test.queries << "," << fmt(e.test.pr_area) << ","
-            << fmt(e.test.nn) << "," << fmt(e.test.first_tier) << "," << fmt(e.test.second_tier) << ","
-            << fmt(e.test.e_measure) << "," << fmt(e.test.dcg) << "\n";
+      sweep << k + 1 << "," << csv_escape(e.descriptor) << "," << fmt(e.training_score) << "," << fmt(e.training.pr_area);
+      if (e.tested)
+        sweep << "," << e.test.queries << "," << fmt(e.test.pr_area) << "," << fmt(e.test.nn) << ","
+              << fmt(e.test.first_tier) << "," << fmt(e.test.second_tier) << "," << fmt(e.test.e_measure) << ","
+              << fmt(e.test.dcg) << "\n";
+      else
+        sweep << ",,,,,,,\n";  // beyond sweep.top_k: not reported on the test set
     }
     if (!r.sweep.combined_of.empty()) {
       const auto& c = r.sweep.combined_test;

@@ -181,6 +181,25 @@ RetrievalMetrics evaluate_subset(const DistanceMatrix& full, const std::vector<i
   return m;
 }
 
+// Keeps `k` of a class's models drawn with `seed` (all if it has no more). Each class draws from
+// its own generator, seeded by the seed and the class name, among its members sorted by name: the
+// sample of one class depends neither on the order of the class file nor on the other classes
+// (a class added, removed or lost to failures changes no other class's sample). Fisher-Yates with
+// our own draws: std::shuffle's sequence is not specified across libraries.
+void draw_per_class(std::vector<std::size_t>& members, const Dataset& ds, const std::string& class_name,
+                    std::uint64_t seed, std::size_t k) {
+  std::sort(members.begin(), members.end(),
+            [&](std::size_t a, std::size_t b) { return ds.models[a].name < ds.models[b].name; });
+  if (k >= members.size()) return;
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a of the class name
+  for (unsigned char ch : class_name) h = (h ^ ch) * 1099511628211ull;
+  std::seed_seq sequence{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                         static_cast<std::uint32_t>(h), static_cast<std::uint32_t>(h >> 32)};
+  std::mt19937_64 rng(sequence);
+  for (std::size_t j = members.size(); j > 1; --j) std::swap(members[j - 1], members[rng() % j]);
+  members.resize(k);
+}
+
 std::vector<std::size_t> pick_training(const SweepConfig& sweep, const Dataset& ds,
                                        const std::vector<std::size_t>& candidates) {
   std::vector<std::size_t> out;
@@ -189,24 +208,18 @@ std::vector<std::size_t> pick_training(const SweepConfig& sweep, const Dataset& 
       auto it = std::find_if(candidates.begin(), candidates.end(), [&](std::size_t i) { return ds.models[i].name == name; });
       if (it == candidates.end())
         throw DataError("sweep.training.models: '" + name + "' failed (see above), so it cannot be a training model");
+      if (ds.models[*it].label < 0)
+        throw ConfigError(sweep.where.str() + ": sweep.training.models: '" + name +
+                          "' is a distractor (it has no class), so it cannot be a training query; name labelled models");
       out.push_back(*it);
     }
   } else if (sweep.training.mode == TrainingConfig::Mode::per_class) {
-    std::mt19937_64 rng(sweep.training.seed);
-    std::vector<std::size_t> classes(ds.class_names.size());
-    std::iota(classes.begin(), classes.end(), 0);
-    std::sort(classes.begin(), classes.end(),
-              [&](std::size_t a, std::size_t b) { return ds.class_names[a] < ds.class_names[b]; });
-    for (std::size_t c : classes) {
+    for (std::size_t c = 0; c < ds.class_names.size(); ++c) {
       std::vector<std::size_t> members;
       for (std::size_t i : candidates)
         if (ds.models[i].label == static_cast<int>(c)) members.push_back(i);
-      // By name first, so that the sample does not depend on the order of the class file; then
-      // Fisher-Yates with our own draws (std::shuffle's sequence is not specified across libraries).
-      std::sort(members.begin(), members.end(),
-                [&](std::size_t a, std::size_t b) { return ds.models[a].name < ds.models[b].name; });
-      for (std::size_t k = members.size(); k > 1; --k) std::swap(members[k - 1], members[rng() % k]);
-      for (std::size_t k = 0; k < std::min(sweep.training.per_class, members.size()); ++k) out.push_back(members[k]);
+      draw_per_class(members, ds, ds.class_names[c], sweep.training.seed, sweep.training.per_class);
+      out.insert(out.end(), members.begin(), members.end());
     }
   }
   std::sort(out.begin(), out.end());
@@ -218,16 +231,12 @@ std::vector<std::size_t> pick_training(const SweepConfig& sweep, const Dataset& 
 std::vector<std::size_t> pick_variant_models(const RobustnessConfig& rob, const Dataset& ds) {
   std::vector<std::size_t> out;
   if (rob.variants.empty()) return out;
-  std::mt19937_64 rng(rob.seed);
   for (std::size_t c = 0; c < ds.class_names.size(); ++c) {
     std::vector<std::size_t> members;
     for (std::size_t i = 0; i < ds.models.size(); ++i)
       if (ds.models[i].label == static_cast<int>(c)) members.push_back(i);
     if (members.size() < 2) continue;
-    if (rob.per_class > 0 && rob.per_class < members.size()) {
-      for (std::size_t k = members.size(); k > 1; --k) std::swap(members[k - 1], members[rng() % k]);
-      members.resize(rob.per_class);
-    }
+    if (rob.per_class > 0) draw_per_class(members, ds, ds.class_names[c], rob.seed, rob.per_class);
     out.insert(out.end(), members.begin(), members.end());
   }
   std::sort(out.begin(), out.end());
@@ -835,6 +844,11 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
     });
     for (std::size_t j = 1; j < sw.ranking.size() && sw.ranking[j].training_score == sw.ranking[0].training_score; ++j)
       ++sw.selection_ties;
+    // Only the top_k are reported on the test set: the rest of the ranking is training evidence.
+    for (std::size_t j = ex.sweep.top_k; j < sw.ranking.size(); ++j) {
+      sw.ranking[j].tested = false;
+      sw.ranking[j].test = RetrievalMetrics{};
+    }
 
     // combine (beyond the paper, its §8.2): the top-k descriptors' distances, each divided by its
     // mean finite training distance, mixed with weights chosen on the training set.

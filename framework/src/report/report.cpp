@@ -56,7 +56,8 @@ const char* const kScoreHeader =
     "<th>queries</th><th>PR area</th><th>NN</th><th>FT</th><th>ST</th><th>E</th><th>DCG</th>"
     "<th>avg rank</th><th>last place</th>";
 std::string score_cells(const ojson* s) {
-  std::string out = "<td class=\"num\">" + (s ? text_of(*s, "queries", "0") : std::string("0")) + "</td>";
+  if (s && s->is_null()) s = nullptr;  // not reported (a sweep entry beyond top_k): blank cells
+  std::string out = "<td class=\"num\">" + (s ? text_of(*s, "queries", "0") : std::string()) + "</td>";
   for (const char* key : {"pr_area", "nn", "ft", "st", "e", "dcg"}) out += cell(number_of(s, key), 3);
   out += cell(number_of(s, "average_rank"), 1);
   out += cell(number_of(s, "last_place"), 3);

@@ -301,6 +301,109 @@ TEST_CASE("scores and the training sample do not depend on the order of the clas
   }
 }
 
+TEST_CASE("a class's training sample does not depend on the other classes", "[cli]") {
+  // Each class draws from its own generator (seed, class name): adding a class, or losing one to
+  // failures, leaves the other classes' samples as they were.
+  const sfx::testing::TempDir dir("cli-draws");
+  std::string two = "file,class\n", three;
+  for (const char* c : {"a", "b", "0"})  // the added class sorts first
+    for (int k = 1; k <= 6; ++k) {
+      const std::string name = std::string(c) + std::to_string(k) + ".off";
+      dir.write(name, octahedron(1.0 + 0.1 * k));
+      (std::string(c) == "0" ? three : two) += name + "," + c + "\n";
+    }
+  dir.write("two.csv", two);
+  dir.write("three.csv", two + three);
+  std::vector<std::string> samples[2];
+  for (int i = 0; i < 2; ++i) {
+    const std::string e = dir.write(
+        "e" + std::to_string(i) + ".yaml",
+        "sfx: 1\ndataset: {root: " + dir.path() + ", classes: " + (i ? "three.csv" : "two.csv") +
+            "}\nmappings: {f1: barycenter-distance}\nmeasurings: {a: area}\ndistances: {m: matching}\n"
+            "sweep: {mappings: all, measurings: all, distance: m, training: {per_class: 3, seed: 11}}\n"
+            "output: {dir: " + dir.file("out" + std::to_string(i)) + ", report: false}\n");
+    auto r = run_sfx("run --quiet " + e);
+    REQUIRE(r.status == 0);
+    std::ifstream in(dir.file("out" + std::to_string(i)) + "/results.json");
+    const nlohmann::json results = nlohmann::json::parse(in);
+    for (const auto& m : results["sweep"]["training_models"]) {
+      const std::string name = m.get<std::string>();
+      if (name[0] != '0') samples[i].push_back(name);
+    }
+    std::sort(samples[i].begin(), samples[i].end());
+  }
+  CHECK(samples[0].size() == 6);
+  CHECK(samples[0] == samples[1]);
+}
+
+TEST_CASE("a sweep reports only its top_k on the test set", "[cli]") {
+  const sfx::testing::TempDir dir("cli-topk");
+  std::string csv = "file,class\n";
+  for (const char* c : {"a", "b"})
+    for (int k = 1; k <= 4; ++k) {
+      const std::string name = std::string(c) + std::to_string(k) + ".off";
+      dir.write(name, octahedron(1.0 + 0.1 * k));
+      csv += name + "," + c + "\n";
+    }
+  dir.write("classes.csv", csv);
+  const std::string e = dir.write("e.yaml", "sfx: 1\ndataset: {root: " + dir.path() + ", classes: classes.csv}\n"
+                                            "mappings: {f1: barycenter-distance}\n"
+                                            "measurings: {a: area, r: radius-avg, m: radius-max}\n"
+                                            "distances: {m: matching}\nsweep: {mappings: all, measurings: all, "
+                                            "distance: m, training: {per_class: 2}, top_k: 2}\noutput: {dir: " +
+                                            dir.file("out") + "}\n");
+  REQUIRE(run_sfx("run --quiet " + e).status == 0);
+  std::ifstream in(dir.file("out") + "/results.json");
+  const nlohmann::json results = nlohmann::json::parse(in);
+  const auto& ranking = results["sweep"]["ranking"];
+  REQUIRE(ranking.size() == 3);
+  CHECK(ranking[0]["test"]["queries"] == 4);
+  CHECK(ranking[1]["test"]["queries"] == 4);
+  CHECK(ranking[2]["test"].is_null());
+  CHECK(ranking[2]["training"]["queries"] == 4);
+  CHECK(results["sweep"]["held_out"] == true);  // 4 and 4: equal sizes, still a held-out split
+  const std::string csv_out = slurp(dir.file("out") + "/sweep.csv");
+  CHECK_THAT(csv_out, Contains("\n3," + ranking[2]["descriptor"].get<std::string>() + ","));
+  CHECK_THAT(csv_out, Contains(",,,,,,,\n"));
+  const std::string html = slurp(dir.file("out") + "/report.html");
+  CHECK(html.find("no training set was given") == std::string::npos);
+}
+
+TEST_CASE("contradictory training and class lists are refused before any work", "[cli]") {
+  const sfx::testing::TempDir dir("cli-lists");
+  std::string csv = "file,class\n";
+  for (const char* c : {"a", "b"})
+    for (int k = 1; k <= 3; ++k) {
+      const std::string name = std::string(c) + std::to_string(k) + ".off";
+      dir.write(name, octahedron(1.0 + 0.1 * k));
+      csv += name + "," + c + "\n";
+    }
+  dir.write("x1.off", octahedron(2.0));
+  dir.write("classes.csv", csv + "x1.off,\n");
+  auto run = [&](const std::string& dataset_extra, const std::string& training) {
+    const std::string e = dir.write("e.yaml", "sfx: 1\ndataset: {root: " + dir.path() + ", classes: classes.csv" +
+                                                  dataset_extra + "}\nmappings: {f1: barycenter-distance}\n"
+                                                  "measurings: {a: area}\ndistances: {m: matching}\n"
+                                                  "sweep: {mappings: all, measurings: all, distance: m, training: " +
+                                                  training + "}\noutput: {dir: " + dir.file("out") + "}\n");
+    return run_sfx("run --quiet " + e);
+  };
+  const auto twice = run("", "{models: [a1.off, b1.off, a1.off, b2.off]}");
+  CHECK(twice.status == 2);
+  CHECK_THAT(twice.err, Contains("e.yaml:6:") && Contains("lists 'a1.off' twice (entries 1 and 3)"));
+  const auto distractor = run("", "{models: [a1.off, a2.off, x1.off]}");
+  CHECK(distractor.status == 2);
+  CHECK_THAT(distractor.err, Contains("'x1.off' is a distractor (it has no class), so it cannot be a training query"));
+  const auto both = run(", include_classes: [a, b], distractors: {classes: [b]}", "{per_class: 1}");
+  CHECK(both.status == 2);
+  CHECK_THAT(both.err, Contains("class 'b' is in dataset.distractors.classes and also in dataset.include_classes"));
+  std::ofstream(dir.file("classes.csv")) << csv << "a1.off,a\n";
+  const auto dup = run("", "{per_class: 1}");
+  CHECK(dup.status == 2);  // the class file is configuration
+  CHECK_THAT(dup.err, Contains("classes.csv:8: model 'a1.off' (class 'a') is listed twice"));
+  CHECK_FALSE(fs::exists(dir.file("out") + "/results.json"));
+}
+
 TEST_CASE("sfx skeleton writes the embedded graph and the coloured regions of a real mesh", "[cli]") {
   const sfx::testing::TempDir dir("cli-skeleton");
   const fs::path prefix = dir.file("skel");

@@ -24,7 +24,7 @@ sfx::DatasetConfig config_for(const fs::path& dir, const std::string& classes) {
 std::string error_of(const sfx::DatasetConfig& c) {
   try {
     sfx::load_dataset(c);
-  } catch (const sfx::Error& e) {  // DataError (the file's content) or ConfigError (the paths, filters)
+  } catch (const sfx::ConfigError& e) {  // the class file is configuration: its content, paths and filters
     return e.what();
   }
   return "";
