@@ -373,17 +373,19 @@ ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<s
       for (const auto& m : e.models)
         per_model.push_back({{"name", ds.models[m.model].name},
                              {"to_original", number(m.to_original)},
-                             {"nearest_same_class", number(m.nearest_same)},
-                             {"nearest_other_class", number(m.nearest_other)},
+                             {"original_nearest_same_class", number(m.nearest_same)},
+                             {"original_nearest_other_class", number(m.nearest_other)},
                              {"original_rank", m.original_rank}});
+      // No copy scored (every copy failed, or its class did): no scores, rather than zeros.
+      const bool scored = !e.models.empty();
       entries.push_back({{"variant", e.variant},
                          {"descriptor", e.descriptor},
                          {"queries", e.models.size()},
-                         {"identified", number(e.identified)},
-                         {"closer_than_class", number(e.closer_than_class)},
-                         {"mean_original_rank", number(e.mean_original_rank)},
-                         {"degraded", scores_json(e.degraded)},
-                         {"clean", scores_json(e.clean)},
+                         {"identified", scored ? number(e.identified) : ojson(nullptr)},
+                         {"closer_than_class", scored ? number(e.closer_than_class) : ojson(nullptr)},
+                         {"mean_original_rank", scored ? number(e.mean_original_rank) : ojson(nullptr)},
+                         {"degraded", scored ? scores_json(e.degraded) : ojson(nullptr)},
+                         {"clean", scored ? scores_json(e.clean) : ojson(nullptr)},
                          {"models", per_model}});
     }
     j["robustness"] = {{"variants", variants}, {"entries", entries}};
@@ -534,15 +536,21 @@ std::size_t write_outputs(const Experiment& ex, const RunResult& r,
     std::ostringstream rob, pairs;
     rob << "variant,descriptor,queries,identified,closer_than_class,mean_original_rank,clean_pr_area,degraded_pr_area,"
            "clean_nn,degraded_nn,clean_ft,degraded_ft,clean_st,degraded_st,clean_e,degraded_e,clean_dcg,degraded_dcg\n";
-    pairs << "variant,descriptor,model,to_original,nearest_same_class,nearest_other_class,original_rank\n";
+    // The two nearest distances are the original's, in the clean matrix (Table 1 compares them
+    // with to_original); original_rank is in the copy's own ranked list.
+    pairs << "variant,descriptor,model,to_original,original_nearest_same_class,original_nearest_other_class,"
+             "original_rank\n";
     for (const auto& e : r.robustness.entries) {
       const auto& c = e.clean;
       const auto& g = e.degraded;
-      rob << csv_escape(e.variant) << "," << csv_escape(e.descriptor) << "," << e.models.size() << ","
-          << fmt(e.identified) << "," << fmt(e.closer_than_class) << "," << fmt(e.mean_original_rank) << ","
-          << fmt(c.pr_area) << "," << fmt(g.pr_area) << "," << fmt(c.nn) << "," << fmt(g.nn) << ","
-          << fmt(c.first_tier) << "," << fmt(g.first_tier) << "," << fmt(c.second_tier) << "," << fmt(g.second_tier)
-          << "," << fmt(c.e_measure) << "," << fmt(g.e_measure) << "," << fmt(c.dcg) << "," << fmt(g.dcg) << "\n";
+      rob << csv_escape(e.variant) << "," << csv_escape(e.descriptor) << "," << e.models.size();
+      if (e.models.empty())
+        rob << ",,,,,,,,,,,,,,,\n";  // no copy scored: empty, not zeros
+      else
+        rob << "," << fmt(e.identified) << "," << fmt(e.closer_than_class) << "," << fmt(e.mean_original_rank) << ","
+            << fmt(c.pr_area) << "," << fmt(g.pr_area) << "," << fmt(c.nn) << "," << fmt(g.nn) << ","
+            << fmt(c.first_tier) << "," << fmt(g.first_tier) << "," << fmt(c.second_tier) << "," << fmt(g.second_tier)
+            << "," << fmt(c.e_measure) << "," << fmt(g.e_measure) << "," << fmt(c.dcg) << "," << fmt(g.dcg) << "\n";
       for (const auto& m : e.models)
         pairs << csv_escape(e.variant) << "," << csv_escape(e.descriptor) << "," << csv_escape(ds.models[m.model].name)
               << "," << fmt(m.to_original) << "," << fmt(m.nearest_same) << "," << fmt(m.nearest_other) << ","

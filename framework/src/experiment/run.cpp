@@ -435,11 +435,13 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
     for (std::size_t q : variant_sources) items.push_back({q, static_cast<int>(v)});
   const std::size_t n_items = items.size();
   // Pairs the variants need: those of the robustness descriptors.
-  std::vector<char> variant_pair(pairs.size(), 0);
+  std::vector<char> variant_pair(pairs.size(), 0), robustness_descriptor(ex.descriptors.size(), 0);
   for (std::size_t d = 0; d < ex.descriptors.size(); ++d)
     if (rob.descriptors.empty() ||
-        std::count(rob.descriptors.begin(), rob.descriptors.end(), ex.descriptors[d].id()))
+        std::count(rob.descriptors.begin(), rob.descriptors.end(), ex.descriptors[d].id())) {
       variant_pair[pair_of_descriptor[d]] = 1;
+      robustness_descriptor[d] = 1;
+    }
   auto item_name = [&](std::size_t it) {
     const Item& item = items[it];
     return ds.models[item.model].name + (item.variant < 0 ? "" : " [" + rob.variants[item.variant].name + "]");
@@ -946,7 +948,8 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
     }
     std::vector<std::size_t> rob_descriptors;
     for (std::size_t d = 0; d < ex.descriptors.size(); ++d)
-      if (variant_pair[pair_of_descriptor[d]] && r.descriptors[d].evaluated) rob_descriptors.push_back(d);
+      // The descriptors named, not every descriptor sharing their (mapping, measuring) pair.
+      if (robustness_descriptor[d] && r.descriptors[d].evaluated) rob_descriptors.push_back(d);
     std::vector<RobustnessEntry> entries(rob.variants.size() * rob_descriptors.size());
     tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
     arena.execute([&] {

@@ -369,6 +369,44 @@ TEST_CASE("a sweep reports only its top_k on the test set", "[cli]") {
   CHECK(html.find("no training set was given") == std::string::npos);
 }
 
+TEST_CASE("robustness covers the named descriptors only, and a variant without copies has no scores", "[cli]") {
+  const sfx::testing::TempDir dir("cli-robust");
+  std::string csv = "file,class\n";
+  for (const char* c : {"a", "b"})
+    for (int k = 1; k <= 3; ++k) {
+      const std::string name = std::string(c) + std::to_string(k) + ".off";
+      dir.write(name, octahedron(1.0 + 0.1 * k));
+      csv += name + "," + c + "\n";
+    }
+  dir.write("classes.csv", csv);
+  // Two descriptors share (f1, area); only the matching one is named. The soup copies are not
+  // repaired, so every one of them fails validation.
+  const std::string e = dir.write(
+      "e.yaml", "sfx: 1\ndataset: {root: " + dir.path() + ", classes: classes.csv}\n"
+                "mappings: {f1: barycenter-distance}\nmeasurings: {area: area}\n"
+                "distances: {match: matching, haus: hausdorff}\n"
+                "descriptors: [{mapping: f1, measuring: area, distance: [match, haus]}]\n"
+                "robustness:\n  descriptors: [f1/area/match]\n  variants:\n"
+                "    jitter: {degrade: [{noise: {amplitude: 1.0e-7}}]}\n"
+                "    soup: {degrade: [{flip-faces: {fraction: 0.5}}, to-soup]}\n"
+                "output: {dir: " + dir.file("out") + "}\n");
+  const auto r = run_sfx("run --quiet " + e);
+  CHECK(r.status == 3);  // the soup copies failed
+  std::ifstream in(dir.file("out") + "/results.json");
+  const nlohmann::json results = nlohmann::json::parse(in);
+  const auto& entries = results["robustness"]["entries"];
+  REQUIRE(entries.size() == 2);
+  for (const auto& entry : entries) CHECK(entry["descriptor"] == "f1/area/match");
+  const auto& jitter = entries[0]["variant"] == "jitter" ? entries[0] : entries[1];
+  const auto& soup = entries[0]["variant"] == "soup" ? entries[0] : entries[1];
+  CHECK(jitter["queries"] == 6);
+  CHECK(jitter["identified"].is_number());
+  CHECK(soup["queries"] == 0);
+  CHECK(soup["identified"].is_null());
+  CHECK(soup["clean"].is_null());
+  CHECK_THAT(slurp(dir.file("out") + "/robustness.csv"), Contains("\nsoup,f1/area/match,0,,,,"));
+}
+
 TEST_CASE("contradictory training and class lists are refused before any work", "[cli]") {
   const sfx::testing::TempDir dir("cli-lists");
   std::string csv = "file,class\n";
