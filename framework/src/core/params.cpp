@@ -86,8 +86,9 @@ const std::string& Params::get_string(const std::string& name) const {
 }
 
 std::string format_param_range(const ParamSpec& spec) {
-  return "[" + (spec.min ? format_param_value(*spec.min) : std::string("-inf")) + ", " +
-         (spec.max ? format_param_value(*spec.max) : std::string("inf")) + "]";
+  // An unbounded side is open: "[0, inf)" says that inf itself is not a value (reals are finite).
+  return (spec.min ? "[" + format_param_value(*spec.min) : std::string("(-inf")) + ", " +
+         (spec.max ? format_param_value(*spec.max) + "]" : std::string("inf)"));
 }
 
 std::string format_param_value(const ParamValue& value) {

@@ -46,6 +46,6 @@ SFX_PLUGIN_LIBRARY(wasserstein, "1.0.0") {
                             "the exponent p of the sum of costs (larger p approach the matching distance)"),
        sfx::ParamSpec::real("internal_p", 0.0, 0.0, {},
                             "ground norm L_q between cornerpoints: 0 means q = inf (the max-norm of the matching "
-                            "distance), otherwise q >= 1")},
+                            "distance; write 0, not inf), otherwise q >= 1")},
   }));
 }

@@ -65,7 +65,7 @@ Params default_params(const std::vector<ParamSpec>& schema);
 // Text form of one value, as a user would write it in YAML.
 std::string format_param_value(const ParamValue& value);
 
-// The declared range as "[min, max]" ("-inf" / "inf" for a missing bound).
+// The declared range as "[min, max]"; a missing bound is an open end: "[0, inf)", "(-inf, 1]".
 std::string format_param_range(const ParamSpec& spec);
 
 }  // namespace sfx

@@ -77,6 +77,8 @@ TEST_CASE("sfx plugins --json lists every built-in plugin with its full schema",
   REQUIRE(only.status == 0);
   CHECK(nlohmann::json::parse(only.out).size() == 3);
   CHECK(run_sfx("plugins --kind colour").status == 2);
+  // An unbounded side is shown open: inf itself is not a value a real parameter takes.
+  CHECK_THAT(run_sfx("plugins --kind distance").out, Contains("internal_p (real, default 0, range [0, inf)): "));
 }
 
 TEST_CASE("usage errors exit 2 with one clear line", "[cli]") {

@@ -377,7 +377,7 @@ TEST_CASE("every experiment file shipped in configs/ parses and resolves against
 }
 
 TEST_CASE("a plugin's own parameter check is reported at its entry in the experiment file", "[pipeline]") {
-  // The schema allows internal_p in [0, inf] (0 is the max-norm); the plugin refuses (0, 1).
+  // The schema allows internal_p in [0, inf) (0 is the max-norm); the plugin refuses (0, 1).
   const sfx::testing::TempDir dir_scratch("pipeline-plugin-check");
   const fs::path dir = dir_scratch.path();
   small_classes(dir);
