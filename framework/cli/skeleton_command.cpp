@@ -1,4 +1,5 @@
 // `sfx skeleton MESH --mapping NAME --out PREFIX`: look at one skeletal graph.
+#include <filesystem>
 #include <iostream>
 
 #include <boost/program_options.hpp>
@@ -53,7 +54,8 @@ int skeleton_command(const std::vector<std::string>& args) {
   const Params resolved = resolve_params(plugin.descriptor.params, raw, mapping, {"--param", 0, 0});
   const auto steps = preprocess_steps_from(preprocess, "--preprocess");
   PreprocessReport report;
-  TriangleMesh mesh = steps.empty() ? load_mesh(mesh_path) : load_preprocessed(mesh_path, steps, {}, &report);
+  // Also without steps, as in sfx run: a validation error then names the step that would fix it.
+  TriangleMesh mesh = load_preprocessed(mesh_path, steps, {}, &report);
   print_preprocess_report(mesh_path, report);
   auto fn = make_mapping(plugin, resolved);
   ScalarField f = fn->evaluate(mesh);
@@ -63,6 +65,12 @@ int skeleton_command(const std::vector<std::string>& args) {
   SkeletonSettings settings;
   settings.levels = levels;
   SkeletalGraph graph = build_skeletal_graph(mesh, f, settings);
+  if (const auto folder = std::filesystem::path(out).parent_path(); !folder.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec);
+    if (ec)
+      throw Error(folder.string() + ": cannot create the output folder (" + ec.message() + "); choose another --out");
+  }
   write_skeleton_obj(graph, out + ".graph.obj");
   write_region_ply(mesh, f, graph, out + ".regions.ply");
   for (const auto& w : graph.warnings) std::cerr << "sfx: warning: " << w << "\n";

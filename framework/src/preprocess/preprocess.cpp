@@ -114,8 +114,8 @@ std::string remedies(const MeshValidation& check, const std::vector<PreprocessSt
     if (!advice.empty()) out += "\n  - " + p.kind + ": " + advice;
   }
   if (out.empty()) return out;
-  return "\npreprocessing could fix this (steps in `preprocess:`, in the order orient, stitch, fill-holes, "
-         "components):" +
+  return "\npreprocessing could fix this (steps in an experiment's `preprocess:`, or `--preprocess` of sfx "
+         "skeleton and `--step` of sfx preprocess, in the order orient, stitch, fill-holes, components):" +
          out;
 }
 

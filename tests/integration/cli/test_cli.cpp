@@ -470,6 +470,17 @@ TEST_CASE("sfx skeleton writes the embedded graph and the coloured regions of a 
                         "/meshes/21.off.gz --mapping barycenter-distance --levels 1000000 --out " + prefix.string());
   CHECK(levels.status == 2);
   CHECK_THAT(levels.err, Contains("--levels 1000000 is out of range: give 1 to 10000"));
+  // A mesh with a hole: the error names the step that fixes it, as sfx run does.
+  const std::string open = dir.write("open.off", "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n");
+  auto hole = run_sfx("skeleton " + open + " --mapping barycenter-distance --out " + prefix.string());
+  CHECK(hole.status == 1);
+  CHECK_THAT(hole.err, Contains("boundary edges") && Contains("preprocessing could fix this") &&
+                           Contains("--preprocess") && Contains("fill-holes"));
+  // The output folder is made, as sfx run makes its own.
+  auto nested = run_sfx("skeleton " + std::string(SFX_DATASET_DIR) +
+                        "/meshes/21.off.gz --mapping barycenter-distance --levels 4 --out " + dir.file("new/sub/skel"));
+  CHECK(nested.status == 0);
+  CHECK(fs::exists(dir.file("new/sub/skel.graph.obj")));
 }
 
 TEST_CASE("commands refuse stray arguments and a negative seed", "[cli]") {
