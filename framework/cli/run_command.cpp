@@ -162,7 +162,8 @@ int run_command(const std::vector<std::string>& args) {
         std::cout << "sweep: combined top " << result.sweep.combined_of.size() << ": test PR area "
                   << result.sweep.combined_test.pr_area << "\n";
     }
-    std::cout << "results: " << result.out_dir << "/results.json, report: " << result.out_dir << "/report.html\n";
+    std::cout << "results: " << result.out_dir << "/results.json"
+              << (ex.output.report ? ", report: " + result.out_dir + "/report.html" : std::string()) << "\n";
   }
   return result.exit_code;
 }

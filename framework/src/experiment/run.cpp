@@ -311,8 +311,9 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
                       std::to_string(ex.limits.max_models));
   if (static_cast<double>(n) * n * ex.descriptors.size() > static_cast<double>(ex.limits.max_matrix_entries))
     throw ConfigError(ex.path + ": " + std::to_string(ex.descriptors.size()) + " descriptors over " + std::to_string(n) +
-                      " models need " + std::to_string(static_cast<double>(n) * n * ex.descriptors.size()) +
-                      " distance entries, more than limits.max_matrix_entries; narrow the experiment or raise the limit");
+                      " models need " + std::to_string(static_cast<std::uint64_t>(n) * n * ex.descriptors.size()) +
+                      " distance entries, more than limits.max_matrix_entries = " +
+                      std::to_string(ex.limits.max_matrix_entries) + "; narrow the experiment or raise the limit");
   if (ex.sweep.enabled && ex.sweep.training.mode == TrainingConfig::Mode::models)
     for (const auto& name : ex.sweep.training.models)  // before any work: a typo is a config error
       if (std::none_of(ds.models.begin(), ds.models.end(), [&](const Model& m) { return m.name == name; })) {

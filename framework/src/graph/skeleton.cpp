@@ -68,7 +68,9 @@ void check_explicit_levels(const std::vector<double>& levels, double f_min, doub
     if (!(levels[i] > f_min && levels[i] < f_max)) {
       msg.precision(17);
       msg << "is not strictly inside the range (" << f_min << ", " << f_max
-          << ") of the mapping function; levels must be non-critical values between its minimum and maximum";
+          << ") of the mapping function; explicit levels are values of f itself (not fractions of its range), "
+             "so they must lie strictly between its minimum and maximum on every mesh (f1's range differs from "
+             "mesh to mesh); give a count (levels: 15) for levels spread uniformly over each mesh's range";
       throw ConfigError(msg.str());
     }
     if (i > 0 && !(levels[i] > levels[i - 1])) {
