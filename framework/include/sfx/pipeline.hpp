@@ -121,6 +121,9 @@ struct RunResult {
   SweepResult sweep;
   RobustnessResult robustness;
   std::vector<PreprocessReport> preprocess;  // per model, what `preprocess:` changed (empty without it)
+  // Groups of models whose files hold the same bytes (SHREC 2007 has two such pairs): they are at
+  // distance 0 from each other and share their cached size functions.
+  std::vector<std::vector<std::string>> identical_models;
   std::size_t cached = 0, computed = 0; // size functions taken from / added to the cache
   std::size_t graphs_cached = 0, graphs_built = 0;  // skeletal graphs of the computed size functions
   std::map<std::string, double> stage_seconds;

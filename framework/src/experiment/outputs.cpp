@@ -271,7 +271,8 @@ ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<s
     if (i < r.preprocess.size() && !r.preprocess[i].steps.empty()) mj["preprocess"] = report_json(r.preprocess[i]);
     models.push_back(mj);
   }
-  j["dataset"] = {{"root", ds.root}, {"classes", ds.class_names}, {"models", models}};
+  j["dataset"] = {{"root", ds.root}, {"classes", ds.class_names}, {"models", models},
+                  {"identical_models", r.identical_models}};  // groups of byte-identical files
 
   ojson failures = ojson::array();
   for (const auto& f : r.failures)

@@ -471,6 +471,7 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
   std::vector<std::vector<nlohmann::json>> graph_info(n_items, std::vector<nlohmann::json>(ex.mappings.size()));
   std::vector<PreprocessReport> reports(n_items);
   std::vector<char> loaded_ok(n_items, 0);
+  std::vector<std::string> content_hash(n_items);
   std::mutex failures_mutex;
   std::atomic<std::size_t> cached{0}, computed{0}, graphs_cached{0}, graphs_built{0};
   std::atomic<bool> stop{false};
@@ -497,6 +498,7 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
           try {
             if (!fs::exists(model.path)) throw MeshError(model.path + ": file not found");
             hash = file_content_hash(model.path);
+            content_hash[i] = hash;
           } catch (const std::exception& e) {
             fail(i, "load", "", e.what());
             progress.tick();
@@ -707,6 +709,26 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
   if (options.strict && !r.failures.empty()) {
     r.exit_code = 1;
     return r;
+  }
+  {
+    // Identical files are legal (a benchmark may hold duplicates) but surprising: they find each
+    // other at distance 0, and on a cold run the second one's size functions come from the cache.
+    std::map<std::string, std::vector<std::string>> by_hash;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!content_hash[i].empty()) by_hash[content_hash[i]].push_back(ds.models[i].name);
+    for (auto& [h, names] : by_hash)
+      if (names.size() > 1) {
+        std::sort(names.begin(), names.end());
+        r.identical_models.push_back(names);
+      }
+    std::sort(r.identical_models.begin(), r.identical_models.end());
+    for (const auto& names : r.identical_models) {
+      std::string list;
+      for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
+      log("sfx: warning: " + std::to_string(names.size()) + " models have identical files (" + list +
+          "): they are at distance 0 from each other, and their size functions are computed once (so a cold "
+          "run counts some as cached); remove the copies unless the collection means to hold them");
+    }
   }
   info("sfx: size functions: " + std::to_string(r.cached) + " cached, " + std::to_string(r.computed) +
        " computed; skeletal graphs: " + std::to_string(r.graphs_cached) + " cached, " + std::to_string(r.graphs_built) +

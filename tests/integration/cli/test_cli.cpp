@@ -279,8 +279,12 @@ TEST_CASE("scores and the training sample do not depend on the order of the clas
             ", report: false}\n");
     auto r = run_sfx("run --quiet " + e);
     REQUIRE(r.status == 0);
+    // The eight files are byte-identical: said, also under --quiet, and listed.
+    CHECK_THAT(r.err, Contains("sfx: warning: 8 models have identical files (a1.off, a2.off"));
     std::ifstream in(dir.file("out" + std::to_string(i)) + "/results.json");
     results[i] = nlohmann::json::parse(in);
+    CHECK(results[i]["dataset"]["identical_models"].size() == 1);
+    CHECK(results[i]["dataset"]["identical_models"][0].size() == 8);
   }
   for (int i = 0; i < 2; ++i)
     for (const auto& d : results[i]["descriptors"]) CHECK(d["metrics"]["nn"].get<double>() == Approx(3.0 / 7));
