@@ -97,7 +97,8 @@ ojson pr_chart(const std::string& title, const std::string& subtitle, const std:
           {{"field", "precision"}, {"format", ".3f"}}}}}}};
 }
 
-ojson recall_chart(const std::vector<ChartSeries>& series, const Palette& palette, std::size_t max_ranks) {
+ojson recall_chart(const std::vector<ChartSeries>& series, const Palette& palette, std::size_t max_ranks,
+                   const std::string& scope) {
   ojson values = ojson::array();
   for (const auto& s : series) {
     const ojson* rec = member(s.scores, "recall_at");
@@ -111,7 +112,7 @@ ojson recall_chart(const std::vector<ChartSeries>& series, const Palette& palett
   ojson order = ojson::array();
   for (const auto& s : series) order.push_back(s.label);
   return {{"title", title_of("Percentage recall at N", "share of the query's class retrieved within the first N "
-                                                       "items, averaged over the queries (paper Fig. 14)")},
+                                                       "items, averaged over the queries (paper Fig. 14; " + scope + ")")},
           {"width", 720},
           {"height", 300},
           {"data", {{"values", values}}},

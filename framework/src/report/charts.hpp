@@ -39,7 +39,9 @@ ojson pr_chart(const std::string& title, const std::string& subtitle, const std:
                const Palette& palette);
 
 // Percentage recall at N (paper Fig. 14): bars grouped by N, at most `max_ranks` values of N.
-ojson recall_chart(const std::vector<ChartSeries>& series, const Palette& palette, std::size_t max_ranks);
+// `scope` names the queries ("test set", "all models") in the subtitle.
+ojson recall_chart(const std::vector<ChartSeries>& series, const Palette& palette, std::size_t max_ranks,
+                   const std::string& scope);
 
 // One bar per series of scores[key] (paper Fig. 15: key = average_rank or last_place).
 ojson score_bar_chart(const std::string& title, const std::string& subtitle, const std::string& key,

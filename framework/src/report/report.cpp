@@ -169,9 +169,14 @@ void PageBuilder::retrieval_section() {
     body_ << "<p>No descriptor was computed, so there is nothing to rank.</p></section>\n";
     return;
   }
-  body_ << "<p class=\"note\">Every labelled model is a query against all the others; curves further up and to "
-           "the right are better.";
+  body_ << "<p class=\"note\">Each chart says its queries: on <b>all models</b>, every labelled model is a query "
+           "against all the others; on the <b>test set</b>, the models the sweep did not train on are queries "
+           "against each other. Curves further up and to the right are better.";
   if (sweep_) body_ << " The thick lines are the descriptor selected by the sweep and the combined one.";
+  if (const ojson* dsj = member(results_, "dataset"))
+    if (const ojson* models = member(*dsj, "models"); models && models->is_array() && models->size() <= 33)
+      body_ << " E (the E-measure) scores the first 32 results only, so on a collection of " << models->size()
+            << " models every ranked list fits in them and E is the same for every descriptor.";
   body_ << "</p>\n<div class=\"row\">\n";
   if (sweep_ && !test_.empty()) {
     const std::string n = text_of(*sweep_, "test_models", "?");
@@ -182,10 +187,10 @@ void PageBuilder::retrieval_section() {
                                              "each descriptor over every model it has a size function for", all_,
                                              palette_));
   body_ << "</div>\n";
-  add_chart("chart-recall", detail::recall_chart(featured_, palette_, kMaxRecallRanks));
   std::string scope = sweep_ ? "test set" : "all models";
   if (!sweep_ && all_.size() > featured_.size())
     scope += "; the " + std::to_string(featured_.size()) + " best of " + std::to_string(all_.size()) + " by PR area";
+  add_chart("chart-recall", detail::recall_chart(featured_, palette_, kMaxRecallRanks, scope));
   body_ << "<div class=\"row\">\n";
   add_chart("chart-average-rank",
             detail::score_bar_chart("Average rank", "mean rank of the query's class members; lower is better (paper "
@@ -201,7 +206,8 @@ void PageBuilder::retrieval_section() {
     const ojson* metrics = member(d, "metrics");
     const ojson* per_class = metrics ? member(*metrics, "per_class") : nullptr;
     if (per_class && per_class->is_object() && !per_class->empty())
-      add_chart("chart-pr-class", detail::class_pr_chart("Precision–recall per class: " + selected_, *per_class));
+      add_chart("chart-pr-class",
+                detail::class_pr_chart("Precision–recall per class: " + selected_ + " (all models)", *per_class));
   }
   body_ << "</section>\n";
 }
@@ -619,8 +625,10 @@ std::string PageBuilder::render() {
   if (sweep_) {
     if (const ojson* ranking = member(*sweep_, "ranking"); ranking && ranking->is_array())
       for (const auto& e : *ranking) {
-        test_.push_back({text_of(e, "descriptor"), member(e, "test"), text_of(e, "rank") == "1"});
-        colour_order.push_back(test_.back().label);
+        colour_order.push_back(text_of(e, "descriptor"));
+        const ojson* test = member(e, "test");
+        if (!test || test->is_null()) continue;  // beyond sweep.top_k: not scored on the test set
+        test_.push_back({text_of(e, "descriptor"), test, text_of(e, "rank") == "1"});
       }
     if (const ojson* combined = member(*sweep_, "combined"))
       test_.push_back({"combined", member(*combined, "test"), true});
