@@ -98,8 +98,16 @@ struct RetrievalScores {
 };
 using ClassMetrics = RetrievalScores;
 
+// One scored query's numbers (QueryMetrics without its curves), to find the queries that fail.
+struct QueryScores {
+  std::size_t query = 0;  // model index in the collection
+  double nn = 0, first_tier = 0, second_tier = 0, e_measure = 0, dcg = 0, pr_area = 0;
+  double average_rank = 0, last_place = 0;
+};
+
 struct RetrievalMetrics : RetrievalScores {
   std::vector<ClassMetrics> per_class;  // indexed by class: size = largest label + 1
+  std::vector<QueryScores> per_query;   // every scored query, by model index
 };
 
 // The scores of one query (same conventions; the averages above are means of these).

@@ -450,7 +450,8 @@ std::size_t remove_leftovers(const fs::path& out, const std::set<std::string>& w
   auto drop = [&](const fs::path& p) {
     if (!written.count(p.string()) && fs::is_regular_file(p, ec) && fs::remove(p, ec)) ++removed;
   };
-  for (const char* f : {"metrics.csv", "per_class.csv", "sweep.csv", "robustness.csv", "robustness_models.csv", "report.html"})
+  for (const char* f : {"metrics.csv", "per_class.csv", "queries.csv", "sweep.csv", "robustness.csv",
+                        "robustness_models.csv", "report.html"})
     drop(out / f);
   auto sweep_folder = [&](const fs::path& dir, std::initializer_list<const char*> exts) {
     if (!fs::is_directory(dir, ec)) return;
@@ -489,7 +490,7 @@ std::size_t write_outputs(const Experiment& ex, const RunResult& r,
   const bool earlier_run = fs::is_regular_file(out / "results.json", ec);
   fs::remove(out / "results.json", ec);
   std::set<std::string> written;  // every file this run produces, for the removal of an earlier run's leftovers
-  for (const char* f : {"metrics.csv", "per_class.csv"}) written.insert((out / f).string());
+  for (const char* f : {"metrics.csv", "per_class.csv", "queries.csv"}) written.insert((out / f).string());
 
   std::ostringstream metrics, per_class;
   metrics << "descriptor,mapping,measuring,distance,models," << kMetricsHeader << "\n";
@@ -509,6 +510,20 @@ std::size_t write_outputs(const Experiment& ex, const RunResult& r,
   }
   write_file_atomic((out / "metrics.csv").string(), metrics.str());
   write_file_atomic((out / "per_class.csv").string(), per_class.str());
+  {
+    // Per query (every labelled model of each descriptor, as in metrics.csv): which queries fail.
+    std::ostringstream queries;
+    queries << "descriptor,model,class,nn,ft,st,e,dcg,pr_area,average_rank,last_place\n";
+    for (const auto& d : r.descriptors)
+      for (const auto& q : d.metrics.per_query) {
+        const Model& m = ds.models[d.models[q.query]];
+        queries << csv_escape(d.descriptor.id()) << "," << csv_escape(m.name) << ","
+                << csv_escape(ds.class_names[static_cast<std::size_t>(m.label)]) << "," << fmt(q.nn) << ","
+                << fmt(q.first_tier) << "," << fmt(q.second_tier) << "," << fmt(q.e_measure) << "," << fmt(q.dcg)
+                << "," << fmt(q.pr_area) << "," << fmt(q.average_rank) << "," << fmt(q.last_place) << "\n";
+      }
+    write_file_atomic((out / "queries.csv").string(), queries.str());
+  }
 
   if (r.sweep.enabled) {
     std::ostringstream sweep;

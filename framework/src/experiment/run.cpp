@@ -178,6 +178,7 @@ RetrievalMetrics evaluate_subset(const DistanceMatrix& full, const std::vector<i
   for (std::size_t k = 0; k < m.per_class.size() && k < present.size(); ++k)
     per_class[static_cast<std::size_t>(present[k])] = std::move(m.per_class[k]);
   m.per_class = std::move(per_class);
+  for (auto& q : m.per_query) q.query = subset[q.query];  // back to rows of `full`
   return m;
 }
 

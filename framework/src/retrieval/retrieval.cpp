@@ -386,6 +386,10 @@ RetrievalMetrics evaluate_retrieval(const RetrievalInput& input,
   metrics.per_class.reserve(classes);
   for (std::size_t c = 0; c < classes; ++c)
     metrics.per_class.push_back(average(by_class[c], skipped_in[c], ranks));
+  metrics.per_query.reserve(scored.size());
+  for (const QueryMetrics& q : scored)
+    metrics.per_query.push_back({q.query, q.nn, q.first_tier, q.second_tier, q.e_measure, q.dcg, q.pr_area,
+                                 q.average_rank, q.last_place});
   return metrics;
 }
 

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include <boost/filesystem.hpp>
@@ -373,6 +375,29 @@ TEST_CASE("a sweep reports only its top_k on the test set", "[cli]") {
   CHECK_THAT(csv_out, Contains(",,,,,,,\n"));
   const std::string html = slurp(dir.file("out") + "/report.html");
   CHECK(html.find("no training set was given") == std::string::npos);
+  // queries.csv: one row per descriptor and query; its means are metrics.csv's scores.
+  std::istringstream rows(slurp(dir.file("out") + "/queries.csv"));
+  std::string line;
+  std::getline(rows, line);
+  CHECK(line == "descriptor,model,class,nn,ft,st,e,dcg,pr_area,average_rank,last_place");
+  std::map<std::string, std::pair<double, int>> sums;
+  std::set<std::string> models;
+  while (std::getline(rows, line)) {
+    std::vector<std::string> cells;
+    std::stringstream cs(line);
+    for (std::string c; std::getline(cs, c, ',');) cells.push_back(c);
+    REQUIRE(cells.size() == 11);
+    sums[cells[0]].first += std::stod(cells[8]);
+    ++sums[cells[0]].second;
+    models.insert(cells[1]);
+  }
+  CHECK(models.size() == 8);
+  REQUIRE(sums.size() == 3);
+  for (const auto& d : results["descriptors"]) {
+    const auto& [sum, count] = sums[d["id"].get<std::string>()];
+    CHECK(count == 8);
+    CHECK(sum / count == Approx(d["metrics"]["pr_area"].get<double>()).epsilon(1e-5));
+  }
 }
 
 TEST_CASE("robustness covers the named descriptors only, and a variant without copies has no scores", "[cli]") {
