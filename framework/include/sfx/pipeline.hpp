@@ -74,7 +74,7 @@ struct SweepResult {
   std::size_t selection_ties = 0;       // descriptors after the first with the same training score
   std::vector<std::string> combined_of; // descriptors merged by `combine`
   std::vector<double> combined_weights;
-  RetrievalMetrics combined_test;
+  RetrievalMetrics combined_test, combined_training;  // the training scores chose the weights
   DistanceMatrix combined_matrix;       // over all models of the sweep
 };
 

@@ -348,7 +348,11 @@ ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<s
       sj["selected_tied_with"] = tied;
     }
     if (!sw.combined_of.empty())
-      sj["combined"] = {{"of", sw.combined_of}, {"weights", sw.combined_weights}, {"test", scores_json(sw.combined_test)}};
+      sj["combined"] = {{"of", sw.combined_of},
+                        {"weights", sw.combined_weights},
+                        {"training_score", number(criterion_value(sw.combined_training, sw.criterion))},
+                        {"training", scores_json(sw.combined_training)},
+                        {"test", scores_json(sw.combined_test)}};
     j["sweep"] = sj;
   }
   if (!ex.preprocess.empty()) j["preprocess"] = steps_json(ex.preprocess);
@@ -540,7 +544,9 @@ std::size_t write_outputs(const Experiment& ex, const RunResult& r,
     }
     if (!r.sweep.combined_of.empty()) {
       const auto& c = r.sweep.combined_test;
-      sweep << "combined,\"" << "combined(" << r.sweep.combined_of.size() << ")\",,," << c.queries << ","
+      sweep << "combined,\"" << "combined(" << r.sweep.combined_of.size() << ")\","
+            << fmt(criterion_value(r.sweep.combined_training, r.sweep.criterion)) << ","
+            << fmt(r.sweep.combined_training.pr_area) << "," << c.queries << ","
             << fmt(c.pr_area) << "," << fmt(c.nn) << "," << fmt(c.first_tier) << "," << fmt(c.second_tier) << ","
             << fmt(c.e_measure) << "," << fmt(c.dcg) << "\n";
     }

@@ -879,6 +879,9 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
     // combine (beyond the paper, its §8.2): the top-k descriptors' distances, each divided by its
     // mean finite training distance, mixed with weights chosen on the training set.
     const std::size_t k = std::min(ex.sweep.combine_top_k, sw.ranking.size());
+    if (ex.sweep.combine_top_k >= 2 && k < 2)
+      log("sfx: warning: sweep.combine asks for the top " + std::to_string(ex.sweep.combine_top_k) +
+          " descriptors, but the sweep ranks only " + std::to_string(k) + "; no combined descriptor is made");
     if (k >= 2) {
       std::vector<const DescriptorResult*> parts;
       for (std::size_t j = 0; j < k; ++j) {
@@ -951,6 +954,7 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
       sw.combined_weights = best_w;
       sw.combined_matrix = mix(best_w);
       sw.combined_test = evaluate_subset(sw.combined_matrix, common_labels, test_pos, ex.evaluation);
+      sw.combined_training = evaluate_subset(sw.combined_matrix, common_labels, train_pos, ex.evaluation);
     }
   }
   r.stage_seconds["sweep"] = seconds_since(t);

@@ -252,7 +252,8 @@ void PageBuilder::sweep_section() {
       const double wk = w && w->is_array() && k < w->size() && (*w)[k].is_number() ? (*w)[k].get<double>() : NAN;
       mix += fixed(wk, 2) + " × " + ((*of)[k].is_string() ? (*of)[k].get<std::string>() : std::string("?"));
     }
-    body_ << "<tr class=\"combined\"><td>–</td><td>combined: " << html_escape(mix) << "</td><td></td><td></td>"
+    body_ << "<tr class=\"combined\"><td>–</td><td>combined: " << html_escape(mix) << "</td>"
+          << cell(number_of(combined, "training_score"), 4) << cell(number_of(member(*combined, "training"), "pr_area"), 3)
           << score_cells(member(*combined, "test")) << "</tr>\n";
   }
   body_ << "</tbody></table>\n<p class=\"note\">Test columns: PR area, nearest neighbour, first and second tier, "

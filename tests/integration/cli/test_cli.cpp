@@ -358,7 +358,7 @@ TEST_CASE("a sweep reports only its top_k on the test set", "[cli]") {
                                             "mappings: {f1: barycenter-distance}\n"
                                             "measurings: {a: area, r: radius-avg, m: radius-max}\n"
                                             "distances: {m: matching}\nsweep: {mappings: all, measurings: all, "
-                                            "distance: m, training: {per_class: 2}, top_k: 2}\noutput: {dir: " +
+                                            "distance: m, training: {per_class: 2}, top_k: 2, combine: {top_k: 2}}\noutput: {dir: " +
                                             dir.file("out") + "}\n");
   REQUIRE(run_sfx("run --quiet " + e).status == 0);
   std::ifstream in(dir.file("out") + "/results.json");
@@ -370,6 +370,9 @@ TEST_CASE("a sweep reports only its top_k on the test set", "[cli]") {
   CHECK(ranking[2]["test"].is_null());
   CHECK(ranking[2]["training"]["queries"] == 4);
   CHECK(results["sweep"]["held_out"] == true);  // 4 and 4: equal sizes, still a held-out split
+  // The combined descriptor's training scores (which chose its weights) are reported too.
+  CHECK(results["sweep"]["combined"]["training"]["queries"] == 4);
+  CHECK(results["sweep"]["combined"]["training_score"].is_number());
   const std::string csv_out = slurp(dir.file("out") + "/sweep.csv");
   CHECK_THAT(csv_out, Contains("\n3," + ranking[2]["descriptor"].get<std::string>() + ","));
   CHECK_THAT(csv_out, Contains(",,,,,,,\n"));
@@ -398,6 +401,13 @@ TEST_CASE("a sweep reports only its top_k on the test set", "[cli]") {
     CHECK(count == 8);
     CHECK(sum / count == Approx(d["metrics"]["pr_area"].get<double>()).epsilon(1e-5));
   }
+  // combine with a single ranked pair: said, not silently skipped.
+  std::string one = slurp(e);
+  one.replace(one.find("measurings: {a: area, r: radius-avg, m: radius-max}"), 51, "measurings: {a: area}");
+  const std::string e1 = dir.write("one.yaml", one);
+  const auto single = run_sfx("run --quiet " + e1);
+  CHECK(single.status == 0);
+  CHECK_THAT(single.err, Contains("sweep.combine asks for the top 2 descriptors, but the sweep ranks only 1"));
 }
 
 TEST_CASE("robustness covers the named descriptors only, and a variant without copies has no scores", "[cli]") {
