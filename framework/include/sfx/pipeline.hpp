@@ -126,6 +126,7 @@ struct RunResult {
   std::vector<std::vector<std::string>> identical_models;
   std::size_t cached = 0, computed = 0; // size functions taken from / added to the cache
   std::size_t graphs_cached = 0, graphs_built = 0;  // skeletal graphs of the computed size functions
+  std::size_t fields_cached = 0, fields_computed = 0;  // mapping functions f of those models
   std::map<std::string, double> stage_seconds;
   std::string out_dir;
 };

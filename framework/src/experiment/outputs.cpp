@@ -398,7 +398,9 @@ ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<s
   j["cache"] = {{"cached", r.cached},
                 {"computed", r.computed},
                 {"graphs_cached", r.graphs_cached},
-                {"graphs_built", r.graphs_built}};
+                {"graphs_built", r.graphs_built},
+                {"fields_cached", r.fields_cached},
+                {"fields_computed", r.fields_computed}};
   ojson timings = ojson::object();
   for (const auto& [k, v] : r.stage_seconds) timings[k] = v;
   j["timings"] = timings;  // the only part that differs between identical runs

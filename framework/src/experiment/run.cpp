@@ -474,7 +474,8 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
   std::vector<char> loaded_ok(n_items, 0);
   std::vector<std::string> content_hash(n_items);
   std::mutex failures_mutex;
-  std::atomic<std::size_t> cached{0}, computed{0}, graphs_cached{0}, graphs_built{0};
+  std::atomic<std::size_t> cached{0}, computed{0}, graphs_cached{0}, graphs_built{0}, fields_cached{0},
+      fields_computed{0};
   std::atomic<bool> stop{false};
   auto fail = [&](std::size_t it, const std::string& stage, const std::string& what, const std::string& message,
                   const std::string& instance = "", const std::string& plugin = "", const std::string& mapping = "") {
@@ -607,7 +608,9 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
                 if (auto bytes = cache->get("field", fkey)) hit = decode_field(*bytes, mesh.vertex_count());
               if (hit) {
                 f = std::move(*hit);
+                ++fields_cached;
               } else {
+                ++fields_computed;
                 f = call_plugin("mapping", mi.plugin, [&] { return mappings[m]->evaluate_in(mesh, context); });
                 check_values(f.values, mesh.vertex_count(), "mapping plugin '" + mi.plugin + "'", "vertices");
                 if (cache && ex.cache.fields) new_fields.emplace_back(fkey, encode_field(f));
@@ -703,6 +706,8 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
   r.computed = computed;
   r.graphs_cached = graphs_cached;
   r.graphs_built = graphs_built;
+  r.fields_cached = fields_cached;
+  r.fields_computed = fields_computed;
   // Failures in a deterministic order, whatever the thread schedule.
   std::sort(r.failures.begin(), r.failures.end(), [&](const ModelFailure& a, const ModelFailure& b) {
     return std::tie(a.model, a.stage, a.what) < std::tie(b.model, b.stage, b.what);
@@ -733,7 +738,8 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
   }
   info("sfx: size functions: " + std::to_string(r.cached) + " cached, " + std::to_string(r.computed) +
        " computed; skeletal graphs: " + std::to_string(r.graphs_cached) + " cached, " + std::to_string(r.graphs_built) +
-       " built");
+       " built; mapping fields: " + std::to_string(r.fields_cached) + " cached, " + std::to_string(r.fields_computed) +
+       " computed");
 
   // ---- distance matrices and evaluation, per descriptor
   if (n > 0 && std::none_of(loaded_ok.begin(), loaded_ok.begin() + static_cast<std::ptrdiff_t>(n), [](char ok) { return ok != 0; }))

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -403,11 +404,13 @@ TEST_CASE("a sweep reports only its top_k on the test set", "[cli]") {
   }
   // combine with a single ranked pair: said, not silently skipped.
   std::string one = slurp(e);
-  one.replace(one.find("measurings: {a: area, r: radius-avg, m: radius-max}"), 51, "measurings: {a: area}");
+  one.replace(one.find("measurings: {a: area, r: radius-avg, m: radius-max}"), 51, "measurings: {q: radius-min}");
   const std::string e1 = dir.write("one.yaml", one);
-  const auto single = run_sfx("run --quiet " + e1);
+  const auto single = run_sfx("run " + e1);
   CHECK(single.status == 0);
   CHECK_THAT(single.err, Contains("sweep.combine asks for the top 2 descriptors, but the sweep ranks only 1"));
+  // A new measuring function on the same mapping and models: the fields come from the cache, counted.
+  CHECK(std::regex_search(single.err, std::regex("mapping fields: [1-8] cached, 0 computed")));
 }
 
 TEST_CASE("robustness covers the named descriptors only, and a variant without copies has no scores", "[cli]") {
