@@ -310,17 +310,29 @@ TEST_CASE("scores and the training sample do not depend on the order of the clas
   }
 }
 
+namespace {
+
+// `per_class` octahedra of growing size in each class (a1.off, a2.off, ...; the same k in two
+// classes gives byte-identical files), and their class-file rows (no header).
+std::string write_octahedra(const sfx::testing::TempDir& dir, std::initializer_list<const char*> classes, int per_class) {
+  std::string rows;
+  for (const char* c : classes)
+    for (int k = 1; k <= per_class; ++k) {
+      const std::string name = std::string(c) + std::to_string(k) + ".off";
+      dir.write(name, octahedron(1.0 + 0.1 * k));
+      rows += name + "," + c + "\n";
+    }
+  return rows;
+}
+
+}  // namespace
+
 TEST_CASE("a class's training sample does not depend on the other classes", "[cli]") {
   // Each class draws from its own generator (seed, class name): adding a class, or losing one to
   // failures, leaves the other classes' samples as they were.
   const sfx::testing::TempDir dir("cli-draws");
-  std::string two = "file,class\n", three;
-  for (const char* c : {"a", "b", "0"})  // the added class sorts first
-    for (int k = 1; k <= 6; ++k) {
-      const std::string name = std::string(c) + std::to_string(k) + ".off";
-      dir.write(name, octahedron(1.0 + 0.1 * k));
-      (std::string(c) == "0" ? three : two) += name + "," + c + "\n";
-    }
+  const std::string two = "file,class\n" + write_octahedra(dir, {"a", "b"}, 6);
+  const std::string three = write_octahedra(dir, {"0"}, 6);  // the added class sorts first
   dir.write("two.csv", two);
   dir.write("three.csv", two + three);
   std::vector<std::string> samples[2];
@@ -347,13 +359,7 @@ TEST_CASE("a class's training sample does not depend on the other classes", "[cl
 
 TEST_CASE("a sweep reports only its top_k on the test set", "[cli]") {
   const sfx::testing::TempDir dir("cli-topk");
-  std::string csv = "file,class\n";
-  for (const char* c : {"a", "b"})
-    for (int k = 1; k <= 4; ++k) {
-      const std::string name = std::string(c) + std::to_string(k) + ".off";
-      dir.write(name, octahedron(1.0 + 0.1 * k));
-      csv += name + "," + c + "\n";
-    }
+  const std::string csv = "file,class\n" + write_octahedra(dir, {"a", "b"}, 4);
   dir.write("classes.csv", csv);
   const std::string e = dir.write("e.yaml", "sfx: 1\ndataset: {root: " + dir.path() + ", classes: classes.csv}\n"
                                             "mappings: {f1: barycenter-distance}\n"
@@ -415,13 +421,7 @@ TEST_CASE("a sweep reports only its top_k on the test set", "[cli]") {
 
 TEST_CASE("robustness covers the named descriptors only, and a variant without copies has no scores", "[cli]") {
   const sfx::testing::TempDir dir("cli-robust");
-  std::string csv = "file,class\n";
-  for (const char* c : {"a", "b"})
-    for (int k = 1; k <= 3; ++k) {
-      const std::string name = std::string(c) + std::to_string(k) + ".off";
-      dir.write(name, octahedron(1.0 + 0.1 * k));
-      csv += name + "," + c + "\n";
-    }
+  const std::string csv = "file,class\n" + write_octahedra(dir, {"a", "b"}, 3);
   dir.write("classes.csv", csv);
   // Two descriptors share (f1, area); only the matching one is named. The soup copies are not
   // repaired, so every one of them fails validation.
@@ -453,13 +453,7 @@ TEST_CASE("robustness covers the named descriptors only, and a variant without c
 
 TEST_CASE("contradictory training and class lists are refused before any work", "[cli]") {
   const sfx::testing::TempDir dir("cli-lists");
-  std::string csv = "file,class\n";
-  for (const char* c : {"a", "b"})
-    for (int k = 1; k <= 3; ++k) {
-      const std::string name = std::string(c) + std::to_string(k) + ".off";
-      dir.write(name, octahedron(1.0 + 0.1 * k));
-      csv += name + "," + c + "\n";
-    }
+  const std::string csv = "file,class\n" + write_octahedra(dir, {"a", "b"}, 3);
   dir.write("x1.off", octahedron(2.0));
   dir.write("classes.csv", csv + "x1.off,\n");
   auto run = [&](const std::string& dataset_extra, const std::string& training) {
