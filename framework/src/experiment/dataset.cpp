@@ -234,7 +234,7 @@ Dataset load_dataset(const DatasetConfig& config) {
       if (config.max_per_class && per_class[e.klass] >= config.max_per_class) continue;
       ++per_class[e.klass];
     }
-    Model m{e.name, e.path, -1};
+    Model m{e.name, e.path, -1, distractor ? e.klass : std::string()};
     if (!distractor) {
       auto it = std::find(ds.class_names.begin(), ds.class_names.end(), e.klass);
       if (it == ds.class_names.end()) {

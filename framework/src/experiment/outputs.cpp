@@ -264,6 +264,7 @@ ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<s
   for (std::size_t i = 0; i < ds.models.size(); ++i) {
     const auto& m = ds.models[i];
     ojson mj = {{"name", m.name}, {"class", m.label >= 0 ? ojson(ds.class_names[m.label]) : ojson(nullptr)}};
+    if (!m.source_class.empty()) mj["distractor_of"] = m.source_class;  // its class in the class file
     ojson graphs = ojson::object();
     for (std::size_t g = 0; g < ex.mappings.size(); ++g)
       if (i < graph_info.size() && !graph_info[i][g].is_null()) graphs[ex.mappings[g].id] = graph_info[i][g];

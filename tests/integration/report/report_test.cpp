@@ -367,7 +367,7 @@ TEST_CASE("report: large collections are sampled in the heatmap", "[report]") {
   d.descriptor = {"m", "p", "dist"};
   const std::size_t n = 700;
   for (std::size_t i = 0; i < n; ++i) {
-    run.dataset.models.push_back({"m" + std::to_string(i), "", static_cast<int>(i % 2)});
+    run.dataset.models.push_back({"m" + std::to_string(i), "", static_cast<int>(i % 2), ""});
     d.models.push_back(i);
     d.size_functions.push_back({{{0.0, 1.0 + static_cast<double>(i), 1}}, {{0.0, 1}}});
   }

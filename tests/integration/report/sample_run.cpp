@@ -61,9 +61,9 @@ SampleRun make_sample_run(bool sweep, std::size_t per_class) {
   ds.class_names = {"sphere", "torus", "hand</script><b>", "chair & table"};
   for (int c = 0; c < 4; ++c)
     for (std::size_t k = 0; k < per_class; ++k)
-      ds.models.push_back({"c" + std::to_string(c) + "/m" + std::to_string(k) + ".off", "", c});
-  ds.models.push_back({"extra/distractor.off", "", -1});
-  ds.models.push_back({"extra/broken.off", "", 0});
+      ds.models.push_back({"c" + std::to_string(c) + "/m" + std::to_string(k) + ".off", "", c, ""});
+  ds.models.push_back({"extra/distractor.off", "", -1, "chair"});
+  ds.models.push_back({"extra/broken.off", "", 0, ""});
   const std::size_t broken = ds.models.size() - 1;
   r.failures.push_back({ds.models[broken].name, "load", "", "extra/broken.off: face 12 refers to vertex 99 of 40", "", "", ""});
   r.failures.push_back({ds.models[0].name, "measuring", "rmin on f2", "measuring plugin 'radius-min' returned NaN",

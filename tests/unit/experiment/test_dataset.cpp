@@ -64,7 +64,12 @@ TEST_CASE("CSV class files: order, classes, distractors, filters", "[classes]") 
   REQUIRE(mixed.models.size() == 5);  // 3 cats, d.off, the first dog as a distractor
   CHECK(mixed.models[1].name == "b.off");
   CHECK(mixed.models[1].label == -1);
+  CHECK(mixed.models[1].source_class == "dog");  // kept for the outputs
+  CHECK(mixed.models[2].source_class.empty());   // c.off, a cat
+  CHECK(mixed.models[3].source_class.empty());   // d.off has no class at all
   CHECK(mixed.class_names == std::vector<std::string>{"cat"});
+  c.include_classes = {"cat", "dog"};  // dog both queried and a distractor: refused
+  CHECK_THAT(error_of(c), Contains("class 'dog' is in dataset.distractors.classes and also in dataset.include_classes"));
   fs::remove_all(dir);
 }
 
