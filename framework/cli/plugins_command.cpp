@@ -57,13 +57,14 @@ void print_text(const RegisteredPlugin& p) {
 
 }  // namespace
 
-void load_plugins(PluginRegistry& registry, const std::vector<std::string>& folders) {
+void load_plugins(PluginRegistry& registry, const std::vector<std::string>& folders, const Experiment* experiment) {
   registry.load_default_paths();
   for (const auto& dir : folders) {
     if (!std::filesystem::is_directory(dir))
-      throw ConfigError("plugin folder '" + dir + "' is not a folder (--plugin-path or the experiment's plugin_paths)");
+      throw ConfigError("plugin folder '" + dir + "' is not a folder (--plugin-path)");
     registry.load_directory(dir);
   }
+  if (experiment) load_plugin_paths(*experiment, registry);
   for (const auto& problem : registry.problems()) std::cerr << "sfx: warning: " << problem.message << "\n";
 }
 
@@ -91,12 +92,10 @@ int plugins_command(const std::vector<std::string>& args) {
     }
   }
 
-  if (!experiment.empty()) {
-    const Experiment ex = parse_experiment(experiment);  // paths resolved against its folder
-    folders.insert(folders.end(), ex.plugin_paths.begin(), ex.plugin_paths.end());
-  }
+  std::optional<Experiment> ex;  // its plugin_paths, resolved against its folder as sfx run does
+  if (!experiment.empty()) ex = parse_experiment(experiment);
   PluginRegistry registry;
-  load_plugins(registry, folders);
+  load_plugins(registry, folders, ex ? &*ex : nullptr);
 
   if (vm.count("json")) {
     nlohmann::json out = nlohmann::json::array();
@@ -116,6 +115,8 @@ int plugins_command(const std::vector<std::string>& args) {
     std::cerr << "sfx: no plugins found; searched:";
     for (const auto& d : PluginRegistry::default_search_paths()) std::cerr << " " << d;
     for (const auto& d : folders) std::cerr << " " << d;
+    if (ex)
+      for (const auto& d : ex->plugin_paths) std::cerr << " " << d;
     std::cerr << "\n";
   }
   return 0;

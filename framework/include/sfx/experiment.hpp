@@ -177,6 +177,9 @@ struct Experiment {
 Experiment parse_experiment(const std::string& path);
 Experiment parse_experiment_text(const std::string& text, const std::string& path);
 
+// Loads the experiment's plugin_paths into the registry (ConfigError for one that is not a folder).
+void load_plugin_paths(const Experiment& experiment, PluginRegistry& registry);
+
 // Loads plugin_paths into the registry, resolves plugin names and checks every parameter
 // against its schema. Throws ConfigError naming file:line:column, plugin and parameter.
 void resolve_experiment(Experiment& experiment, PluginRegistry& registry);

@@ -744,11 +744,15 @@ Params resolve_params_of(const std::vector<ParamSpec>& schema, const std::vector
   return params;
 }
 
-void resolve_experiment(Experiment& ex, PluginRegistry& registry) {
+void load_plugin_paths(const Experiment& ex, PluginRegistry& registry) {
   for (const auto& dir : ex.plugin_paths) {
     if (!fs::is_directory(dir)) throw ConfigError(ex.path + ": plugin_paths entry '" + dir + "' is not a folder");
     registry.load_directory(dir);
   }
+}
+
+void resolve_experiment(Experiment& ex, PluginRegistry& registry) {
+  load_plugin_paths(ex, registry);
   for (auto* pool : {&ex.mappings, &ex.measurings, &ex.distances}) {
     for (auto& inst : *pool) {
       try {

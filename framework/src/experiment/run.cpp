@@ -849,24 +849,24 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
         pos.push_back(static_cast<std::size_t>(std::lower_bound(res.models.begin(), res.models.end(), m) - res.models.begin()));
       return pos;
     };
-    for (std::size_t d : sweep_descriptors) {
-      const auto& res = r.descriptors[d];
+    auto result_of = [&](const std::string& id) -> const DescriptorResult& {
+      return *std::find_if(r.descriptors.begin(), r.descriptors.end(),
+                           [&](const DescriptorResult& res) { return res.descriptor.id() == id; });
+    };
+    auto labels_of = [&](const DescriptorResult& res) {
       std::vector<int> labels(res.models.size());
       for (std::size_t k = 0; k < res.models.size(); ++k) labels[k] = all_labels[res.models[k]];
+      return labels;
+    };
+    for (std::size_t d : sweep_descriptors) {
+      const auto& res = r.descriptors[d];
       SweepEntry e;
       e.descriptor = res.descriptor.id();
       try {
-        e.training = evaluate_subset(res.matrix, labels, positions(res, sw.training_models), ex.evaluation);
+        e.training = evaluate_subset(res.matrix, labels_of(res), positions(res, sw.training_models), ex.evaluation);
       } catch (const DataError& err) {
         throw ConfigError(ex.path + ": sweep: the training set (" + std::to_string(sw.training_models.size()) +
                           " models) cannot be scored: " + err.what() + "; choose at least 2 training models per class");
-      }
-      try {
-        e.test = evaluate_subset(res.matrix, labels, positions(res, sw.test_models), ex.evaluation);
-      } catch (const DataError& err) {
-        throw ConfigError(ex.path + ": sweep: the test set (" + std::to_string(sw.test_models.size()) +
-                          " models left after training) cannot be scored: " + err.what() +
-                          "; leave at least 2 models per class outside the training set");
       }
       e.training_score = criterion_value(e.training, sw.criterion);
       sw.ranking.push_back(std::move(e));
@@ -876,10 +876,19 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
     });
     for (std::size_t j = 1; j < sw.ranking.size() && sw.ranking[j].training_score == sw.ranking[0].training_score; ++j)
       ++sw.selection_ties;
-    // Only the top_k are reported on the test set: the rest of the ranking is training evidence.
-    for (std::size_t j = ex.sweep.top_k; j < sw.ranking.size(); ++j) {
-      sw.ranking[j].tested = false;
-      sw.ranking[j].test = RetrievalMetrics{};
+    // Only the top_k are scored on the test set: the rest of the ranking is training evidence.
+    for (std::size_t j = 0; j < sw.ranking.size(); ++j) {
+      SweepEntry& e = sw.ranking[j];
+      e.tested = j < ex.sweep.top_k;
+      if (!e.tested) continue;
+      const DescriptorResult& res = result_of(e.descriptor);
+      try {
+        e.test = evaluate_subset(res.matrix, labels_of(res), positions(res, sw.test_models), ex.evaluation);
+      } catch (const DataError& err) {
+        throw ConfigError(ex.path + ": sweep: the test set (" + std::to_string(sw.test_models.size()) +
+                          " models left after training) cannot be scored: " + err.what() +
+                          "; leave at least 2 models per class outside the training set");
+      }
     }
 
     // combine (beyond the paper, its §8.2): the top-k descriptors' distances, each divided by its
@@ -892,8 +901,7 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
       std::vector<const DescriptorResult*> parts;
       for (std::size_t j = 0; j < k; ++j) {
         sw.combined_of.push_back(sw.ranking[j].descriptor);
-        for (const auto& res : r.descriptors)
-          if (res.descriptor.id() == sw.ranking[j].descriptor) parts.push_back(&res);
+        parts.push_back(&result_of(sw.ranking[j].descriptor));
       }
       const std::size_t c = common.size();
       std::vector<std::vector<double>> normalized(k, std::vector<double>(c * c));
