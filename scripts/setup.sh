@@ -11,6 +11,7 @@ packages=(
   libopenmesh-dev libcgal-dev libgmp-dev libmpfr-dev
   libyaml-cpp-dev nlohmann-json3-dev catch2 libeigen3-dev libtbb-dev libsqlite3-dev zlib1g-dev
   libgudhi-dev libhera-dev
+  libxxhash-dev libspectra-dev
   clang libclang-rt-14-dev
   chromium
 )
