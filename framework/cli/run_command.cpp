@@ -6,6 +6,7 @@
 
 #include <sfx/experiment.hpp>
 #include <sfx/degrade.hpp>
+#include <sfx/metrics.hpp>
 #include <sfx/pipeline.hpp>
 #include <sfx/preprocess.hpp>
 #include <sfx/registry.hpp>
@@ -154,7 +155,7 @@ int run_command(const std::vector<std::string>& args) {
       const std::size_t ties = result.sweep.selection_ties;
       std::cout << "sweep: selected " << best.descriptor << " (training " << result.sweep.criterion << " "
                 << best.training_score
-                << (criterion_lower_is_better(result.sweep.criterion) ? ", lower is better" : "")
+                << (metric_named(result.sweep.criterion).lower_is_better ? ", lower is better" : "")
                 << (ties > 0 ? ", tied with " + std::to_string(ties) + " more: the first in experiment order"
                              : std::string())
                 << "; test PR area " << best.test.pr_area << ")\n";

@@ -15,6 +15,7 @@ namespace sfx {
 
 class PluginRegistry;
 struct RegisteredPlugin;
+struct Dataset;
 
 struct SourceLocation {
   std::string file;
@@ -183,6 +184,11 @@ void load_plugin_paths(const Experiment& experiment, PluginRegistry& registry);
 // Loads plugin_paths into the registry, resolves plugin names and checks every parameter
 // against its schema. Throws ConfigError naming file:line:column, plugin and parameter.
 void resolve_experiment(Experiment& experiment, PluginRegistry& registry);
+
+// The checks that need the dataset, made once it is loaded and before any model is: the limits
+// (models, matrix entries), the sweep's training model names, and that its training and test sets
+// each hold a class of two models. Throws ConfigError.
+void check_experiment_dataset(const Experiment& experiment, const Dataset& dataset);
 
 // Checks raw values against a schema (also used by CLI --param name=value).
 Params resolve_params(const std::vector<ParamSpec>& schema, const std::vector<RawParam>& raw,

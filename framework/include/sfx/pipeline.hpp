@@ -133,12 +133,4 @@ struct RunResult {
 
 RunResult run_experiment(const Experiment& experiment, const PluginRegistry& registry, const RunOptions& options);
 
-// The sweep criterion's value on a set of scores (average_rank as it is: lower is better).
-double criterion_value(const RetrievalScores& scores, const std::string& criterion);
-// Whether a lower value of the criterion is better (average_rank), else a higher one.
-bool criterion_lower_is_better(const std::string& criterion);
-// Whether a is strictly better than b under the criterion (exact comparison: scores do not depend
-// on the order of the models, so equal values are true ties).
-bool criterion_better(double a, double b, const std::string& criterion);
-
 }  // namespace sfx

@@ -14,6 +14,10 @@ std::size_t edit_distance(const std::string& a, const std::string& b);
 std::vector<std::string> closest_names(const std::string& name, const std::vector<std::string>& candidates,
                                        std::size_t limit = 3);
 
+// "; did you mean 'x'?" with the candidate closest to `name`, or "" when none is close: the one
+// spelling of that hint in every message.
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates);
+
 // "a, b or c"
 std::string join_alternatives(const std::vector<std::string>& items, const std::string& last_sep = " or ");
 

@@ -1,4 +1,5 @@
 target_sources(sfx PRIVATE
+  files.cpp
   params.cpp
   plugin_kind.cpp
   skeletal_graph.cpp

@@ -37,6 +37,11 @@ std::vector<std::string> closest_names(const std::string& name, const std::vecto
   return out;
 }
 
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates) {
+  const auto close = closest_names(name, candidates, 1);
+  return close.empty() ? std::string() : "; did you mean '" + close.front() + "'?";
+}
+
 std::string join_alternatives(const std::vector<std::string>& items, const std::string& last_sep) {
   std::string out;
   for (std::size_t i = 0; i < items.size(); ++i) {

@@ -12,14 +12,17 @@
 #include <boost/filesystem.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <sfx/metrics.hpp>
 #include <sfx/registry.hpp>
 #include <sfx/text.hpp>
 
 #include "steps.hpp"
+#include "yaml_bool.hpp"
 
 namespace sfx {
 
 namespace fs = boost::filesystem;
+using detail::parse_yaml_bool;
 
 std::string SourceLocation::str() const {
   if (line <= 0) return file;
@@ -41,19 +44,6 @@ std::string SkeletonConfig::canonical() const {
 }
 
 namespace {
-
-// YAML's boolean spellings (1.1, as yaml-cpp reads them): true/yes/on and false/no/off, each
-// lower-case, capitalized or upper-case. Used for framework keys and plugin parameters alike.
-bool parse_yaml_bool(const std::string& s, bool& value) {
-  static const char* const kTrue[] = {"true", "True", "TRUE", "yes", "Yes", "YES", "on", "On", "ON"};
-  static const char* const kFalse[] = {"false", "False", "FALSE", "no", "No", "NO", "off", "Off", "OFF"};
-  for (const char* t : kTrue)
-    if (s == t) return value = true, true;
-  for (const char* f : kFalse)
-    if (s == f) return value = false, true;
-  return false;
-}
-
 
 const PluginInstance* find_instance(const std::vector<PluginInstance>& v, const std::string& id) {
   for (const auto& p : v)
@@ -85,8 +75,7 @@ class Parser {
       if (!seen.insert(key).second) fail(kv.first, "duplicate key '" + key + "' in " + context);
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
         std::string msg = "unknown key '" + key + "' in " + context;
-        const auto close = closest_names(key, allowed);
-        if (!close.empty()) msg += "; did you mean '" + close.front() + "'?";
+        msg += did_you_mean(key, allowed);
         msg += " (valid keys: " + join_alternatives(allowed, ", ") + ")";
         fail(kv.first, msg);
       }
@@ -229,8 +218,7 @@ std::vector<std::string> expand_ids(const Parser& P, const YAML::Node& n, const 
       std::vector<std::string> avail;
       for (const auto& p : pool) avail.push_back(p.id);
       std::string msg = what + ": no instance named '" + id + "'";
-      auto close = closest_names(id, avail);
-      if (!close.empty()) msg += "; did you mean '" + close.front() + "'?";
+      msg += did_you_mean(id, avail);
       msg += avail.empty() ? " (none defined)" : " (defined: " + join_alternatives(avail, ", ") + ")";
       P.fail(n, msg);
     }
@@ -367,8 +355,10 @@ void refuse_unterminated_quotes(const YAML::Node& node, const std::string& text,
 
 }  // namespace
 
-Experiment parse_experiment_text(const std::string& text, const std::string& path) {
-  Parser P(path);
+namespace {
+
+// The file's one YAML document, with every syntax error located and explained.
+YAML::Node load_document(const std::string& text, const std::string& path) {
   YAML::Node root;
   try {
     root = YAML::Load(text);  // the first document only
@@ -390,11 +380,11 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
   }
   if (root.IsNull()) throw ConfigError(path + ": the experiment file is empty");
   refuse_unterminated_quotes(root, text, path);
-  const fs::path base = fs::absolute(fs::path(path)).parent_path();
+  return root;
+}
 
-  Experiment ex;
-  ex.path = path;
-  ex.source_text = text;
+// sfx (the schema version), name and plugin_paths.
+void parse_header(const Parser& P, const YAML::Node& root, const std::string& path, const fs::path& base, Experiment& ex) {
   P.check_keys(root,
                {"sfx", "name", "plugin_paths", "dataset", "skeleton", "mappings", "measurings", "distances",
                 "descriptors", "sweep", "evaluation", "output", "limits", "cache", "preprocess", "robustness"},
@@ -411,8 +401,9 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
     if (!pp.IsSequence()) P.fail(pp, "plugin_paths must be a list of folders");
     for (const auto& p : pp) ex.plugin_paths.push_back(P.path(p, "plugin_paths entry", base));
   }
+}
 
-  // dataset
+void parse_dataset(const Parser& P, const YAML::Node& root, const fs::path& base, Experiment& ex) {
   if (!root["dataset"]) P.fail(root, "missing 'dataset:' section");
   {
     const auto d = root["dataset"];
@@ -451,323 +442,251 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
       if (g["seed"]) ex.dataset.generate_seed = P.integer(g["seed"], "dataset.generate.seed", 0, 1LL << 62);
     }
   }
+}
 
-  if (const auto s = root["skeleton"]) {
-    P.check_keys(s, {"levels", "refine", "max_refinement_rounds"}, "skeleton");
-    if (const auto l = s["levels"]) {
-      if (l.IsSequence()) {
-        double prev = -INFINITY;
-        for (const auto& v : l) {
-          double x = P.real(v, "skeleton.levels entry");
-          if (!(x > prev)) P.fail(v, "skeleton.levels must be strictly increasing");
-          prev = x;
-          ex.skeleton.explicit_levels.push_back(x);
-        }
-        if (ex.skeleton.explicit_levels.empty()) P.fail(l, "skeleton.levels list is empty");
-      } else {
-        ex.skeleton.levels = P.integer(l, "skeleton.levels", 1, 10000);
+void parse_skeleton(const Parser& P, const YAML::Node& root, Experiment& ex) {
+  const auto s = root["skeleton"];
+  if (!s) return;
+  P.check_keys(s, {"levels", "refine", "max_refinement_rounds"}, "skeleton");
+  if (const auto l = s["levels"]) {
+    if (l.IsSequence()) {
+      double prev = -INFINITY;
+      for (const auto& v : l) {
+        double x = P.real(v, "skeleton.levels entry");
+        if (!(x > prev)) P.fail(v, "skeleton.levels must be strictly increasing");
+        prev = x;
+        ex.skeleton.explicit_levels.push_back(x);
+      }
+      if (ex.skeleton.explicit_levels.empty()) P.fail(l, "skeleton.levels list is empty");
+    } else {
+      ex.skeleton.levels = P.integer(l, "skeleton.levels", 1, 10000);
+    }
+  }
+  if (s["refine"]) ex.skeleton.refine = P.boolean(s["refine"], "skeleton.refine");
+  if (s["max_refinement_rounds"])
+    ex.skeleton.max_refinement_rounds = P.integer(s["max_refinement_rounds"], "skeleton.max_refinement_rounds", 0, 30);
+}
+
+void parse_descriptors(const Parser& P, const YAML::Node& root, Experiment& ex) {
+  const auto ds = root["descriptors"];
+  if (!ds) return;
+  if (!ds.IsSequence()) P.fail(ds, "descriptors must be a list of {mapping, measuring, distance}");
+  for (const auto& d : ds) {
+    P.check_keys(d, {"mapping", "measuring", "distance"}, "a descriptor");
+    for (const char* k : {"mapping", "measuring", "distance"})
+      if (!d[k]) P.fail(d, std::string("descriptor needs '") + k + ":'");
+    auto maps = expand_ids(P, d["mapping"], ex.mappings, "descriptor mapping");
+    auto meas = expand_ids(P, d["measuring"], ex.measurings, "descriptor measuring");
+    auto dists = expand_ids(P, d["distance"], ex.distances, "descriptor distance");
+    for (const auto& a : maps)
+      for (const auto& b : meas)
+        for (const auto& c : dists) add_descriptor(ex.descriptors, {a, b, c});
+  }
+}
+
+void parse_training(const Parser& P, const YAML::Node& t, TrainingConfig& training) {
+  P.check_keys(t, {"models", "per_class", "seed"}, "sweep.training");
+  if (t["models"] && t["per_class"]) P.fail(t, "sweep.training takes either 'models' or 'per_class', not both");
+  if (t["models"]) {
+    training.mode = TrainingConfig::Mode::models;
+    training.models = P.names(t["models"], "sweep.training.models");
+    // A model listed twice would be two training queries, each finding the other at distance 0.
+    if (t["models"].IsSequence())
+      for (std::size_t k = 0; k < training.models.size(); ++k)
+        for (std::size_t j = 0; j < k; ++j)
+          if (training.models[j] == training.models[k])
+            P.fail(t["models"][k], "sweep.training.models lists '" + training.models[k] + "' twice (entries " +
+                                       std::to_string(j + 1) + " and " + std::to_string(k + 1) + "); name each model once");
+  } else if (t["per_class"]) {
+    training.mode = TrainingConfig::Mode::per_class;
+    training.per_class = P.integer(t["per_class"], "sweep.training.per_class", 1, 1 << 20);
+  } else {
+    P.fail(t, "sweep.training needs 'models: [...]' or 'per_class: k'");
+  }
+  if (t["seed"]) training.seed = P.integer(t["seed"], "sweep.training.seed", 0, 1LL << 62);
+}
+
+void parse_sweep(const Parser& P, const YAML::Node& root, Experiment& ex) {
+  const auto s = root["sweep"];
+  if (!s) return;
+  P.check_keys(s, {"mappings", "measurings", "distance", "training", "criterion", "top_k", "combine"}, "sweep");
+  auto& sw = ex.sweep;
+  sw.enabled = true;
+  sw.where = P.at(s);
+  sw.mappings = expand_ids(P, s["mappings"] ? s["mappings"] : YAML::Node("all"), ex.mappings, "sweep.mappings");
+  sw.measurings = expand_ids(P, s["measurings"] ? s["measurings"] : YAML::Node("all"), ex.measurings, "sweep.measurings");
+  // An empty list (or 'all' of an empty section) would leave the sweep nothing to compare.
+  if (sw.mappings.empty())
+    P.fail(s["mappings"] ? s["mappings"] : s, "sweep.mappings selects no mapping instance; name at least one (or 'all' with a 'mappings:' section)");
+  if (sw.measurings.empty())
+    P.fail(s["measurings"] ? s["measurings"] : s,
+           "sweep.measurings selects no measuring instance; name at least one (or 'all' with a 'measurings:' section)");
+  if (!s["distance"]) {
+    if (ex.distances.size() != 1) P.fail(s, "sweep needs 'distance: <instance>'");
+    sw.distance = ex.distances.front().id;
+  } else {
+    // One distance: an empty list or several (e.g. 'all' over two) would leave it ambiguous.
+    const auto ids = expand_ids(P, s["distance"], ex.distances, "sweep.distance");
+    if (ids.size() != 1)
+      P.fail(s["distance"], "sweep.distance must name one distance instance, found " + std::to_string(ids.size()));
+    sw.distance = ids.front();
+  }
+  if (const auto t = s["training"]) parse_training(P, t, sw.training);
+  if (s["criterion"]) {
+    sw.criterion = P.name(s["criterion"], "sweep.criterion");
+    const std::vector<std::string> criteria = metric_names();
+    if (std::find(criteria.begin(), criteria.end(), sw.criterion) == criteria.end())
+      P.fail(s["criterion"], "unknown sweep.criterion '" + sw.criterion + "'" + did_you_mean(sw.criterion, criteria) +
+                                 " (valid: " + join_alternatives(criteria, ", ") + ")");
+  }
+  if (s["top_k"]) sw.top_k = P.integer(s["top_k"], "sweep.top_k", 1, 10000);
+  if (const auto c = s["combine"]) {
+    P.check_keys(c, {"top_k"}, "sweep.combine");
+    sw.combine_top_k = c["top_k"] ? P.integer(c["top_k"], "sweep.combine.top_k", 2, 1000) : 3;
+  }
+  for (const auto& a : sw.mappings)
+    for (const auto& b : sw.measurings) add_descriptor(ex.descriptors, {a, b, sw.distance});
+}
+
+void parse_evaluation(const Parser& P, const YAML::Node& root, Experiment& ex) {
+  const auto e = root["evaluation"];
+  if (!e) return;
+  P.check_keys(e, {"recall_at", "ties"}, "evaluation");
+  if (const auto t = e["ties"]) {
+    const std::string rule = P.scalar(t, "evaluation.ties");
+    if (rule == "expected") ex.evaluation.ties = TieRule::expected;
+    else if (rule == "index") ex.evaluation.ties = TieRule::index;
+    else P.fail(t, "evaluation.ties must be 'expected' (every order of equally distant models equally likely) or "
+                   "'index' (the model listed first ranks first), not '" + rule + "'");
+  }
+  if (const auto r = e["recall_at"]) {
+    if (!r.IsSequence()) P.fail(r, "evaluation.recall_at must be a list of ranks");
+    for (const auto& v : r) ex.evaluation.recall_at.push_back(P.integer(v, "evaluation.recall_at entry", 1, 1LL << 30));
+  }
+}
+
+void parse_output(const Parser& P, const YAML::Node& root, const fs::path& base, Experiment& ex) {
+
+  ex.output.dir = (base / "results" / ex.name).lexically_normal().string();
+  if (const auto o = root["output"]) {
+    P.check_keys(o, {"dir", "report", "matrices", "diagrams", "binary_diagrams"}, "output");
+    if (o["dir"]) ex.output.dir = P.path(o["dir"], "output.dir", base);
+    if (o["report"]) ex.output.report = P.boolean(o["report"], "output.report");
+    if (o["matrices"]) ex.output.matrices = P.boolean(o["matrices"], "output.matrices");
+    if (o["diagrams"]) ex.output.diagrams = P.boolean(o["diagrams"], "output.diagrams");
+    if (const auto b = o["binary_diagrams"]) {
+      static const std::vector<std::string> forms = {"exact", "compact", "none"};
+      const std::string form = P.name(b, "output.binary_diagrams");
+      if (std::find(forms.begin(), forms.end(), form) == forms.end()) {
+        P.fail(b, "unknown output.binary_diagrams '" + form + "'" + did_you_mean(form, forms) +
+                      " (valid: exact = lossless binary64, compact = binary32, about 9 bytes per cornerpoint, none)");
+      }
+      ex.output.binary_diagrams = form == "none" ? "" : form;
+    }
+  }
+}
+
+void parse_limits(const Parser& P, const YAML::Node& root, Experiment& ex) {
+  const auto l = root["limits"];
+  if (!l) return;
+  P.check_keys(l, {"max_models", "max_descriptors", "max_matrix_entries"}, "limits");
+  if (l["max_models"]) ex.limits.max_models = P.integer(l["max_models"], "limits.max_models", 1, 1LL << 40);
+  if (l["max_descriptors"]) ex.limits.max_descriptors = P.integer(l["max_descriptors"], "limits.max_descriptors", 1, 1LL << 30);
+  if (l["max_matrix_entries"])
+    ex.limits.max_matrix_entries = P.integer(l["max_matrix_entries"], "limits.max_matrix_entries", 1, 1LL << 50);
+}
+
+void parse_cache(const Parser& P, const YAML::Node& root, Experiment& ex) {
+  const auto c = root["cache"];
+  if (!c) return;
+  P.check_keys(c, {"skeletal_graphs", "fields"}, "cache");
+  if (c["skeletal_graphs"]) ex.cache.skeletal_graphs = P.boolean(c["skeletal_graphs"], "cache.skeletal_graphs");
+  if (c["fields"]) ex.cache.fields = P.boolean(c["fields"], "cache.fields");
+}
+
+VariantConfig parse_variant(const Parser& P, const YAML::Node& key, const YAML::Node& value) {
+  VariantConfig v;
+  v.name = P.name(key, "robustness variant name");
+  v.where = P.at(key);
+  const std::string ctx = "robustness.variants." + v.name;
+  P.check_keys(value, {"degrade", "preprocess"}, ctx);
+  if (!value["degrade"]) P.fail(value, ctx + " needs 'degrade: [...]' (how the copy is damaged)");
+  v.degrade = parse_steps(P, value["degrade"], ctx + ".degrade");
+  if (v.degrade.empty()) P.fail(value["degrade"], ctx + ".degrade is empty");
+  if (value["preprocess"]) v.preprocess = parse_steps(P, value["preprocess"], ctx + ".preprocess");
+  return v;
+}
+
+// robustness.descriptors: descriptor ids of the experiment, or all (empty).
+std::vector<std::string> parse_robustness_descriptors(const Parser& P, const YAML::Node& d, const Experiment& ex) {
+  std::vector<std::string> names = P.names(d, "robustness.descriptors");
+  if (!(names.size() == 1 && names[0] == "all")) {
+    for (const auto& id : names) {
+      bool found = false;
+      for (const auto& de : ex.descriptors) found |= de.id() == id;
+      if (!found) {
+        std::vector<std::string> avail;
+        for (const auto& de : ex.descriptors) avail.push_back(de.id());
+        P.fail(d, "robustness.descriptors: no descriptor '" + id + "' (write mapping/measuring/distance ids)" +
+                      did_you_mean(id, avail));
       }
     }
-    if (s["refine"]) ex.skeleton.refine = P.boolean(s["refine"], "skeleton.refine");
-    if (s["max_refinement_rounds"])
-      ex.skeleton.max_refinement_rounds = P.integer(s["max_refinement_rounds"], "skeleton.max_refinement_rounds", 0, 30);
+  } else {
+    names.clear();
   }
+  return names;
+}
 
+void parse_robustness(const Parser& P, const YAML::Node& root, Experiment& ex) {
+  const auto rb = root["robustness"];
+  if (!rb) return;
+  P.check_keys(rb, {"variants", "per_class", "seed", "descriptors"}, "robustness");
+  auto& rc = ex.robustness;
+  rc.where = P.at(rb);
+  if (!rb["variants"]) P.fail(rb, "robustness needs 'variants:' (name: {degrade: [...], preprocess: [...]})");
+  const auto vs = rb["variants"];
+  if (!vs.IsMap()) P.fail(vs, "robustness.variants must map variant names to {degrade: [...], preprocess: [...]}");
+  std::set<std::string> seen;
+  for (const auto& kv : vs) {
+    VariantConfig v = parse_variant(P, kv.first, kv.second);
+    if (!seen.insert(v.name).second) P.fail(kv.first, "duplicate robustness variant '" + v.name + "'");
+    rc.variants.push_back(std::move(v));
+  }
+  if (rc.variants.empty()) P.fail(vs, "robustness.variants is empty");
+  if (rb["per_class"]) rc.per_class = P.integer(rb["per_class"], "robustness.per_class", 0, 1 << 20);
+  if (rb["seed"]) rc.seed = P.integer(rb["seed"], "robustness.seed", 0, 1LL << 62);
+  if (const auto d = rb["descriptors"]) rc.descriptors = parse_robustness_descriptors(P, d, ex);
+}
+
+}  // namespace
+
+Experiment parse_experiment_text(const std::string& text, const std::string& path) {
+  Parser P(path);
+  const YAML::Node root = load_document(text, path);
+  const fs::path base = fs::absolute(fs::path(path)).parent_path();
+  Experiment ex;
+  ex.path = path;
+  ex.source_text = text;
+  parse_header(P, root, path, base, ex);
+  parse_dataset(P, root, base, ex);
+  parse_skeleton(P, root, ex);
   if (root["mappings"]) parse_instances(P, root["mappings"], PluginKind::mapping, "mappings", ex.mappings);
   if (root["measurings"]) parse_instances(P, root["measurings"], PluginKind::measuring, "measurings", ex.measurings);
   if (root["distances"]) parse_instances(P, root["distances"], PluginKind::distance, "distances", ex.distances);
-
-  if (const auto ds = root["descriptors"]) {
-    if (!ds.IsSequence()) P.fail(ds, "descriptors must be a list of {mapping, measuring, distance}");
-    for (const auto& d : ds) {
-      P.check_keys(d, {"mapping", "measuring", "distance"}, "a descriptor");
-      for (const char* k : {"mapping", "measuring", "distance"})
-        if (!d[k]) P.fail(d, std::string("descriptor needs '") + k + ":'");
-      auto maps = expand_ids(P, d["mapping"], ex.mappings, "descriptor mapping");
-      auto meas = expand_ids(P, d["measuring"], ex.measurings, "descriptor measuring");
-      auto dists = expand_ids(P, d["distance"], ex.distances, "descriptor distance");
-      for (const auto& a : maps)
-        for (const auto& b : meas)
-          for (const auto& c : dists) add_descriptor(ex.descriptors, {a, b, c});
-    }
-  }
-
-  if (const auto s = root["sweep"]) {
-    P.check_keys(s, {"mappings", "measurings", "distance", "training", "criterion", "top_k", "combine"}, "sweep");
-    auto& sw = ex.sweep;
-    sw.enabled = true;
-    sw.where = P.at(s);
-    sw.mappings = expand_ids(P, s["mappings"] ? s["mappings"] : YAML::Node("all"), ex.mappings, "sweep.mappings");
-    sw.measurings = expand_ids(P, s["measurings"] ? s["measurings"] : YAML::Node("all"), ex.measurings, "sweep.measurings");
-    // An empty list (or 'all' of an empty section) would leave the sweep nothing to compare.
-    if (sw.mappings.empty())
-      P.fail(s["mappings"] ? s["mappings"] : s, "sweep.mappings selects no mapping instance; name at least one (or 'all' with a 'mappings:' section)");
-    if (sw.measurings.empty())
-      P.fail(s["measurings"] ? s["measurings"] : s,
-             "sweep.measurings selects no measuring instance; name at least one (or 'all' with a 'measurings:' section)");
-    if (!s["distance"]) {
-      if (ex.distances.size() != 1) P.fail(s, "sweep needs 'distance: <instance>'");
-      sw.distance = ex.distances.front().id;
-    } else {
-      // One distance: an empty list or several (e.g. 'all' over two) would leave it ambiguous.
-      const auto ids = expand_ids(P, s["distance"], ex.distances, "sweep.distance");
-      if (ids.size() != 1)
-        P.fail(s["distance"], "sweep.distance must name one distance instance, found " + std::to_string(ids.size()));
-      sw.distance = ids.front();
-    }
-    if (const auto t = s["training"]) {
-      P.check_keys(t, {"models", "per_class", "seed"}, "sweep.training");
-      if (t["models"] && t["per_class"]) P.fail(t, "sweep.training takes either 'models' or 'per_class', not both");
-      if (t["models"]) {
-        sw.training.mode = TrainingConfig::Mode::models;
-        sw.training.models = P.names(t["models"], "sweep.training.models");
-        // A model listed twice would be two training queries, each finding the other at distance 0.
-        if (t["models"].IsSequence())
-          for (std::size_t k = 0; k < sw.training.models.size(); ++k)
-            for (std::size_t j = 0; j < k; ++j)
-              if (sw.training.models[j] == sw.training.models[k])
-                P.fail(t["models"][k], "sweep.training.models lists '" + sw.training.models[k] + "' twice (entries " +
-                                           std::to_string(j + 1) + " and " + std::to_string(k + 1) + "); name each model once");
-      } else if (t["per_class"]) {
-        sw.training.mode = TrainingConfig::Mode::per_class;
-        sw.training.per_class = P.integer(t["per_class"], "sweep.training.per_class", 1, 1 << 20);
-      } else {
-        P.fail(t, "sweep.training needs 'models: [...]' or 'per_class: k'");
-      }
-      if (t["seed"]) sw.training.seed = P.integer(t["seed"], "sweep.training.seed", 0, 1LL << 62);
-    }
-    if (s["criterion"]) {
-      static const std::vector<std::string> criteria = {"pr_area", "nn", "ft", "st", "e", "dcg", "average_rank",
-                                                        "last_place"};
-      sw.criterion = P.name(s["criterion"], "sweep.criterion");
-      if (std::find(criteria.begin(), criteria.end(), sw.criterion) == criteria.end()) {
-        auto close = closest_names(sw.criterion, criteria);
-        P.fail(s["criterion"], "unknown sweep.criterion '" + sw.criterion + "'" +
-                                   (close.empty() ? "" : "; did you mean '" + close.front() + "'?") +
-                                   " (valid: " + join_alternatives(criteria, ", ") + ")");
-      }
-    }
-    if (s["top_k"]) sw.top_k = P.integer(s["top_k"], "sweep.top_k", 1, 10000);
-    if (const auto c = s["combine"]) {
-      P.check_keys(c, {"top_k"}, "sweep.combine");
-      sw.combine_top_k = c["top_k"] ? P.integer(c["top_k"], "sweep.combine.top_k", 2, 1000) : 3;
-    }
-    for (const auto& a : sw.mappings)
-      for (const auto& b : sw.measurings) add_descriptor(ex.descriptors, {a, b, sw.distance});
-  }
-
-  if (const auto e = root["evaluation"]) {
-    P.check_keys(e, {"recall_at", "ties"}, "evaluation");
-    if (const auto t = e["ties"]) {
-      const std::string rule = P.scalar(t, "evaluation.ties");
-      if (rule == "expected") ex.evaluation.ties = TieRule::expected;
-      else if (rule == "index") ex.evaluation.ties = TieRule::index;
-      else P.fail(t, "evaluation.ties must be 'expected' (every order of equally distant models equally likely) or "
-                     "'index' (the model listed first ranks first), not '" + rule + "'");
-    }
-    if (const auto r = e["recall_at"]) {
-      if (!r.IsSequence()) P.fail(r, "evaluation.recall_at must be a list of ranks");
-      for (const auto& v : r) ex.evaluation.recall_at.push_back(P.integer(v, "evaluation.recall_at entry", 1, 1LL << 30));
-    }
-  }
-
-  {
-    ex.output.dir = (base / "results" / ex.name).lexically_normal().string();
-    if (const auto o = root["output"]) {
-      P.check_keys(o, {"dir", "report", "matrices", "diagrams", "binary_diagrams"}, "output");
-      if (o["dir"]) ex.output.dir = P.path(o["dir"], "output.dir", base);
-      if (o["report"]) ex.output.report = P.boolean(o["report"], "output.report");
-      if (o["matrices"]) ex.output.matrices = P.boolean(o["matrices"], "output.matrices");
-      if (o["diagrams"]) ex.output.diagrams = P.boolean(o["diagrams"], "output.diagrams");
-      if (const auto b = o["binary_diagrams"]) {
-        static const std::vector<std::string> forms = {"exact", "compact", "none"};
-        const std::string form = P.name(b, "output.binary_diagrams");
-        if (std::find(forms.begin(), forms.end(), form) == forms.end()) {
-          auto close = closest_names(form, forms);
-          P.fail(b, "unknown output.binary_diagrams '" + form + "'" +
-                        (close.empty() ? "" : "; did you mean '" + close.front() + "'?") +
-                        " (valid: exact = lossless binary64, compact = binary32, about 9 bytes per cornerpoint, none)");
-        }
-        ex.output.binary_diagrams = form == "none" ? "" : form;
-      }
-    }
-  }
-
-  if (const auto l = root["limits"]) {
-    P.check_keys(l, {"max_models", "max_descriptors", "max_matrix_entries"}, "limits");
-    if (l["max_models"]) ex.limits.max_models = P.integer(l["max_models"], "limits.max_models", 1, 1LL << 40);
-    if (l["max_descriptors"]) ex.limits.max_descriptors = P.integer(l["max_descriptors"], "limits.max_descriptors", 1, 1LL << 30);
-    if (l["max_matrix_entries"])
-      ex.limits.max_matrix_entries = P.integer(l["max_matrix_entries"], "limits.max_matrix_entries", 1, 1LL << 50);
-  }
-
-  if (const auto c = root["cache"]) {
-    P.check_keys(c, {"skeletal_graphs", "fields"}, "cache");
-    if (c["skeletal_graphs"]) ex.cache.skeletal_graphs = P.boolean(c["skeletal_graphs"], "cache.skeletal_graphs");
-    if (c["fields"]) ex.cache.fields = P.boolean(c["fields"], "cache.fields");
-  }
-
+  parse_descriptors(P, root, ex);
+  parse_sweep(P, root, ex);
+  parse_evaluation(P, root, ex);
+  parse_output(P, root, base, ex);
+  parse_limits(P, root, ex);
+  parse_cache(P, root, ex);
   if (const auto pp = root["preprocess"]) ex.preprocess = parse_steps(P, pp, "preprocess");
-
-  if (const auto rb = root["robustness"]) {
-    P.check_keys(rb, {"variants", "per_class", "seed", "descriptors"}, "robustness");
-    auto& rc = ex.robustness;
-    rc.where = P.at(rb);
-    if (!rb["variants"]) P.fail(rb, "robustness needs 'variants:' (name: {degrade: [...], preprocess: [...]})");
-    const auto vs = rb["variants"];
-    if (!vs.IsMap()) P.fail(vs, "robustness.variants must map variant names to {degrade: [...], preprocess: [...]}");
-    std::set<std::string> seen;
-    for (const auto& kv : vs) {
-      VariantConfig v;
-      v.name = P.name(kv.first, "robustness variant name");
-      v.where = P.at(kv.first);
-      if (!seen.insert(v.name).second) P.fail(kv.first, "duplicate robustness variant '" + v.name + "'");
-      const std::string ctx = "robustness.variants." + v.name;
-      P.check_keys(kv.second, {"degrade", "preprocess"}, ctx);
-      if (!kv.second["degrade"]) P.fail(kv.second, ctx + " needs 'degrade: [...]' (how the copy is damaged)");
-      v.degrade = parse_steps(P, kv.second["degrade"], ctx + ".degrade");
-      if (v.degrade.empty()) P.fail(kv.second["degrade"], ctx + ".degrade is empty");
-      if (kv.second["preprocess"]) v.preprocess = parse_steps(P, kv.second["preprocess"], ctx + ".preprocess");
-      rc.variants.push_back(std::move(v));
-    }
-    if (rc.variants.empty()) P.fail(vs, "robustness.variants is empty");
-    if (rb["per_class"]) rc.per_class = P.integer(rb["per_class"], "robustness.per_class", 0, 1 << 20);
-    if (rb["seed"]) rc.seed = P.integer(rb["seed"], "robustness.seed", 0, 1LL << 62);
-    if (const auto d = rb["descriptors"]) {
-      rc.descriptors = P.names(d, "robustness.descriptors");
-      if (!(rc.descriptors.size() == 1 && rc.descriptors[0] == "all")) {
-        for (const auto& id : rc.descriptors) {
-          bool found = false;
-          for (const auto& de : ex.descriptors) found |= de.id() == id;
-          if (!found) {
-            std::vector<std::string> avail;
-            for (const auto& de : ex.descriptors) avail.push_back(de.id());
-            auto close = closest_names(id, avail);
-            P.fail(d, "robustness.descriptors: no descriptor '" + id + "' (write mapping/measuring/distance ids)" +
-                          (close.empty() ? "" : "; did you mean '" + close.front() + "'?"));
-          }
-        }
-      } else {
-        rc.descriptors.clear();
-      }
-    }
-  }
-
+  parse_robustness(P, root, ex);
   if (ex.descriptors.empty())
     P.fail(root, "nothing to compute: add a 'descriptors:' list or a 'sweep:' section");
   if (ex.descriptors.size() > ex.limits.max_descriptors)
     P.fail(root, "the experiment builds " + std::to_string(ex.descriptors.size()) + " descriptors, more than limits.max_descriptors = " +
                      std::to_string(ex.limits.max_descriptors) + "; narrow the sweep or raise the limit");
   return ex;
-}
-
-Params resolve_params(const std::vector<ParamSpec>& schema, const std::vector<RawParam>& raw,
-                      const std::string& plugin_name, const SourceLocation& where) {
-  return resolve_params_of(schema, raw, "plugin '" + plugin_name + "'", where);
-}
-
-Params resolve_params_of(const std::vector<ParamSpec>& schema, const std::vector<RawParam>& raw,
-                         const std::string& subject, const SourceLocation& where) {
-  Params params = default_params(schema);
-  std::vector<std::string> declared;
-  for (const auto& s : schema) declared.push_back(s.name);
-  for (std::size_t k = 0; k < raw.size(); ++k) {
-    const RawParam& rp = raw[k];
-    auto it = std::find_if(schema.begin(), schema.end(), [&](const ParamSpec& s) { return s.name == rp.name; });
-    const std::string here = (rp.where.line ? rp.where : where).str() + ": " + subject;
-    // YAML refuses a repeated key itself; command lines (--param, --step k=v,...) come here.
-    for (std::size_t j = 0; j < k; ++j)
-      if (raw[j].name == rp.name)
-        throw ConfigError((rp.key_where.line ? rp.key_where : where).str() + ": " + subject + ": parameter '" +
-                          rp.name + "' is given twice ('" + raw[j].text + "', then '" + rp.text + "'); give it once");
-    if (it == schema.end()) {
-      std::string msg = (rp.key_where.line ? rp.key_where : where).str() + ": " + subject +
-                        " has no parameter '" + rp.name + "'";
-      auto close = closest_names(rp.name, declared);
-      if (!close.empty()) msg += "; did you mean '" + close.front() + "'?";
-      msg += declared.empty() ? " (it takes no parameters)" : " (parameters: " + join_alternatives(declared, ", ") + ")";
-      throw ConfigError(msg);
-    }
-    const ParamSpec& spec = *it;
-    const std::string what = here + ", parameter '" + spec.name + "': expected " + to_string(spec.type);
-    if (rp.is_null)
-      throw ConfigError(what + ", found nothing (null); give a value, or leave the parameter out for its default");
-    if (!rp.is_scalar) throw ConfigError(what + ", found a list or mapping");
-    const std::string& s = rp.text;
-    auto range_check = [&](double v) {
-      if ((spec.min && v < *spec.min) || (spec.max && v > *spec.max)) {
-        throw ConfigError(here + ", parameter '" + spec.name + "': expected a value in " + format_param_range(spec) +
-                          ", found " + s);
-      }
-    };
-    switch (spec.type) {
-      case ParamType::integer: {
-        std::int64_t v = 0;
-        auto res = std::from_chars(s.data(), s.data() + s.size(), v);
-        if (!rp.quoted && res.ec == std::errc::result_out_of_range && res.ptr == s.data() + s.size())
-          range_check(s[0] == '-' ? -HUGE_VAL : HUGE_VAL);  // an integer beyond 64 bits: out of every range
-        if (rp.quoted || res.ec != std::errc() || res.ptr != s.data() + s.size())
-          throw ConfigError(what + ", found '" + s + "'");
-        range_check(static_cast<double>(v));
-        params.set(spec.name, v);
-        break;
-      }
-      case ParamType::real: {
-        double v = 0;
-        auto res = std::from_chars(s.data(), s.data() + s.size(), v);
-        if (rp.quoted || res.ec != std::errc() || res.ptr != s.data() + s.size() || !std::isfinite(v))
-          throw ConfigError(what + " (a finite number), found '" + s + "'");
-        range_check(v);
-        params.set(spec.name, v);
-        break;
-      }
-      case ParamType::boolean: {
-        bool value = false;
-        if (!rp.quoted && parse_yaml_bool(s, value)) params.set(spec.name, value);
-        else throw ConfigError(what + " (true or false), found '" + s + "'");
-        break;
-      }
-      case ParamType::string: params.set(spec.name, s); break;
-      case ParamType::choice: {
-        if (std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end()) {
-          std::string msg = here + ", parameter '" + spec.name + "': expected one of " +
-                            join_alternatives(spec.choices) + ", found '" + s + "'";
-          auto close = closest_names(s, spec.choices);
-          if (!close.empty()) msg += "; did you mean '" + close.front() + "'?";
-          throw ConfigError(msg);
-        }
-        params.set(spec.name, s);
-        break;
-      }
-    }
-  }
-  return params;
-}
-
-void load_plugin_paths(const Experiment& ex, PluginRegistry& registry) {
-  for (const auto& dir : ex.plugin_paths) {
-    if (!fs::is_directory(dir)) throw ConfigError(ex.path + ": plugin_paths entry '" + dir + "' is not a folder");
-    registry.load_directory(dir);
-  }
-}
-
-void resolve_experiment(Experiment& ex, PluginRegistry& registry) {
-  load_plugin_paths(ex, registry);
-  for (auto* pool : {&ex.mappings, &ex.measurings, &ex.distances}) {
-    for (auto& inst : *pool) {
-      try {
-        inst.resolved = &registry.get(inst.kind, inst.plugin);
-      } catch (const ConfigError& e) {
-        throw ConfigError(inst.where.str() + ": " + e.what());
-      }
-      inst.params = resolve_params(inst.resolved->descriptor.params, inst.raw_params, inst.plugin, inst.where);
-    }
-  }
-  detail::resolve_steps(ex.preprocess, detail::StepKind::preprocess);
-  for (auto& v : ex.robustness.variants) {
-    detail::resolve_steps(v.degrade, detail::StepKind::degrade);
-    detail::resolve_steps(v.preprocess, detail::StepKind::preprocess);
-  }
 }
 
 }  // namespace sfx

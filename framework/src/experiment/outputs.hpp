@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sfx/files.hpp>
 #include <sfx/pipeline.hpp>
 
 namespace sfx::detail {
@@ -20,15 +21,6 @@ std::size_t write_outputs(const Experiment& ex, const RunResult& r,
 // The results document (also the input of the HTML report).
 nlohmann::ordered_json results_json(const Experiment& ex, const RunResult& r,
                                     const std::vector<std::vector<nlohmann::json>>& graph_info);
-
-// Unless `path` already holds exactly `content`: writes a temporary next to it, then renames it.
-// A symbolic link stays a link: the file it points to is replaced. A device, FIFO or socket (e.g.
-// /dev/stdout) is written into, not replaced; a folder is an error.
-void write_file_atomic(const std::string& path, const std::string& content);
-
-// Removes the `<file>.tmp.<pid>` files a killed run left behind in `dir` (recursively), so an
-// interrupted run leaves nothing half-written once it is rerun. Returns how many were removed.
-std::size_t remove_stale_temporaries(const std::string& dir);
 
 // "f3/rmin/match" -> "f3__rmin__match": one file name per descriptor.
 std::string descriptor_file_stem(const std::string& id);

@@ -23,8 +23,7 @@ void resolve_steps(std::vector<StepConfig>& steps, StepKind kind) {
         for (const auto& s : degrade_steps()) known.push_back(s.name);
       }
       std::string msg = step.where.str() + ": unknown " + (pre ? "preprocess" : "degrade") + " step '" + step.name + "'";
-      const auto close = closest_names(step.name, known);
-      if (!close.empty()) msg += "; did you mean '" + close.front() + "'?";
+      msg += did_you_mean(step.name, known);
       msg += " (steps: " + join_alternatives(known, ", ") + ")";
       throw ConfigError(msg);
     }

@@ -8,7 +8,7 @@
 #include <sfx/diagram_io.hpp>
 #include <sfx/error.hpp>
 
-#include "experiment/outputs.hpp"  // write_file_atomic
+#include <sfx/files.hpp>
 
 namespace sfx {
 
@@ -33,11 +33,11 @@ SizeFunction read_size_function_file(const std::string& path, std::optional<Desc
 }
 
 void write_size_function_text_file(const std::string& path, const SizeFunction& sf) {
-  detail::write_file_atomic(path, to_diagram_text(sf));
+  write_file_atomic(path, to_diagram_text(sf));
 }
 
 void write_size_function_file(const std::string& path, const SizeFunction& sf, DescriptorEncoding encoding) {
-  detail::write_file_atomic(path, encode_size_function(sf, encoding));
+  write_file_atomic(path, encode_size_function(sf, encoding));
 }
 
 }  // namespace sfx

@@ -1,2 +1,3 @@
 target_sources(sfx PRIVATE
+  metrics.cpp
   retrieval.cpp)

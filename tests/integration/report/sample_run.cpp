@@ -7,6 +7,8 @@
 #include <sfx/distances.hpp>
 #include <sfx/retrieval.hpp>
 
+#include <sfx/metrics.hpp>
+
 #include "experiment/outputs.hpp"
 
 namespace sfx::testing {
@@ -116,12 +118,12 @@ SampleRun make_sample_run(bool sweep, std::size_t per_class) {
       e.descriptor = res.descriptor.id();
       e.training = evaluate_on(res.matrix, labels, train_pos, ranks);
       e.test = evaluate_on(res.matrix, labels, test_pos, ranks);
-      e.training_score = criterion_value(e.training, sw.criterion);
+      e.training_score = metric_named(sw.criterion).value(e.training);
       sw.ranking.push_back(e);
     }
     std::stable_sort(sw.ranking.begin(), sw.ranking.end(),
                      [&](const SweepEntry& a, const SweepEntry& b) {
-                       return criterion_better(a.training_score, b.training_score, sw.criterion);
+                       return metric_named(sw.criterion).better(a.training_score, b.training_score);
                      });
     sw.combined_of = {sw.ranking[0].descriptor, sw.ranking[1].descriptor};
     sw.combined_weights = {0.6, 0.4};

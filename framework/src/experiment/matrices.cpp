@@ -1,0 +1,104 @@
+// Stage 4 of `sfx run`: per descriptor, the distance matrix of its models' size functions and its
+// retrieval scores over all of them.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include <sfx/distances.hpp>
+
+#include "stages.hpp"
+
+namespace sfx::detail {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// A distance is checked like every plugin output: NaN or a negative value would silently corrupt
+// every ranking, so the run stops with the plugin and the descriptor named.
+DistanceMatrix checked_matrix(const DescriptorResult& res, const Distance& dist, const std::string& plugin,
+                              int threads) {
+  auto evaluate = [&](const SizeFunction& a, const SizeFunction& b) {
+    double v = 0;
+    try {
+      v = dist.evaluate(a, b);
+    } catch (const std::exception& e) {
+      throw PluginError("distance plugin '" + plugin + "' failed: " + e.what());
+    } catch (...) {
+      throw PluginError("distance plugin '" + plugin + "' threw an exception that is not a std::exception");
+    }
+    if (std::isnan(v) || v < 0)
+      throw PluginError("distance plugin '" + plugin + "' returned " + std::to_string(v) +
+                        "; a distance must be >= 0 or +inf (incomparable)");
+    return v;
+  };
+  try {
+    return distance_matrix(res.size_functions, evaluate, threads);
+  } catch (const std::exception& e) {
+    throw PluginError("descriptor " + res.descriptor.id() + ": " + e.what());
+  }
+}
+
+// Every descriptor failed on every model (e.g. explicit skeleton levels outside every f): the
+// failures say why, the retrieval error would only say that nothing was left.
+void refuse_nothing_left(const EvaluatedDescriptors& out, const std::vector<ModelFailure>& failures) {
+  if (out.skipped.empty() || out.skipped.size() != out.descriptors.size()) return;
+  const bool none_computed =
+      std::all_of(out.skipped.begin(), out.skipped.end(), [](const SkippedDescriptor& s) { return s.models == 0; });
+  if (none_computed && !failures.empty())
+    throw DataError("every descriptor failed on every model (" + std::to_string(failures.size()) +
+                    " failures, listed above; the first: " + failures.front().model + " (" + failures.front().stage +
+                    "): " + failures.front().message + "); nothing is left to compare");
+  throw DataError(out.skipped.front().retrieval_error);  // no descriptor at all: the dataset is the problem
+}
+
+}  // namespace
+
+EvaluatedDescriptors evaluate_descriptors(const Experiment& ex, const Dataset& ds, const RunPlan& plan,
+                                          const ItemResults& items, int threads, const RunLog& log) {
+  const std::size_t n = ds.models.size();
+  const auto loaded_end = items.loaded.begin() + static_cast<std::ptrdiff_t>(n);
+  if (n > 0 && std::none_of(items.loaded.begin(), loaded_end, [](char ok) { return ok != 0; }))
+    throw DataError("every one of the " + std::to_string(n) + " models failed to load (each is listed above); "
+                    "nothing is left to compare: fix the meshes, or the dataset and preprocess settings");
+  const auto loaded_models =
+      static_cast<std::size_t>(std::count_if(items.loaded.begin(), loaded_end, [](char ok) { return ok != 0; }));
+  EvaluatedDescriptors out;
+  for (std::size_t d = 0; d < ex.descriptors.size(); ++d) {
+    DescriptorResult res;
+    res.descriptor = ex.descriptors[d];
+    const std::size_t p = plan.pair_of_descriptor[d];
+    for (std::size_t i = 0; i < n; ++i)
+      if (items.size_functions[i][p]) {
+        res.models.push_back(i);
+        res.size_functions.push_back(*items.size_functions[i][p]);
+      }
+    const Distance& dist = *plan.distances[plan.distance_index(ex, res.descriptor.distance)];
+    res.matrix = checked_matrix(res, dist, ex.distance(res.descriptor.distance)->plugin, threads);
+    const auto te = std::chrono::steady_clock::now();
+    std::vector<std::size_t> local(res.models.size());
+    std::iota(local.begin(), local.end(), 0);
+    try {
+      res.metrics = evaluate_subset(res.matrix, labels_of(res, ds), local, ex.evaluation);
+    } catch (const DataError& e) {
+      // With every loaded model the collection itself cannot be scored (the labels): stop.
+      if (res.models.size() == loaded_models) throw;
+      // One descriptor whose plugin failed on (nearly) every model costs that descriptor only.
+      res.evaluated = false;
+      const std::string reason = "only " + std::to_string(res.models.size()) + " of the " + std::to_string(n) +
+                                 " models have its size function (its failures are listed above), too few to "
+                                 "score any query";
+      out.skipped.push_back({res.descriptor.id(), res.models.size(), reason, e.what()});
+      log.warn("sfx: warning: descriptor " + res.descriptor.id() + " is left out of the results: " + reason);
+    }
+    out.evaluation_seconds += seconds_since(te);
+    out.descriptors.push_back(std::move(res));
+  }
+  refuse_nothing_left(out, items.failures);
+  return out;
+}
+
+}  // namespace sfx::detail
