@@ -1,10 +1,10 @@
 // Reading, validating, normalizing and writing meshes.
 //
 // Formats (chosen by extension, case-insensitive; a trailing ".gz" means gzip, which is also
-// recognised by its magic bytes): .off, .obj, .ply, .stl. OFF, OBJ and STL use sfx's own strict
-// parsers (OpenMesh's readers accept truncated or garbled files, silently drop faces, read
-// coordinates as float, and can loop for billions of iterations on a bad header count); PLY goes
-// through OpenMesh's reader with a capturing importer, after a strict structural pre-check.
+// recognised by its magic bytes): .off, .obj, .ply, .stl, each read by sfx's own strict parser
+// (OpenMesh's readers accept truncated or garbled files, silently drop faces, read coordinates as
+// float, and can loop for billions of iterations on a bad header count). PLY (ascii and binary of
+// either byte order) keeps each coordinate's declared precision: float widened, double exact.
 //
 // The pipeline is: read_polygon_soup (syntax only) -> validate_mesh (every semantic problem, each
 // with a count and the first offending elements) -> triangulate -> normalize.
@@ -106,8 +106,8 @@ TriangleMesh load_mesh(const std::string& path, const MeshLoadOptions& options =
 // Throws MeshError if the mesh has no vertices or all vertices coincide.
 Normalization normalize(TriangleMesh& mesh);
 
-// Writes by extension: .off (ASCII) or .ply (ASCII, double coordinates), 17 significant digits so
-// that reading the file back gives the same doubles (OFF; PLY is read through OpenMesh as float).
+// Writes by extension: .off, .obj or .ply (ASCII, double coordinates), 17 significant digits so
+// that reading the file back gives the same doubles.
 void write_mesh(const TriangleMesh& mesh, const std::string& path);
 
 // An ASCII PLY with one RGB colour per face (face_colors.size() must equal the face count).

@@ -1,20 +1,17 @@
-// PLY through OpenMesh's reader with an importer that captures the raw polygon soup (OpenMesh's
-// own mesh kernels would refuse or alter "complex" faces before validation could see them).
-// OpenMesh's reader does not notice a truncated body, garbage tokens (they silently become 0) or
-// a wrong element count, so a strict structural pass over header and body runs first.
+// PLY (ascii, binary_little_endian, binary_big_endian) read in one pass by sfx's own parser: a
+// strict header parse, then the body straight into the soup, each value converted from its
+// declared type (float widened to double, double kept exactly). Elements and properties sfx does
+// not use are checked (ascii) or measured (binary) and skipped, lists included. The mesh reader and
+// read_point_cloud (vertices with normals) share it.
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <mutex>
-#include <sstream>
+#include <limits>
 #include <string>
+#include <system_error>
 #include <vector>
-
-#include <OpenMesh/Core/IO/Options.hh>
-#include <OpenMesh/Core/IO/importer/BaseImporter.hh>
-#include <OpenMesh/Core/IO/reader/PLYReader.hh>
-#include <OpenMesh/Core/System/omstream.hh>
 
 #include "readers.hpp"
 #include "text_scanner.hpp"
@@ -24,16 +21,52 @@ namespace {
 
 enum class PlyFormat { ascii, binary_le, binary_be };
 
+enum class PlyType : std::uint8_t { int8, uint8, int16, uint16, int32, uint32, float32, float64 };
+
+struct PlyTypeInfo {
+  const char* name;
+  const char* alias;
+  PlyType type;
+  int size;
+  double min, max;  // integer types: the values they hold
+};
+
+constexpr PlyTypeInfo kTypes[] = {{"char", "int8", PlyType::int8, 1, -128, 127},
+                                  {"uchar", "uint8", PlyType::uint8, 1, 0, 255},
+                                  {"short", "int16", PlyType::int16, 2, -32768, 32767},
+                                  {"ushort", "uint16", PlyType::uint16, 2, 0, 65535},
+                                  {"int", "int32", PlyType::int32, 4, -2147483648.0, 2147483647.0},
+                                  {"uint", "uint32", PlyType::uint32, 4, 0, 4294967295.0},
+                                  {"float", "float32", PlyType::float32, 4, 0, 0},
+                                  {"double", "float64", PlyType::float64, 8, 0, 0}};
+
+const PlyTypeInfo& info(PlyType t) { return kTypes[static_cast<int>(t)]; }
+bool is_float(PlyType t) { return t == PlyType::float32 || t == PlyType::float64; }
+bool is_signed(PlyType t) { return t == PlyType::int8 || t == PlyType::int16 || t == PlyType::int32; }
+
+bool type_named(std::string_view name, PlyType& out) {
+  for (const PlyTypeInfo& t : kTypes)
+    if (name == t.name || name == t.alias) {
+      out = t.type;
+      return true;
+    }
+  return false;
+}
+
+// What sfx takes from a property: a vertex coordinate or normal component (the slot in
+// Record::values), a face's vertex indices, or nothing.
+enum class Role : std::uint8_t { skip, x, y, z, nx, ny, nz, indices };
+constexpr const char* kSlotNames[] = {"x", "y", "z", "nx", "ny", "nz"};
+int slot(Role r) { return static_cast<int>(r) - 1; }
+
 struct PlyProperty {
   std::string name;
-  std::string type_name;        // as written, for the canonical header
-  std::string count_type_name;  // lists only
-  int size = 0;             // bytes of the value type
-  bool is_float = false;
-  bool is_signed = false;
+  std::string type_name;  // as written, for messages
+  PlyType type = PlyType::float32;
   bool is_list = false;
-  int count_size = 0;       // bytes of the list count type
-  bool count_signed = false;
+  PlyType count_type = PlyType::uint8;
+  std::string count_type_name;
+  Role role = Role::skip;
 };
 
 struct PlyElement {
@@ -41,6 +74,7 @@ struct PlyElement {
   std::uint64_t count = 0;
   std::vector<PlyProperty> properties;
   std::size_t line = 0;
+  bool used = false;  // some property has a role
 };
 
 struct PlyHeader {
@@ -48,26 +82,33 @@ struct PlyHeader {
   std::vector<PlyElement> elements;
   std::size_t body_offset = 0;
   std::size_t body_line = 0;
+  const PlyElement* vertex = nullptr;
+  const PlyElement* face = nullptr;
 };
 
-bool scalar_type(std::string_view t, PlyProperty& p) {
-  struct Type { const char* a; const char* b; int size; bool is_float; bool is_signed; };
-  static const Type types[] = {{"char", "int8", 1, false, true},     {"uchar", "uint8", 1, false, false},
-                               {"short", "int16", 2, false, true},   {"ushort", "uint16", 2, false, false},
-                               {"int", "int32", 4, false, true},     {"uint", "uint32", 4, false, false},
-                               {"float", "float32", 4, true, true},  {"double", "float64", 8, true, true}};
-  for (const Type& ty : types)
-    if (t == ty.a || t == ty.b) {
-      p.size = ty.size;
-      p.is_float = ty.is_float;
-      p.is_signed = ty.is_signed;
-      return true;
-    }
-  return false;
+PlyProperty parse_property(TextScanner& in) {
+  PlyProperty p;
+  std::string_view t = in.token_on_line();
+  if (t == "list") {
+    p.is_list = true;
+    const std::string_view ct = in.token_on_line();
+    if (!type_named(ct, p.count_type) || is_float(p.count_type))
+      in.fail("list count type " + quote(ct) + " is not an integer type; expected uchar, ushort, uint, char, short "
+              "or int");
+    p.count_type_name = std::string(ct);
+    t = in.token_on_line();
+  }
+  if (!type_named(t, p.type))
+    in.fail("unknown property type " + quote(t) + "; expected char, uchar, short, ushort, int, uint, float or double");
+  p.type_name = std::string(t);
+  p.name = std::string(in.token_on_line());
+  if (p.name.empty()) in.fail("the property has no name; expected 'property <type> <name>'");
+  if (in.line_has_more()) in.fail("unexpected " + quote(in.token_on_line()) + " after the property name");
+  return p;
 }
 
-PlyHeader parse_header(const std::string& content, const std::string& source) {
-  TextScanner in(content, source, '\0');
+PlyHeader parse_header(std::string_view content, const std::string& source) {
+  TextScanner in(content, source, TextScanner::kNoComment);
   PlyHeader h;
   if (!in.advance_to_content()) throw MeshError(source + ": the file is empty (expected a PLY header)");
   if (in.token_on_line() != "ply") in.fail("not a PLY file: it does not start with 'ply'");
@@ -88,6 +129,7 @@ PlyHeader parse_header(const std::string& content, const std::string& source) {
     if (key == "comment" || key == "obj_info") {
       in.rest_of_line();
     } else if (key == "format") {
+      if (have_format) in.fail("a second 'format' line; a PLY header has one");
       const std::string_view f = in.token_on_line();
       if (f == "ascii") h.format = PlyFormat::ascii;
       else if (f == "binary_little_endian") h.format = PlyFormat::binary_le;
@@ -106,25 +148,7 @@ PlyHeader parse_header(const std::string& content, const std::string& source) {
       h.elements.push_back(std::move(e));
     } else if (key == "property") {
       if (h.elements.empty()) in.fail("'property' before any 'element'");
-      PlyProperty p;
-      std::string_view t = in.token_on_line();
-      if (t == "list") {
-        p.is_list = true;
-        PlyProperty count;
-        const std::string_view ct = in.token_on_line();
-        if (!scalar_type(ct, count) || count.is_float)
-          in.fail("list count type " + quote(ct) + " is not an integer type");
-        p.count_type_name = std::string(ct);
-        p.count_size = count.size;
-        p.count_signed = count.is_signed;
-        t = in.token_on_line();
-      }
-      if (!scalar_type(t, p)) in.fail("unknown property type " + quote(t));
-      p.type_name = std::string(t);
-      p.name = std::string(in.token_on_line());
-      if (p.name.empty()) in.fail("the property has no name");
-      if (in.line_has_more()) in.fail("unexpected " + quote(in.token_on_line()) + " after the property name");
-      h.elements.back().properties.push_back(std::move(p));
+      h.elements.back().properties.push_back(parse_property(in));
     } else {
       in.fail("unknown PLY header keyword " + quote(key));
     }
@@ -133,319 +157,411 @@ PlyHeader parse_header(const std::string& content, const std::string& source) {
   return h;
 }
 
-const PlyProperty* find_property(const PlyElement& e, std::initializer_list<const char*> names) {
-  for (const PlyProperty& p : e.properties)
-    for (const char* n : names)
-      if (p.name == n) return &p;
-  return nullptr;
+std::string element_at(const PlyElement& e, const std::string& source) {
+  return source + ":" + std::to_string(e.line) + ": element '" + e.name + "'";
 }
 
-// The element roles OpenMesh understands; refuse the layouts its reader accepts but misreads
-// (each was checked against OpenMesh 9.0: the data comes back shifted, without an error).
-void check_layout(const PlyHeader& h, const std::string& source) {
-  const PlyElement* vertex = nullptr;
-  const PlyElement* face = nullptr;
-  for (const PlyElement& e : h.elements) {
-    const std::string where = source + ":" + std::to_string(e.line) + ": element '" + e.name + "'";
-    for (const PlyProperty& p : e.properties)
-      if (p.is_list && p.count_type_name != "uchar" && p.count_type_name != "uint8" && p.count_type_name != "uint16" &&
-          p.count_type_name != "int")
-        throw MeshError(where + ": the list count type '" + p.count_type_name + "' of '" + p.name +
-                        "' is not supported by OpenMesh's PLY reader; use uchar, uint8, uint16 or int");
-    if ((e.name == "vertex" && vertex) || (e.name == "face" && face))
-      throw MeshError(where + " is declared twice");
-    if (e.name == "vertex") {
-      vertex = &e;
-      for (const char* c : {"x", "y", "z"}) {
-        const PlyProperty* p = find_property(e, {c});
-        if (!p) throw MeshError(where + " has no '" + c + "' property");
-        if (p->is_list) throw MeshError(where + ": property '" + c + "' is a list; expected a number");
+// x y z (and nx ny nz for point clouds): each once, each a number.
+void assign_vertex_roles(PlyElement& e, bool normals, const std::string& source) {
+  const std::string where = element_at(e, source);
+  const int wanted = normals ? 6 : 3;
+  bool seen[6] = {};
+  for (PlyProperty& p : e.properties)
+    for (int s = 0; s < wanted; ++s)
+      if (p.name == kSlotNames[s]) {
+        if (seen[s]) throw MeshError(where + ": property '" + p.name + "' is declared twice");
+        if (p.is_list) throw MeshError(where + ": property '" + p.name + "' is a list; expected a number");
+        seen[s] = true;
+        p.role = static_cast<Role>(s + 1);
       }
-      for (const PlyProperty& p : e.properties)
-        if (p.is_list) throw MeshError(where + ": list property '" + p.name + "' on vertices is not supported");
-    } else if (e.name == "face") {
-      face = &e;
-      const PlyProperty* p = find_property(e, {"vertex_indices", "vertex_index"});
-      if (!p || !p->is_list) throw MeshError(where + " has no list property 'vertex_indices'");
-      if (p->is_float) throw MeshError(where + ": 'vertex_indices' holds floating-point values; expected integers");
-      if (p != &e.properties.front())
-        throw MeshError(where + ": property '" + e.properties.front().name + "' is declared before '" + p->name +
-                        "'; OpenMesh's PLY reader misreads that layout, so declare '" + p->name + "' first");
-      for (const PlyProperty& q : e.properties)
-        if (q.is_list && &q != p)
-          throw MeshError(where + ": a second list property '" + q.name + "' is not supported (OpenMesh's PLY "
-                          "reader misreads it); only 'vertex_indices' may be a list");
-    } else if (!(vertex && face)) {
-      // OpenMesh stops after the faces; extra elements before that must be skippable.
-      for (const PlyProperty& p : e.properties)
-        if (p.is_list)
-          throw MeshError(where + ": list property '" + p.name + "' on an element before the vertices and faces "
-                          "is not supported");
+  for (int s = 0; s < wanted; ++s)
+    if (!seen[s])
+      throw MeshError(where + " has no '" + kSlotNames[s] + "' property" +
+                      (normals ? "; a point cloud for `from-points` needs x y z nx ny nz (a normal per point)"
+                               : "; a PLY mesh needs x, y and z on its vertices"));
+  e.used = true;
+}
+
+void assign_face_roles(PlyElement& e, const std::string& source) {
+  const std::string where = element_at(e, source);
+  PlyProperty* indices = nullptr;
+  for (PlyProperty& p : e.properties)
+    if (p.name == "vertex_indices" || p.name == "vertex_index") {
+      if (indices)
+        throw MeshError(where + ": '" + indices->name + "' and '" + p.name + "' both name the face's vertices; "
+                        "keep one");
+      indices = &p;
     }
+  if (!indices || !indices->is_list) throw MeshError(where + " has no list property 'vertex_indices'");
+  if (is_float(indices->type))
+    throw MeshError(where + ": '" + indices->name + "' holds floating-point values; expected integers");
+  indices->role = Role::indices;
+  e.used = true;
+}
+
+// Which elements and properties the soup takes; refuses headers without them.
+void assign_roles(PlyHeader& h, PlyRead what, const std::string& source) {
+  const bool points = what == PlyRead::oriented_points;
+  PlyElement* vertex = nullptr;
+  PlyElement* face = nullptr;
+  for (PlyElement& e : h.elements) {
+    if (e.name != "vertex" && e.name != "face") continue;
+    PlyElement*& first = e.name == "vertex" ? vertex : face;
+    if (first)
+      throw MeshError(element_at(e, source) + " is declared twice (first on line " + std::to_string(first->line) +
+                      ")");
+    first = &e;
   }
   if (!vertex) throw MeshError(source + ": the PLY header declares no 'vertex' element");
-  if (!face) throw MeshError(source + ": the PLY header declares no 'face' element (a point cloud is not a mesh)");
-}
-
-// The header rebuilt from what was parsed: OpenMesh's own header parser is token based and, for
-// binary files, seeks a fixed 12 bytes past the last property, so stray spaces or comments in an
-// otherwise valid header would make it read the body from the wrong offset.
-std::string canonical_header(const PlyHeader& h) {
-  std::string s = "ply\nformat ";
-  s += h.format == PlyFormat::ascii ? "ascii" : h.format == PlyFormat::binary_le ? "binary_little_endian"
-                                                                                   : "binary_big_endian";
-  s += " 1.0\n";
-  for (const PlyElement& e : h.elements) {
-    s += "element " + e.name + " " + std::to_string(e.count) + "\n";
-    for (const PlyProperty& p : e.properties)
-      s += p.is_list ? "property list " + p.count_type_name + " " + p.type_name + " " + p.name + "\n"
-                     : "property " + p.type_name + " " + p.name + "\n";
+  if (vertex->count > UINT32_MAX)
+    throw MeshError(element_at(*vertex, source) + ": " + std::to_string(vertex->count) + " vertices exceed the "
+                    "2^32 - 1 that sfx can index");
+  assign_vertex_roles(*vertex, points, source);
+  if (points) {
+    if (vertex->count == 0) throw MeshError(element_at(*vertex, source) + " is empty: the point cloud has no points");
+    if (face && face->count != 0)
+      throw MeshError(element_at(*face, source) + " with " + std::to_string(face->count) + " entries: a point cloud "
+                      "has only vertices (a PLY with faces is a mesh: load it without `from-points`)");
+    face = nullptr;
+  } else {
+    if (!face)
+      throw MeshError(source + ": the PLY header declares no 'face' element (a point cloud is not a mesh; with "
+                      "normals it can be reconstructed by the `from-points` preprocess step)");
+    assign_face_roles(*face, source);
   }
-  return s + "end_header\n";
+  h.vertex = vertex;
+  h.face = face;
 }
 
 std::string record_name(const PlyElement& e, std::uint64_t i) { return e.name + " " + std::to_string(i); }
 
-bool is_index_list(const PlyElement& e, const PlyProperty& p) {
-  return e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index");
-}
-
-// Indices are checked here, where the line or byte is known: OpenMesh reads them into an int, so
-// one beyond 2^31 would reach the validation as another number, and in ASCII it also derails the
-// rest of the line.
-struct VertexCount {
-  std::uint64_t count = 0;
-  std::size_t line = 0;
-};
-
-VertexCount declared_vertices(const PlyHeader& h) {
-  for (const PlyElement& e : h.elements)
-    if (e.name == "vertex") return {e.count, e.line};
-  return {};
-}
-
-std::string index_out_of_range(const std::string& index, const VertexCount& vertices) {
+std::string index_out_of_range(const std::string& index, const PlyElement& vertices) {
   return "vertex index " + index + " is out of range: the header declares " + std::to_string(vertices.count) +
          " vertices (line " + std::to_string(vertices.line) + "), so indices run from 0 to " +
          std::to_string(vertices.count == 0 ? 0 : vertices.count - 1);
 }
 
-void check_ascii_body(const std::string& content, const PlyHeader& h, const std::string& source) {
-  TextScanner in(std::string_view(content).substr(h.body_offset), source, '\0');
-  // Line numbers continue from the header.
-  const std::size_t line0 = h.body_line - 1;
-  auto fail = [&](const std::string& what) -> void {
-    throw MeshError(source + ":" + std::to_string(line0 + in.line()) + ": " + what);
-  };
-  const std::size_t available = content.size() - h.body_offset;
-  const VertexCount vertices = declared_vertices(h);
-  for (const PlyElement& e : h.elements)
-    check_declared_count(e.count, 2 * std::max<std::size_t>(1, e.properties.size()), available,
-                         (e.name + " elements").c_str(), source + ":" + std::to_string(e.line));
-  for (const PlyElement& e : h.elements) {
-    for (std::uint64_t i = 0; i < e.count; ++i) {
-      if (!in.advance_to_content())
-        fail("the file ends after " + std::to_string(i) + " of the " + std::to_string(e.count) + " " + e.name +
-             " elements declared on line " + std::to_string(e.line) +
-             "; the file is truncated or the header count is wrong");
-      for (const PlyProperty& p : e.properties) {
-        std::uint64_t n = 1;
-        if (p.is_list) {
-          const std::string_view t = in.token_on_line();
-          if (!parse_unsigned(t, n))
-            fail(record_name(e, i) + ": the list length " + quote(t) + " of '" + p.name +
-                 "' is not a non-negative integer");
-        }
-        const bool index = is_index_list(e, p);
-        for (std::uint64_t k = 0; k < n; ++k) {
-          const std::string_view t = in.token_on_line();
-          if (t.empty()) fail(record_name(e, i) + ": the line ends before property '" + p.name + "' is complete");
-          double value;
-          if (!parse_double(t, value))
-            fail(record_name(e, i) + ": " + quote(t) + " (property '" + p.name + "')" + not_a_double(t));
-          if (!std::isfinite(value))
-            fail(record_name(e, i) + ": " + quote(t) + " (property '" + p.name +
-                 "') is not a finite number; OpenMesh's PLY reader cannot read it");
-          if (!p.is_float && value != std::floor(value))
-            fail(record_name(e, i) + ": " + quote(t) + " (property '" + p.name + "') is not an integer");
-          if (index && value < 0)
-            fail(record_name(e, i) + ": vertex index " + std::string(t) + " is negative; PLY indices are 0-based");
-          if (index && !(value < static_cast<double>(vertices.count)))
-            fail(record_name(e, i) + ": " + index_out_of_range(std::string(t), vertices));
-        }
-      }
-      if (in.line_has_more())
-        fail(record_name(e, i) + ": unexpected " + quote(in.token_on_line()) +
-             " after the declared properties; the line is garbled or the header is wrong");
-    }
+std::string range_of(PlyType t) {
+  const PlyTypeInfo& i = info(t);
+  auto integer = [](double v) { return std::to_string(static_cast<long long>(v)); };
+  return std::string(i.name) + " (" + integer(i.min) + " to " + integer(i.max) + ")";
+}
+
+// What one record gives the soup.
+struct Record {
+  double values[6] = {};  // by slot: x y z nx ny nz
+  std::vector<VertexId> indices;
+};
+
+// Room for what element `e` gives the soup, once its count is known to fit in the file.
+void reserve(const PlyHeader& h, const PlyElement& e, PolygonSoup& soup, bool normals, bool lines) {
+  const auto n = static_cast<std::size_t>(e.count);
+  if (&e == h.vertex) {
+    soup.vertices.reserve(n);
+    if (normals) soup.normals.reserve(n);
+    if (lines) soup.vertex_lines.reserve(n);
+  } else if (&e == h.face) {
+    soup.faces.reserve(n);
+    if (lines) soup.face_lines.reserve(n);
   }
-  if (in.advance_to_content())
-    fail("unexpected data " + quote(in.token_on_line()) + " after the last element; the header counts do not match "
-         "the body");
 }
 
-std::uint64_t read_count(const unsigned char* p, int size, bool is_signed, bool big_endian, bool& negative) {
-  std::uint64_t v = 0;
-  for (int b = 0; b < size; ++b) v |= std::uint64_t(p[big_endian ? size - 1 - b : b]) << (8 * b);
-  negative = is_signed && size < 8 && (v >> (8 * size - 1)) != 0;
-  return v;
-}
-
-void check_binary_body(const std::string& content, const PlyHeader& h, const std::string& source) {
-  const auto* bytes = reinterpret_cast<const unsigned char*>(content.data());
-  const std::size_t end = content.size();
-  const bool big = h.format == PlyFormat::binary_be;
-  const VertexCount vertices = declared_vertices(h);
-  std::size_t pos = h.body_offset;
-  for (const PlyElement& e : h.elements) {
-    std::size_t min_record = 0;
-    for (const PlyProperty& p : e.properties) min_record += p.is_list ? p.count_size : p.size;
-    check_declared_count(e.count, std::max<std::size_t>(1, min_record), end - pos, (e.name + " elements").c_str(),
-                         source + ":" + std::to_string(e.line));
-    for (std::uint64_t i = 0; i < e.count; ++i) {
-      for (const PlyProperty& p : e.properties) {
-        std::uint64_t n = 1;
-        if (p.is_list) {
-          if (end - pos < static_cast<std::size_t>(p.count_size))
-            throw MeshError(source + ": the file ends inside " + record_name(e, i) + " (byte " + std::to_string(pos) +
-                            "); the file is truncated or the header count is wrong");
-          bool negative = false;
-          n = read_count(bytes + pos, p.count_size, p.count_signed, big, negative);
-          if (negative)
-            throw MeshError(source + ": " + record_name(e, i) + " has a negative list length for '" + p.name + "'");
-          pos += p.count_size;
-        }
-        if ((end - pos) / p.size < n)
-          throw MeshError(source + ": the file ends inside " + record_name(e, i) + " (byte " + std::to_string(pos) +
-                          "); the file is truncated or the header count is wrong");
-        if (is_index_list(e, p) && !p.is_float)
-          for (std::uint64_t k = 0; k < n; ++k) {
-            const std::size_t at = pos + static_cast<std::size_t>(k) * p.size;
-            bool negative = false;
-            const std::uint64_t v = read_count(bytes + at, p.size, p.is_signed, big, negative);
-            if (negative)
-              throw MeshError(source + ": " + record_name(e, i) + " (byte " + std::to_string(at) +
-                              "): a vertex index is negative; PLY indices are 0-based");
-            if (v >= vertices.count)
-              throw MeshError(source + ": " + record_name(e, i) + " (byte " + std::to_string(at) +
-                              "): " + index_out_of_range(std::to_string(v), vertices));
-          }
-        pos += static_cast<std::size_t>(n) * p.size;
-      }
-    }
+void store(const PlyHeader& h, const PlyElement& e, Record& r, PolygonSoup& soup, bool normals) {
+  if (&e == h.vertex) {
+    soup.vertices.push_back({r.values[0], r.values[1], r.values[2]});
+    if (normals) soup.normals.push_back({r.values[3], r.values[4], r.values[5]});
+  } else if (&e == h.face) {
+    soup.faces.emplace_back(r.indices.begin(), r.indices.end());
   }
-  if (pos != end)
-    throw MeshError(source + ": " + std::to_string(end - pos) + " bytes follow the last element; the header "
-                    "counts do not match the body");
 }
 
-// Captures what the reader reports, untouched; everything else is ignored.
-class SoupImporter : public OpenMesh::IO::BaseImporter {
+// ---- ascii: one element per line, every token checked against its declared type ----
+
+class AsciiBody {
  public:
-  explicit SoupImporter(PolygonSoup& soup) : soup_(soup) {}
+  AsciiBody(std::string_view content, const PlyHeader& h, const std::string& source, PolygonSoup& soup, bool normals)
+      : in_(content.substr(h.body_offset), source, TextScanner::kNoComment),
+        h_(h),
+        source_(source),
+        soup_(soup),
+        normals_(normals),
+        line0_(h.body_line - 1) {}
 
-  OpenMesh::VertexHandle add_vertex(const OpenMesh::Vec3f& p) override {
-    soup_.vertices.push_back({p[0], p[1], p[2]});
-    return OpenMesh::VertexHandle(static_cast<int>(soup_.vertices.size() - 1));
+  void read() {
+    const std::size_t available = in_.rest().size();
+    // "0 0 0\n": each value needs at least two bytes.
+    for (const PlyElement& e : h_.elements)
+      check_declared_count(e.count, 2 * std::max<std::size_t>(1, e.properties.size()), available,
+                           (e.name + " elements").c_str(), source_ + ":" + std::to_string(e.line));
+    for (const PlyElement& e : h_.elements) {
+      reserve(h_, e, soup_, normals_, true);
+      for (std::uint64_t i = 0; i < e.count; ++i) read_record(e, i);
+    }
+    if (in_.advance_to_content())
+      fail("unexpected data " + quote(in_.token_on_line()) + " after the last element; the header counts do not "
+           "match the body");
   }
-  OpenMesh::VertexHandle add_vertex(const OpenMesh::Vec3d& p) override {
-    soup_.vertices.push_back({p[0], p[1], p[2]});
-    return OpenMesh::VertexHandle(static_cast<int>(soup_.vertices.size() - 1));
-  }
-  OpenMesh::VertexHandle add_vertex() override { return add_vertex(OpenMesh::Vec3d(0, 0, 0)); }
-  void set_point(OpenMesh::VertexHandle vh, const OpenMesh::Vec3f& p) override {
-    const auto i = static_cast<std::size_t>(vh.idx());
-    if (i < soup_.vertices.size()) soup_.vertices[i] = {p[0], p[1], p[2]};
-  }
-  OpenMesh::FaceHandle add_face(const VHandles& indices) override {
-    std::vector<VertexId> face;
-    face.reserve(indices.size());
-    // Handles hold the file's unsigned index in an int; the cast restores it.
-    for (const auto& vh : indices) face.push_back(static_cast<VertexId>(static_cast<unsigned>(vh.idx())));
-    soup_.faces.push_back(std::move(face));
-    return OpenMesh::FaceHandle(static_cast<int>(soup_.faces.size() - 1));
-  }
-  std::size_t n_vertices() const override { return soup_.vertices.size(); }
-  std::size_t n_faces() const override { return soup_.faces.size(); }
-  std::size_t n_edges() const override { return 0; }
-
-  OpenMesh::HalfedgeHandle add_edge(OpenMesh::VertexHandle, OpenMesh::VertexHandle) override { return OpenMesh::HalfedgeHandle(); }
-  OpenMesh::FaceHandle add_face(OpenMesh::HalfedgeHandle) override { return OpenMesh::FaceHandle(); }
-  void add_face_texcoords(OpenMesh::FaceHandle, OpenMesh::VertexHandle, const std::vector<OpenMesh::Vec2f>&) override {}
-  void add_face_texcoords(OpenMesh::FaceHandle, OpenMesh::VertexHandle, const std::vector<OpenMesh::Vec3f>&) override {}
-  void set_face_texindex(OpenMesh::FaceHandle, int) override {}
-  void set_halfedge(OpenMesh::VertexHandle, OpenMesh::HalfedgeHandle) override {}
-  void set_normal(OpenMesh::VertexHandle, const OpenMesh::Vec3f&) override {}
-  void set_normal(OpenMesh::VertexHandle, const OpenMesh::Vec3d&) override {}
-  void set_color(OpenMesh::VertexHandle, const OpenMesh::Vec3uc&) override {}
-  void set_color(OpenMesh::VertexHandle, const OpenMesh::Vec4uc&) override {}
-  void set_color(OpenMesh::VertexHandle, const OpenMesh::Vec3f&) override {}
-  void set_color(OpenMesh::VertexHandle, const OpenMesh::Vec4f&) override {}
-  void set_texcoord(OpenMesh::VertexHandle, const OpenMesh::Vec2f&) override {}
-  void set_status(OpenMesh::VertexHandle, const OpenMesh::Attributes::StatusInfo&) override {}
-  void set_next(OpenMesh::HalfedgeHandle, OpenMesh::HalfedgeHandle) override {}
-  void set_face(OpenMesh::HalfedgeHandle, OpenMesh::FaceHandle) override {}
-  void request_face_texcoords2D() override {}
-  void set_texcoord(OpenMesh::HalfedgeHandle, const OpenMesh::Vec2f&) override {}
-  void set_texcoord(OpenMesh::VertexHandle, const OpenMesh::Vec3f&) override {}
-  void set_texcoord(OpenMesh::HalfedgeHandle, const OpenMesh::Vec3f&) override {}
-  void set_status(OpenMesh::HalfedgeHandle, const OpenMesh::Attributes::StatusInfo&) override {}
-  void set_color(OpenMesh::EdgeHandle, const OpenMesh::Vec3uc&) override {}
-  void set_color(OpenMesh::EdgeHandle, const OpenMesh::Vec4uc&) override {}
-  void set_color(OpenMesh::EdgeHandle, const OpenMesh::Vec3f&) override {}
-  void set_color(OpenMesh::EdgeHandle, const OpenMesh::Vec4f&) override {}
-  void set_status(OpenMesh::EdgeHandle, const OpenMesh::Attributes::StatusInfo&) override {}
-  void set_normal(OpenMesh::FaceHandle, const OpenMesh::Vec3f&) override {}
-  void set_normal(OpenMesh::FaceHandle, const OpenMesh::Vec3d&) override {}
-  void set_color(OpenMesh::FaceHandle, const OpenMesh::Vec3uc&) override {}
-  void set_color(OpenMesh::FaceHandle, const OpenMesh::Vec4uc&) override {}
-  void set_color(OpenMesh::FaceHandle, const OpenMesh::Vec3f&) override {}
-  void set_color(OpenMesh::FaceHandle, const OpenMesh::Vec4f&) override {}
-  void set_status(OpenMesh::FaceHandle, const OpenMesh::Attributes::StatusInfo&) override {}
-  void add_texture_information(int, std::string) override {}
 
  private:
+  [[noreturn]] void fail(const std::string& what) const {
+    throw MeshError(source_ + ":" + std::to_string(line0_ + in_.line()) + ": " + what);
+  }
+
+  void read_record(const PlyElement& e, std::uint64_t i) {
+    if (!in_.advance_to_content())
+      fail("the file ends after " + std::to_string(i) + " of the " + std::to_string(e.count) + " " + e.name +
+           " elements declared on line " + std::to_string(e.line) +
+           "; the file is truncated or the header count is wrong");
+    record_.indices.clear();
+    for (const PlyProperty& p : e.properties) {
+      if (!p.is_list) {
+        const double v = value(next_token(e, i, p), p, p.type, e, i);
+        if (p.role != Role::skip) record_.values[slot(p.role)] = v;
+        continue;
+      }
+      const std::string_view t = in_.token_on_line();
+      std::uint64_t n = 0;
+      if (!parse_unsigned(t, n))
+        fail(record_name(e, i) + ": the list length " + quote(t) + " of '" + p.name +
+             "' is not a non-negative integer");
+      if (static_cast<double>(n) > info(p.count_type).max)
+        fail(record_name(e, i) + ": the list length " + std::string(t) + " of '" + p.name +
+             "' is out of the range of its type " + range_of(p.count_type));
+      for (std::uint64_t k = 0; k < n; ++k) {
+        const std::string_view v = next_token(e, i, p);
+        if (p.role == Role::indices) record_.indices.push_back(index(v, p, e, i));
+        else value(v, p, p.type, e, i);
+      }
+    }
+    if (in_.line_has_more())
+      fail(record_name(e, i) + ": unexpected " + quote(in_.token_on_line()) +
+           " after the declared properties; the line is garbled or the header is wrong");
+    if (!e.used) return;
+    store(h_, e, record_, soup_, normals_);
+    (&e == h_.vertex ? soup_.vertex_lines : soup_.face_lines).push_back(line0_ + in_.line());
+  }
+
+  std::string_view next_token(const PlyElement& e, std::uint64_t i, const PlyProperty& p) {
+    const std::string_view t = in_.token_on_line();
+    if (t.empty()) fail(record_name(e, i) + ": the line ends before property '" + p.name + "' is complete");
+    return t;
+  }
+
+  // The token as a value of `type`; coordinates and normals must be finite.
+  double value(std::string_view t, const PlyProperty& p, PlyType type, const PlyElement& e, std::uint64_t i) const {
+    // The message is built only on failure (this runs for every token).
+    auto what = [&] { return record_name(e, i) + ": " + quote(t) + " (property '" + p.name + "')"; };
+    double v = 0;
+    if (type == PlyType::float32) {
+      if (!parse_float32(t, v)) {
+        if (!parse_double(t, v)) fail(what() + not_a_double(t));
+        fail(what() + " is beyond the range of a float (about 3.4e38); declare the property as double");
+      }
+    } else if (!parse_double(t, v)) {
+      fail(what() + not_a_double(t));
+    } else if (!is_float(type)) {
+      if (v != std::floor(v)) fail(what() + " is not an integer");
+      if (v < info(type).min || v > info(type).max)
+        fail(what() + " is out of the range of its type " + range_of(type));
+    }
+    if (p.role != Role::skip && !std::isfinite(v))
+      fail(what() + " is not a finite number; vertex coordinates and normals must be finite");
+    return v;
+  }
+
+  // A float property holds the float nearest to its text, as a binary file would; false when the
+  // text is no number or beyond float range (values below it round to zero).
+  static bool parse_float32(std::string_view t, double& out) {
+    std::string_view s = t;
+    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+    float f = 0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), f);
+    if (r.ec == std::errc() && r.ptr == s.data() + s.size()) {
+      out = f;
+      return true;
+    }
+    double d = 0;
+    if (!parse_double(t, d) || !(std::fabs(d) < 1)) return false;
+    out = static_cast<float>(d);
+    return true;
+  }
+
+  VertexId index(std::string_view t, const PlyProperty& p, const PlyElement& e, std::uint64_t i) const {
+    std::uint64_t u = 0;
+    if (!parse_unsigned(t, u)) {
+      // Slow path: 3.0 is an index too; everything else gets its own message.
+      double v = 0;
+      if (!parse_double(t, v)) fail(record_name(e, i) + ": " + quote(t) + " (property '" + p.name + "')" +
+                                    not_a_double(t));
+      if (!std::isfinite(v) || v != std::floor(v))
+        fail(record_name(e, i) + ": vertex index " + quote(t) + " is not an integer");
+      if (v < 0)
+        fail(record_name(e, i) + ": vertex index " + std::string(t) + " is negative; PLY indices are 0-based");
+      if (!(v < static_cast<double>(h_.vertex->count)))
+        fail(record_name(e, i) + ": " + index_out_of_range(std::string(t), *h_.vertex));
+      u = static_cast<std::uint64_t>(v);
+    }
+    if (u >= h_.vertex->count) fail(record_name(e, i) + ": " + index_out_of_range(std::string(t), *h_.vertex));
+    if (static_cast<double>(u) > info(p.type).max)
+      fail(record_name(e, i) + ": vertex index " + std::string(t) + " is out of the range of its type " +
+           range_of(p.type));
+    return static_cast<VertexId>(u);
+  }
+
+  TextScanner in_;
+  const PlyHeader& h_;
+  const std::string& source_;
   PolygonSoup& soup_;
+  bool normals_;
+  std::size_t line0_;  // line numbers continue from the header
+  Record record_;
+};
+
+// ---- binary: the byte layout must match the header exactly ----
+
+class BinaryBody {
+ public:
+  BinaryBody(std::string_view content, const PlyHeader& h, const std::string& source, PolygonSoup& soup,
+             bool normals)
+      : bytes_(reinterpret_cast<const unsigned char*>(content.data())),
+        end_(content.size()),
+        pos_(h.body_offset),
+        big_(h.format == PlyFormat::binary_be),
+        h_(h),
+        source_(source),
+        soup_(soup),
+        normals_(normals) {}
+
+  void read() {
+    for (const PlyElement& e : h_.elements) {
+      std::size_t min_record = 0;
+      bool fixed = true;
+      for (const PlyProperty& p : e.properties) {
+        min_record += static_cast<std::size_t>(p.is_list ? info(p.count_type).size : info(p.type).size);
+        fixed = fixed && !p.is_list;
+      }
+      check_declared_count(e.count, std::max<std::size_t>(1, min_record), end_ - pos_,
+                           (e.name + " elements").c_str(), source_ + ":" + std::to_string(e.line));
+      reserve(h_, e, soup_, normals_, false);
+      if (!e.used && fixed) {
+        pos_ += static_cast<std::size_t>(e.count) * min_record;  // fits: checked just above
+        continue;
+      }
+      for (std::uint64_t i = 0; i < e.count; ++i) read_record(e, i);
+    }
+    if (pos_ != end_)
+      throw MeshError(source_ + ": " + std::to_string(end_ - pos_) + " bytes follow the last element; the header "
+                      "counts do not match the body");
+  }
+
+ private:
+  std::string at(const PlyElement& e, std::uint64_t i, std::size_t byte) const {
+    return source_ + ": " + record_name(e, i) + " (byte " + std::to_string(byte) + ")";
+  }
+
+  void need(std::uint64_t n, int size, const PlyElement& e, std::uint64_t i) const {
+    if ((end_ - pos_) / static_cast<std::size_t>(size) < n)
+      throw MeshError(source_ + ": the file ends inside " + record_name(e, i) + " (byte " + std::to_string(pos_) +
+                      "); the file is truncated or the header count is wrong");
+  }
+
+  // The raw bits of the value at pos_, in the machine's order.
+  std::uint64_t bits(int size) const {
+    std::uint64_t v = 0;
+    const unsigned char* p = bytes_ + pos_;
+    for (int b = 0; b < size; ++b) v |= std::uint64_t(p[big_ ? size - 1 - b : b]) << (8 * b);
+    return v;
+  }
+
+  static std::int64_t as_integer(std::uint64_t v, PlyType t) {
+    const int size = info(t).size;
+    if (is_signed(t) && (v >> (8 * size - 1)) != 0) return static_cast<std::int64_t>(v) - (std::int64_t(1) << (8 * size));
+    return static_cast<std::int64_t>(v);
+  }
+
+  static double as_double(std::uint64_t v, PlyType t) {
+    if (t == PlyType::float32) {
+      const auto u = static_cast<std::uint32_t>(v);
+      float f;
+      std::memcpy(&f, &u, sizeof f);
+      return f;
+    }
+    if (t == PlyType::float64) {
+      double d;
+      std::memcpy(&d, &v, sizeof d);
+      return d;
+    }
+    return static_cast<double>(as_integer(v, t));
+  }
+
+  void read_record(const PlyElement& e, std::uint64_t i) {
+    record_.indices.clear();
+    for (const PlyProperty& p : e.properties) {
+      const int size = info(p.type).size;
+      if (!p.is_list) {
+        need(1, size, e, i);
+        if (p.role != Role::skip) {
+          const double v = as_double(bits(size), p.type);
+          if (!std::isfinite(v))
+            throw MeshError(at(e, i, pos_) + ": property '" + p.name + "' is not a finite number (" +
+                            std::to_string(v) + "); vertex coordinates and normals must be finite");
+          record_.values[slot(p.role)] = v;
+        }
+        pos_ += static_cast<std::size_t>(size);
+        continue;
+      }
+      const int count_size = info(p.count_type).size;
+      need(1, count_size, e, i);
+      const std::int64_t n = as_integer(bits(count_size), p.count_type);
+      if (n < 0)
+        throw MeshError(at(e, i, pos_) + ": the list length " + std::to_string(n) + " of '" + p.name +
+                        "' is negative");
+      pos_ += static_cast<std::size_t>(count_size);
+      need(static_cast<std::uint64_t>(n), size, e, i);
+      if (p.role == Role::indices) read_indices(static_cast<std::size_t>(n), p, e, i);
+      else pos_ += static_cast<std::size_t>(n) * static_cast<std::size_t>(size);
+    }
+    if (e.used) store(h_, e, record_, soup_, normals_);
+  }
+
+  void read_indices(std::size_t n, const PlyProperty& p, const PlyElement& e, std::uint64_t i) {
+    const int size = info(p.type).size;
+    for (std::size_t k = 0; k < n; ++k, pos_ += static_cast<std::size_t>(size)) {
+      const std::int64_t v = as_integer(bits(size), p.type);
+      if (v < 0)
+        throw MeshError(at(e, i, pos_) + ": vertex index " + std::to_string(v) + " is negative; PLY indices are "
+                        "0-based");
+      if (static_cast<std::uint64_t>(v) >= h_.vertex->count)
+        throw MeshError(at(e, i, pos_) + ": " + index_out_of_range(std::to_string(v), *h_.vertex));
+      record_.indices.push_back(static_cast<VertexId>(v));
+    }
+  }
+
+  const unsigned char* bytes_;
+  std::size_t end_;
+  std::size_t pos_;
+  bool big_;
+  const PlyHeader& h_;
+  const std::string& source_;
+  PolygonSoup& soup_;
+  bool normals_;
+  Record record_;
 };
 
 }  // namespace
 
-PolygonSoup parse_ply(const std::string& content, const std::string& source, const ReadLimits& limits) {
-  const PlyHeader header = parse_header(content, source);
-  check_layout(header, source);
-  for (const PlyElement& e : header.elements)
-    if (e.name == "vertex" || e.name == "face")
-      check_limit(e.count, limits, e.name == "vertex", source, e.line, "the header declares");
-  if (header.format == PlyFormat::ascii)
-    check_ascii_body(content, header, source);
-  else
-    check_binary_body(content, header, source);
-
+PolygonSoup parse_ply(std::string_view content, const std::string& source, const ReadLimits& limits, PlyRead what) {
+  PlyHeader header = parse_header(content, source);
+  assign_roles(header, what, source);
+  for (const PlyElement* e : {header.vertex, header.face})
+    if (e) check_limit(e->count, limits, e == header.vertex, source, e->line, "the header declares");
+  const bool normals = what == PlyRead::oriented_points;
   PolygonSoup soup;
   soup.source = source;
-  {
-    // OpenMesh's reader is a singleton holding per-file state, and its messages go to a global
-    // stream: one reader at a time, silenced (every failure is reported by sfx instead).
-    static std::mutex reader_mutex;
-    std::lock_guard<std::mutex> lock(reader_mutex);
-    SoupImporter importer(soup);
-    OpenMesh::IO::Options options;  // no attributes requested
-    std::istringstream stream(canonical_header(header) + content.substr(header.body_offset),
-                              std::ios::in | std::ios::binary);
-    const bool err_enabled = omerr().is_enabled(), log_enabled = omlog().is_enabled();
-    omerr().disable();
-    omlog().disable();
-    const bool ok = OpenMesh::IO::PLYReader().read(stream, importer, options);
-    if (err_enabled) omerr().enable();
-    if (log_enabled) omlog().enable();
-    if (!ok) throw MeshError(source + ": OpenMesh's PLY reader could not read the file (the header is unsupported)");
-  }
-  for (const PlyElement& e : header.elements) {
-    const std::size_t got = e.name == "vertex" ? soup.vertices.size() : e.name == "face" ? soup.faces.size() : 0;
-    if ((e.name == "vertex" || e.name == "face") && got != e.count)
-      throw MeshError(source + ": OpenMesh's PLY reader returned " + std::to_string(got) + " of the " +
-                      std::to_string(e.count) + " " + e.name + " elements declared on line " + std::to_string(e.line));
-  }
+  if (header.format == PlyFormat::ascii)
+    AsciiBody(content, header, source, soup, normals).read();
+  else
+    BinaryBody(content, header, source, soup, normals).read();
   return soup;
 }
 

@@ -25,7 +25,14 @@ void check_limit(std::size_t count, const ReadLimits& limits, bool vertices, con
 PolygonSoup parse_off(std::string_view content, const std::string& source, const ReadLimits& limits = {});
 PolygonSoup parse_obj(std::string_view content, const std::string& source, const ReadLimits& limits = {});
 PolygonSoup parse_stl(std::string_view content, const std::string& source, const ReadLimits& limits = {});
-PolygonSoup parse_ply(const std::string& content, const std::string& source, const ReadLimits& limits = {});
+
+// What parse_ply keeps: a mesh (vertex x y z, face vertex_indices; a 'face' element is required)
+// or an oriented point cloud (vertex x y z nx ny nz into soup.normals; no faces). Every other
+// element and property is checked and skipped. Vertex coordinates keep their declared precision
+// (float widened, double exact); ascii files also give vertex_lines and face_lines.
+enum class PlyRead { mesh, oriented_points };
+PolygonSoup parse_ply(std::string_view content, const std::string& source, const ReadLimits& limits = {},
+                      PlyRead what = PlyRead::mesh);
 
 // Largest vertex/face count a header may declare before any allocation: each element needs at
 // least `min_bytes` of the remaining content.

@@ -14,7 +14,9 @@ namespace sfx::detail {
 
 class TextScanner {
  public:
-  TextScanner(std::string_view text, std::string source, char comment = '#')
+  // `comment` starts a comment running to the line's end; kNoComment for formats without one.
+  static constexpr int kNoComment = -1;
+  TextScanner(std::string_view text, std::string source, int comment = '#')
       : text_(text), source_(std::move(source)), comment_(comment) {}
 
   std::size_t line() const { return line_; }
@@ -69,7 +71,7 @@ class TextScanner {
       const char c = text_[pos_];
       if (is_blank(c)) {
         ++pos_;
-      } else if (c == comment_) {
+      } else if (static_cast<unsigned char>(c) == comment_) {
         while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
       } else {
         break;
@@ -79,7 +81,7 @@ class TextScanner {
 
   std::string_view text_;
   std::string source_;
-  char comment_;
+  int comment_;
   std::size_t pos_ = 0;
   std::size_t line_ = 1;
 };

@@ -27,8 +27,14 @@ std::string to_off(const sfx::TriangleMesh& mesh);
 std::string to_obj(const sfx::TriangleMesh& mesh);
 std::string to_ascii_stl(const sfx::TriangleMesh& mesh);
 std::string to_binary_stl(const sfx::TriangleMesh& mesh);
+// PLY with float coordinates (ascii, 17 digits) or double ones (binary), or with `type` (any PLY
+// scalar type name) for both.
 std::string to_ascii_ply(const sfx::TriangleMesh& mesh);
+std::string to_ascii_ply(const sfx::TriangleMesh& mesh, const std::string& type);
 std::string to_binary_ply(const sfx::TriangleMesh& mesh, bool big_endian);
+std::string to_binary_ply(const sfx::TriangleMesh& mesh, bool big_endian, const std::string& type);
+// `v` as the PLY scalar `type` ("char" ... "double") in the byte order asked for.
+std::string ply_binary_value(double v, const std::string& type, bool big_endian);
 
 struct DatasetEntry {
   std::string file;  // relative to the dataset dir, e.g. meshes/1.off.gz

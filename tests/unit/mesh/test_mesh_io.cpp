@@ -174,9 +174,9 @@ TEST_CASE("write then read gives the same mesh", "[mesh_io]") {
       require_same(sfx::load_mesh(dir.file(name), raw()), m, 0.0);
     }
   }
-  SECTION("PLY is read through OpenMesh, which keeps float precision") {
+  SECTION("PLY is exact too (double coordinates)") {
     sfx::write_mesh(m, dir.file("out.ply"));
-    require_same(sfx::load_mesh(dir.file("out.ply"), raw()), m, 2e-3);  // 12345.67 in float: ulp ~ 1e-3
+    require_same(sfx::load_mesh(dir.file("out.ply"), raw()), m, 0.0);
   }
   SECTION("coloured PLY") {
     std::vector<std::array<std::uint8_t, 3>> colors(m.triangles.size(), {255, 0, 0});
@@ -281,49 +281,104 @@ TEST_CASE("a decompression bomb is refused before it fills the memory", "[mesh_i
                         Contains("times its compressed size") && Contains("decompress it first"));
 }
 
-TEST_CASE("PLY layouts that OpenMesh's reader misreads are either read correctly or refused", "[mesh_io]") {
-  // Each of these came back from OpenMesh 9.0 shifted or garbled, without any error.
-  auto f32 = [](float v) { std::string s(4, '\0'); std::memcpy(&s[0], &v, 4); return s; };
-  auto u32 = [](std::uint32_t v) { std::string s(4, '\0'); std::memcpy(&s[0], &v, 4); return s; };
+TEST_CASE("PLY keeps each coordinate's declared precision", "[mesh_io]") {
+  // Coordinates no float can hold: binary doubles came back rounded to float (ulp ~1e-3 at 12345)
+  // while OpenMesh parsed PLY files.
+  sfx::TriangleMesh m = sfx_test::cube();
+  for (auto& p : m.vertices) p = p * (1.0 / 3.0) + sfx::Vec3{0.1, -1e-7, 12345.678901234567};
+  auto as_float = [](const sfx::Vec3& p) {
+    return sfx::Vec3{double(float(p.x)), double(float(p.y)), double(float(p.z))};
+  };
+  std::vector<sfx::Vec3> floats;
+  for (const auto& p : m.vertices) floats.push_back(as_float(p));
+  REQUIRE(floats != m.vertices);
+  for (const bool big : {false, true}) {
+    INFO((big ? "big-endian" : "little-endian"));
+    const std::string doubles = sfx_test::to_binary_ply(m, big, "double");
+    CHECK(sfx::read_polygon_soup_from_memory(doubles, "ply", "d.ply").vertices == m.vertices);
+    // Floats are widened exactly: the values OpenMesh gave before.
+    CHECK(sfx::read_polygon_soup_from_memory(sfx_test::to_binary_ply(m, big, "float"), "ply", "f.ply").vertices ==
+          floats);
+  }
+  // Ascii: a double property gives the double its text names, a float one the nearest float (as
+  // a binary file holding the same values).
+  CHECK(sfx::read_polygon_soup_from_memory(sfx_test::to_ascii_ply(m, "double"), "ply", "d.ply").vertices ==
+        m.vertices);
+  CHECK(sfx::read_polygon_soup_from_memory(sfx_test::to_ascii_ply(m, "float"), "ply", "f.ply").vertices == floats);
+  // Integer coordinates of every width, signed and not, both byte orders.
+  sfx::TriangleMesh ints = sfx_test::cube();
+  for (auto& p : ints.vertices) p = p * 100.0 + sfx::Vec3{-50, 7, 20};
+  for (const char* type : {"short", "int", "char"})
+    for (const bool big : {false, true}) {
+      INFO(type << (big ? " big-endian" : " little-endian"));
+      CHECK(sfx::read_polygon_soup_from_memory(sfx_test::to_binary_ply(ints, big, type), "ply", "i.ply").vertices ==
+            ints.vertices);
+    }
+  for (auto& p : ints.vertices) p = p + sfx::Vec3{50, 0, 0};  // unsigned: no negative coordinates
+  for (const char* type : {"uchar", "ushort", "uint"})
+    CHECK(sfx::read_polygon_soup_from_memory(sfx_test::to_binary_ply(ints, true, type), "ply", "u.ply").vertices ==
+          ints.vertices);
+}
+
+TEST_CASE("PLY: ascii files give vertex and face lines", "[mesh_io]") {
+  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\n"
+                          "property double z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n"
+                          "0 0 0\n1 0 0\n\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  const sfx::PolygonSoup soup = sfx::read_polygon_soup_from_memory(ply, "ply", "t.ply");
+  CHECK(soup.vertex_lines == std::vector<std::size_t>{10, 11, 13, 14});
+  CHECK(soup.face_lines == std::vector<std::size_t>{15, 16, 17, 18});
+  CHECK(soup.normals.empty());  // a mesh keeps no normals, even where the file has them
+  // Binary files have no lines.
+  const sfx::PolygonSoup binary =
+      sfx::read_polygon_soup_from_memory(sfx_test::to_binary_ply(sfx_test::tetrahedron(), false), "ply", "b.ply");
+  CHECK(binary.vertex_lines.empty());
+  CHECK(binary.face_lines.empty());
+}
+
+TEST_CASE("PLY elements and properties sfx does not use are skipped, lists included", "[mesh_io]") {
+  // OpenMesh 9.0 read each of these layouts shifted or garbled, without an error, so sfx used to
+  // refuse them; its own reader takes them.
   const sfx::TriangleMesh tet = sfx_test::tetrahedron();
-  SECTION("binary: comments, stray spaces, an extra element first, extra properties") {
-    std::string ply =
-        "ply\r\nformat binary_little_endian 1.0  \ncomment made by hand end_header\nelement material 1\n"
-        "property float k\nelement vertex 4\nproperty float x\nproperty float quality\nproperty float y\n"
-        "property float z   \nelement face 4\nproperty list uchar int vertex_indices\nproperty int flags\n"
-        "property uchar red \nend_header\n";
-    ply += f32(0.25f);
-    for (const auto& p : tet.vertices) ply += f32(float(p.x)) + f32(9.0f) + f32(float(p.y)) + f32(float(p.z));
-    for (const auto& t : tet.triangles) ply += std::string(1, '\3') + u32(t[0]) + u32(t[1]) + u32(t[2]) + u32(77) + "\x05";
-    const sfx::PolygonSoup soup = sfx::read_polygon_soup_from_memory(ply, "ply", "hand.ply");
+  auto check_tet = [&](const sfx::PolygonSoup& soup) {
     REQUIRE(soup.vertices == tet.vertices);
     REQUIRE(soup.faces.size() == 4);
     for (std::size_t f = 0; f < 4; ++f)
       CHECK(soup.faces[f] == std::vector<sfx::VertexId>(tet.triangles[f].begin(), tet.triangles[f].end()));
+  };
+  for (const bool big : {false, true}) {
+    INFO((big ? "big-endian" : "little-endian"));
+    auto v = [big](double x, const char* type) { return sfx_test::ply_binary_value(x, type, big); };
+    std::string ply = std::string("ply\r\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+                      " 1.0  \ncomment made by hand end_header\nelement material 1\nproperty float k\n"
+                      "property list uint short names\nelement vertex 4\nproperty float x\nproperty float quality\n"
+                      "property list uchar float uv\nproperty float y\nproperty double nx\nproperty float z   \n"
+                      "element face 4\nproperty int flags\nproperty list ushort uint vertex_indices\n"
+                      "property list char double weights\nproperty uchar red \nelement edge 2\n"
+                      "property list int int vertex_indices\nend_header\n";
+    ply += v(0.25, "float") + v(3, "uint") + v(-1, "short") + v(2, "short") + v(3, "short");
+    for (const auto& p : tet.vertices)
+      ply += v(p.x, "float") + v(9, "float") + v(2, "uchar") + v(0.5, "float") + v(0.5, "float") + v(p.y, "float") +
+             v(7, "double") + v(p.z, "float");
+    for (const auto& t : tet.triangles)
+      ply += v(77, "int") + v(3, "ushort") + v(t[0], "uint") + v(t[1], "uint") + v(t[2], "uint") + v(1, "char") +
+             v(0.5, "double") + v(5, "uchar");
+    ply += v(2, "int") + v(0, "int") + v(1, "int") + v(0, "int");  // the second edge's list is empty
+    check_tet(sfx::read_polygon_soup_from_memory(ply, "ply", "hand.ply"));
   }
-  const std::string v4 = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
-  const std::string body = "0 0 0\n1 0 0\n0 1 0\n";
-  SECTION("a face property before vertex_indices") {
-    CHECK_THROWS_WITH(sfx::read_polygon_soup_from_memory("ply\nformat ascii 1.0\n" + v4 +
-                                                             "element face 1\nproperty int flags\nproperty list uchar "
-                                                             "int vertex_indices\nend_header\n" + body + "7 3 0 1 2\n",
-                                                         "ply", "before.ply"),
-                      Contains("before.ply:7: element 'face': property 'flags' is declared before 'vertex_indices'"));
+  const std::string v4 = "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string body = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  SECTION("ascii: a face property before vertex_indices, a second list, a uint count, extra elements") {
+    check_tet(sfx::read_polygon_soup_from_memory(
+        "ply\nformat ascii 1.0\nelement camera 1\nproperty list uchar float view\n" + v4 +
+            "element face 4\nproperty int flags\nproperty list uint int vertex_indices\nproperty list uchar float "
+            "stuff\nelement edge 1\nproperty int a\nend_header\n2 0.5 -1e30\n" + body +
+            "7 3 0 2 1 0\n7 3 0 1 3 2 9 9\n-7 3 0 3 2 1 nan\n7 3 1 2 3 0\n5\n",
+        "ply", "before.ply"));
   }
-  SECTION("a second list on faces") {
-    CHECK_THROWS_WITH(sfx::read_polygon_soup_from_memory("ply\nformat ascii 1.0\n" + v4 +
-                                                             "element face 1\nproperty list uchar int vertex_indices\n"
-                                                             "property list uchar float stuff\nend_header\n" + body +
-                                                             "3 0 1 2 2 9 9\n",
-                                                         "ply", "lists.ply"),
-                      Contains("a second list property 'stuff' is not supported"));
-  }
-  SECTION("a list count type OpenMesh cannot read") {
-    CHECK_THROWS_WITH(sfx::read_polygon_soup_from_memory("ply\nformat ascii 1.0\n" + v4 +
-                                                             "element face 1\nproperty list uint int vertex_indices\n"
-                                                             "end_header\n" + body + "3 0 1 2\n",
-                                                         "ply", "count.ply"),
-                      Contains("count.ply:7: element 'face': the list count type 'uint' of 'vertex_indices' is not "
-                               "supported by OpenMesh's PLY reader; use uchar, uint8, uint16 or int"));
+  SECTION("faces before vertices") {
+    check_tet(sfx::read_polygon_soup_from_memory(
+        "ply\nformat ascii 1.0\nelement face 4\nproperty list uchar int vertex_index\n" + v4 +
+            "end_header\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n" + body,
+        "ply", "faces_first.ply"));
   }
 }

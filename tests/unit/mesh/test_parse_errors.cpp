@@ -2,6 +2,8 @@
 // element, and what is wrong (never a crash, a hang or a silently altered mesh).
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include <sfx/error.hpp>
 #include <sfx/mesh_io.hpp>
 
@@ -126,7 +128,7 @@ TEST_CASE("PLY syntax and structure errors", "[mesh_io][errors]") {
   CHECK_THAT(error_for(dir, "noface.ply",
                        "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
                        "property float z\nend_header\n0 0 0\n"),
-             Contains("no 'face' element (a point cloud is not a mesh)"));
+             Contains("no 'face' element (a point cloud is not a mesh") && Contains("`from-points`"));
   CHECK_THAT(error_for(dir, "cut.ply", header + vertices + "3 0 2 1\n"),
              Contains("cut.ply:15: the file ends after 1 of the 4 face elements declared on line 7"));
   CHECK_THAT(error_for(dir, "garbage.ply", header + "0 0 0\n1 0 0\n0 one 0\n0 0 1\n" + faces),
@@ -167,8 +169,72 @@ TEST_CASE("PLY syntax and structure errors", "[mesh_io][errors]") {
     CHECK_THAT(error_for(dir, name, body),
                Contains(name + ": face 2 (byte " + std::to_string(byte) + "): vertex index 4 is out of range"));
     bad.triangles[2][1] = 0xFFFFFFFFu;  // -1 as a signed int
-    CHECK_THAT(error_for(dir, name, sfx_test::to_binary_ply(bad, big)), Contains("a vertex index is negative"));
+    CHECK_THAT(error_for(dir, name, sfx_test::to_binary_ply(bad, big)),
+               Contains(name + ": face 2 (byte " + std::to_string(byte) + "): vertex index -1 is negative; PLY "
+                        "indices are 0-based"));
   }
+}
+
+TEST_CASE("PLY values outside what their type or role allows", "[mesh_io][errors]") {
+  TempDir dir;
+  const std::string vertex = "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string face = "element face 4\nproperty list uchar int vertex_indices\n";
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  const std::string faces = "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  const std::string ascii = "ply\nformat ascii 1.0\n";
+  CHECK_THAT(error_for(dir, "float.ply", ascii + vertex + face + "end_header\n0 0 0\n1e39 0 0\n0 1 0\n0 0 1\n" + faces),
+             Contains("float.ply:11: vertex 1: '1e39' (property 'x') is beyond the range of a float") &&
+                 Contains("declare the property as double"));
+  CHECK_THAT(error_for(dir, "colour.ply",
+                       ascii + vertex + face + "property uchar red\nend_header\n" + vertices +
+                           "3 0 2 1 255\n3 0 1 3 256\n3 0 3 2 0\n3 1 2 3 0\n"),
+             Contains("colour.ply:16: face 1: '256' (property 'red') is out of the range of its type uchar (0 to 255)"));
+  CHECK_THAT(error_for(dir, "half.ply",
+                       ascii + vertex + face + "property int flag\nend_header\n" + vertices +
+                           "3 0 2 1 1.5\n3 0 1 3 0\n3 0 3 2 0\n3 1 2 3 0\n"),
+             Contains("half.ply:15: face 0: '1.5' (property 'flag') is not an integer"));
+  CHECK_THAT(error_for(dir, "count.ply", ascii + vertex + face + "end_header\n" + vertices +
+                                             "3 0 2 1\n300 0 1 3\n3 0 3 2\n3 1 2 3\n"),
+             Contains("count.ply:15: face 1: the list length 300 of 'vertex_indices' is out of the range of its type "
+                      "uchar"));
+  CHECK_THAT(error_for(dir, "inf.ply", ascii + vertex + face + "end_header\n0 0 0\n1 0 0\n0 -inf 0\n0 0 1\n" + faces),
+             Contains("inf.ply:12: vertex 2: '-inf' (property 'y') is not a finite number"));
+  CHECK_THAT(error_for(dir, "twice.ply", ascii + vertex + "property double y\n" + face + "end_header\n"),
+             Contains("twice.ply:3: element 'vertex': property 'y' is declared twice"));
+  CHECK_THAT(error_for(dir, "twice_v.ply", ascii + vertex + face + vertex + "end_header\n"),
+             Contains("twice_v.ply:9: element 'vertex' is declared twice (first on line 3)"));
+  CHECK_THAT(error_for(dir, "list_x.ply",
+                       ascii + "element vertex 1\nproperty list uchar float x\nproperty float y\nproperty float z\n" +
+                           face + "end_header\n"),
+             Contains("list_x.ply:3: element 'vertex': property 'x' is a list; expected a number"));
+  CHECK_THAT(error_for(dir, "no_z.ply", ascii + "element vertex 1\nproperty float x\nproperty float y\n" + face +
+                                            "end_header\n"),
+             Contains("no_z.ply:3: element 'vertex' has no 'z' property"));
+  CHECK_THAT(error_for(dir, "float_idx.ply", ascii + vertex + "element face 4\nproperty list uchar float vertex_indices\n"
+                                                 "end_header\n"),
+             Contains("float_idx.ply:7: element 'face': 'vertex_indices' holds floating-point values"));
+  CHECK_THAT(error_for(dir, "format2.ply", ascii + "format ascii 1.0\n"), Contains("format2.ply:3: a second 'format'"));
+  CHECK_THAT(error_for(dir, "nul.ply", ascii + std::string("comment\nel\0ement vertex 4\n", 26)),
+             Contains("nul.ply:4: unknown PLY header keyword 'el\\x00ement'"));
+  CHECK_THAT(error_for(dir, "idx.ply", ascii + vertex + face + "end_header\n" + vertices +
+                                           "3 0 2 1\n3 0 1 3\n3 0 x 2\n3 1 2 3\n"),
+             Contains("idx.ply:16: face 2: 'x' (property 'vertex_indices') is not a number"));
+
+  // Binary: the byte of the offending value.
+  const std::string tet = sfx_test::to_binary_ply(sfx_test::tetrahedron(), true);
+  std::string nan_y = tet;
+  const std::size_t y2 = tet.find("end_header\n") + 11 + 2 * 24 + 8;  // vertex 2's y
+  nan_y.replace(y2, 8, sfx_test::ply_binary_value(std::nan(""), "double", true));
+  CHECK_THAT(error_for(dir, "nan_be.ply", nan_y),
+             Contains("nan_be.ply: vertex 2 (byte " + std::to_string(y2) + "): property 'y' is not a finite number"));
+  std::string list = "ply\nformat binary_little_endian 1.0\n" + vertex +
+                     "element face 1\nproperty list char int vertex_indices\nend_header\n";
+  for (int i = 0; i < 12; ++i) list += sfx_test::ply_binary_value(0, "float", false);
+  const std::size_t count_byte = list.size();
+  list += sfx_test::ply_binary_value(-3, "char", false);
+  CHECK_THAT(error_for(dir, "neg_list.ply", list),
+             Contains("neg_list.ply: face 0 (byte " + std::to_string(count_byte) +
+                      "): the list length -3 of 'vertex_indices' is negative"));
 }
 
 TEST_CASE("STL syntax and structure errors", "[mesh_io][errors]") {

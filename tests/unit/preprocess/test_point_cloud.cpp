@@ -1,5 +1,6 @@
 // read_point_cloud (XYZ/PWN and PLY, ascii and binary) and load_preprocessed on files.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -70,6 +71,49 @@ TEST_CASE("XYZ and PLY point clouds read back the points and normals written") {
   CHECK(read_point_cloud(dir.write("c.xyz", xyz.str())).vertex_lines.front() == 3);
 }
 
+TEST_CASE("PLY point clouds share the mesh reader: either byte order, other elements and lists skipped") {
+  const TempDir dir("point-cloud");
+  const PolygonSoup cloud = sample(50);
+  auto be = [](auto value) {  // big-endian bytes of a float or double
+    std::string s(sizeof value, '\0');
+    std::memcpy(&s[0], &value, sizeof value);
+    return std::string(s.rbegin(), s.rend());  // the test machine is little-endian
+  };
+  std::string ply = "ply\nformat binary_big_endian 1.0\nelement scan 1\nproperty list uchar uchar id\n"
+                    "element vertex " + std::to_string(cloud.vertices.size()) +
+                    "\nproperty double nx\nproperty double ny\nproperty double nz\nproperty list uchar float uv\n"
+                    "property double x\nproperty double y\nproperty double z\nelement face 0\n"
+                    "property list uchar int vertex_indices\nend_header\n";
+  ply += std::string("\2ab");
+  for (std::size_t i = 0; i < cloud.vertices.size(); ++i) {
+    const Vec3 &p = cloud.vertices[i], &n = cloud.normals[i];
+    ply += be(n.x) + be(n.y) + be(n.z) + "\1" + be(0.5f) + be(p.x) + be(p.y) + be(p.z);
+  }
+  const PolygonSoup read = read_point_cloud(dir.write("be.ply", ply));
+  CHECK(read.vertices == cloud.vertices);  // doubles, exactly
+  CHECK(read.normals == cloud.normals);
+  CHECK(read.faces.empty());
+  CHECK(read.vertex_lines.empty());  // binary: no lines
+
+  // A non-finite normal is refused where it stands.
+  std::string nan = ply;
+  const std::size_t ny3 = nan.find("end_header\n") + 11 + 3 + 3 * (6 * 8 + 5) + 8;
+  nan.replace(ny3, 8, be(std::nan("")));
+  CHECK_THAT(error_of(dir.write("nan.ply", nan)),
+             Catch::Contains("nan.ply: vertex 3 (byte " + std::to_string(ny3) + "): property 'ny' is not a finite "
+                             "number"));
+  CHECK_THAT(error_of(dir.write("empty.ply",
+                                "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
+                                "property float z\nproperty float nx\nproperty float ny\nproperty float nz\n"
+                                "end_header\n")),
+             Catch::Contains("empty.ply:3: element 'vertex' is empty: the point cloud has no points"));
+  CHECK_THAT(error_of(dir.write("inf.ply",
+                                "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+                                "property float z\nproperty float nx\nproperty float ny\nproperty float nz\n"
+                                "end_header\n0 0 0 0 0 1\n0 0 0 0 inf 1\n")),
+             Catch::Contains("inf.ply:12: vertex 1: 'inf' (property 'ny') is not a finite number"));
+}
+
 TEST_CASE("malformed point clouds are refused with the file and line") {
   const TempDir dir("point-cloud");
   CHECK_THAT(error_of(dir.write("a.xyz", "0 0 0 0 0 1\n1 2 3\n")),
@@ -89,7 +133,7 @@ TEST_CASE("malformed point clouds are refused with the file and line") {
                                 "ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\n"
                                 "property float y\nproperty float z\nproperty float nx\nproperty float ny\n"
                                 "property float nz\nend_header\nshort")),
-             Catch::Contains("needs 48 bytes, the file has 5"));
+             Catch::Contains("f.ply:3: the header declares 2 vertex elements but only 5 bytes follow"));
   CHECK_THAT(error_of(dir.write("g.obj", "v 0 0 0\n")), Catch::Contains("unknown point cloud format '.obj'"));
   CHECK_THAT(error_of(dir.file("missing.xyz")), Catch::Contains("no such file"));
 }
