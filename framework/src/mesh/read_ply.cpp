@@ -266,7 +266,7 @@ void reserve(const PlyHeader& h, const PlyElement& e, PolygonSoup& soup, bool no
   }
 }
 
-void store(const PlyHeader& h, const PlyElement& e, Record& r, PolygonSoup& soup, bool normals) {
+void store(const PlyHeader& h, const PlyElement& e, const Record& r, PolygonSoup& soup, bool normals) {
   if (&e == h.vertex) {
     soup.vertices.push_back({r.values[0], r.values[1], r.values[2]});
     if (normals) soup.normals.push_back({r.values[3], r.values[4], r.values[5]});
@@ -315,11 +315,11 @@ class AsciiBody {
     record_.indices.clear();
     for (const PlyProperty& p : e.properties) {
       if (!p.is_list) {
-        const double v = value(next_token(e, i, p), p, p.type, e, i);
+        const double v = value(next_token(e, i, p), p, e, i);
         if (p.role != Role::skip) record_.values[slot(p.role)] = v;
         continue;
       }
-      const std::string_view t = in_.token_on_line();
+      const std::string_view t = next_token(e, i, p);
       std::uint64_t n = 0;
       if (!parse_unsigned(t, n))
         fail(record_name(e, i) + ": the list length " + quote(t) + " of '" + p.name +
@@ -330,7 +330,7 @@ class AsciiBody {
       for (std::uint64_t k = 0; k < n; ++k) {
         const std::string_view v = next_token(e, i, p);
         if (p.role == Role::indices) record_.indices.push_back(index(v, p, e, i));
-        else value(v, p, p.type, e, i);
+        else value(v, p, e, i);
       }
     }
     if (in_.line_has_more())
@@ -347,8 +347,9 @@ class AsciiBody {
     return t;
   }
 
-  // The token as a value of `type`; coordinates and normals must be finite.
-  double value(std::string_view t, const PlyProperty& p, PlyType type, const PlyElement& e, std::uint64_t i) const {
+  // The token as a value of the property's type; coordinates and normals must be finite.
+  double value(std::string_view t, const PlyProperty& p, const PlyElement& e, std::uint64_t i) const {
+    const PlyType type = p.type;
     // The message is built only on failure (this runs for every token).
     auto what = [&] { return record_name(e, i) + ": " + quote(t) + " (property '" + p.name + "')"; };
     double v = 0;
