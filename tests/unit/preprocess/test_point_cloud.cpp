@@ -69,6 +69,7 @@ TEST_CASE("XYZ and PLY point clouds read back the points and normals written") {
     }
   }
   CHECK(read_point_cloud(dir.write("c.xyz", xyz.str())).vertex_lines.front() == 3);
+  CHECK(read_point_cloud(dir.file("a.ply")).vertex_lines.front() == 15);  // after the 14 header lines
 }
 
 TEST_CASE("PLY point clouds share the mesh reader: either byte order, other elements and lists skipped") {
