@@ -1,5 +1,5 @@
-# One folder per plugin: plugins/<kind>/<name>/{CMakeLists.txt,<name_with_underscores>.cpp}.
-foreach(kind mapping measuring distance)
+# One folder per plugin: plugins/<kind>/<name>/ (kind: mapping, measuring, distance, descriptor),{CMakeLists.txt,<name_with_underscores>.cpp}.
+foreach(kind mapping measuring distance descriptor)
   file(GLOB entries RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}/${kind}" "${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*")
   list(SORT entries)
   foreach(entry IN LISTS entries)

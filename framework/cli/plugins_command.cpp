@@ -72,7 +72,7 @@ int plugins_command(const std::vector<std::string>& args) {
   po::options_description opts("sfx plugins options");
   std::string kind, experiment;
   std::vector<std::string> folders;
-  opts.add_options()("kind", po::value(&kind), "only this kind: mapping, measuring or distance")(
+  opts.add_options()("kind", po::value(&kind), "only this kind: mapping, measuring, distance or descriptor")(
       "json", "print JSON")("doc", "include each plugin's long documentation")(
       "plugin-path", po::value(&folders), "also load the plugins in this folder")(
       "experiment", po::value(&experiment), "also load the folders of this experiment's plugin_paths");
@@ -86,8 +86,9 @@ int plugins_command(const std::vector<std::string>& args) {
     if (kind == "mapping") only = PluginKind::mapping;
     else if (kind == "measuring") only = PluginKind::measuring;
     else if (kind == "distance") only = PluginKind::distance;
+    else if (kind == "descriptor") only = PluginKind::descriptor;
     else {
-      std::cerr << "sfx plugins: --kind must be mapping, measuring or distance, not '" << kind << "'\n";
+      std::cerr << "sfx plugins: --kind must be mapping, measuring, distance or descriptor, not '" << kind << "'\n";
       return 2;
     }
   }

@@ -31,7 +31,7 @@ std::string command_help(const std::string& command) {
            "  --no-cache  neither read nor write the descriptor cache\n"
            "exit status: 0 success, 1 failure, 2 configuration error, 3 finished with failed models or descriptors\n";
   if (command == "plugins")
-    return "usage: sfx plugins [--kind mapping|measuring|distance] [--json] [--doc]\n"
+    return "usage: sfx plugins [--kind mapping|measuring|distance|descriptor] [--json] [--doc]\n"
            "                   [--plugin-path DIR]... [--experiment EXPERIMENT.yaml]\n"
            "  Lists the plugins found in the built-in plugin folder and in $SFX_PLUGIN_PATH (colon-separated),\n"
            "  then in each --plugin-path folder and in the experiment's plugin_paths (as `sfx run` loads\n"

@@ -74,5 +74,6 @@ void validate_descriptor(const PluginDescriptor& descriptor, const std::string& 
 std::unique_ptr<MappingFunction> make_mapping(const RegisteredPlugin& plugin, const Params& params);
 std::unique_ptr<MeasuringFunction> make_measuring(const RegisteredPlugin& plugin, const Params& params);
 std::unique_ptr<Distance> make_distance(const RegisteredPlugin& plugin, const Params& params);
+std::unique_ptr<ShapeDescriptor> make_descriptor(const RegisteredPlugin& plugin, const Params& params);
 
 }  // namespace sfx

@@ -7,6 +7,7 @@ const char* to_string(PluginKind kind) {
     case PluginKind::mapping: return "mapping";
     case PluginKind::measuring: return "measuring";
     case PluginKind::distance: return "distance";
+    case PluginKind::descriptor: return "descriptor";
   }
   return "?";
 }

@@ -291,7 +291,7 @@ const RegisteredPlugin& PluginRegistry::get(PluginKind kind, const std::string& 
   msg += available.empty() ? " (no " + std::string(to_string(kind)) + " plugins are loaded)"
                            : " (available: " + join_alternatives(available, ", ") + ")";
   // Another kind with that name is a likely mix-up.
-  for (PluginKind other : {PluginKind::mapping, PluginKind::measuring, PluginKind::distance})
+  for (PluginKind other : {PluginKind::mapping, PluginKind::measuring, PluginKind::distance, PluginKind::descriptor})
     if (other != kind && find(other, name))
       msg += "; '" + name + "' is a " + to_string(other) + " plugin";
   if (!problems_.empty())
@@ -344,6 +344,9 @@ std::unique_ptr<MeasuringFunction> make_measuring(const RegisteredPlugin& plugin
 }
 std::unique_ptr<Distance> make_distance(const RegisteredPlugin& plugin, const Params& params) {
   return instantiate<DistanceFactory, std::unique_ptr<Distance>>(plugin, params, PluginKind::distance);
+}
+std::unique_ptr<ShapeDescriptor> make_descriptor(const RegisteredPlugin& plugin, const Params& params) {
+  return instantiate<DescriptorFactory, std::unique_ptr<ShapeDescriptor>>(plugin, params, PluginKind::descriptor);
 }
 
 }  // namespace sfx

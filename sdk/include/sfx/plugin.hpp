@@ -1,4 +1,5 @@
-// The plugin interface: three kinds of plugins (mapping, measuring and distance functions),
+// The plugin interface: four kinds of plugins (mapping, measuring and distance functions, and
+// whole-mesh shape descriptors),
 // their descriptors, and the entry point a plugin library exports.
 //
 // A plugin library is one .cpp (or a few) that ends with
@@ -31,7 +32,7 @@
 
 namespace sfx {
 
-enum class PluginKind { mapping = 0, measuring = 1, distance = 2 };
+enum class PluginKind { mapping = 0, measuring = 1, distance = 2, descriptor = 3 };
 
 const char* to_string(PluginKind kind);
 
@@ -102,10 +103,24 @@ class Distance {
   virtual double evaluate(const SizeFunction& a, const SizeFunction& b) const = 0;
 };
 
+// A whole-mesh shape descriptor (mesh -> feature vector) with its own distance: the baselines a
+// size function is compared with (D2 shape distributions, spherical harmonics, ...). A descriptor
+// takes part in matrices, evaluation, the sweep and fusion like a size-function descriptor.
+// evaluate() sees the validated mesh normalised into the unit sphere; both calls are made
+// concurrently from several threads and must not mutate shared state.
+class ShapeDescriptor {
+ public:
+  virtual ~ShapeDescriptor() = default;
+  virtual std::vector<double> evaluate(const TriangleMesh& mesh, const MeshContext& context) const = 0;
+  // Symmetric, >= 0 (or +inf: incomparable) on two outputs of evaluate().
+  virtual double distance(const std::vector<double>& a, const std::vector<double>& b) const = 0;
+};
+
 using MappingFactory = std::function<std::unique_ptr<MappingFunction>(const Params&)>;
 using MeasuringFactory = std::function<std::unique_ptr<MeasuringFunction>(const Params&)>;
 using DistanceFactory = std::function<std::unique_ptr<Distance>(const Params&)>;
-using PluginFactory = std::variant<MappingFactory, MeasuringFactory, DistanceFactory>;
+using DescriptorFactory = std::function<std::unique_ptr<ShapeDescriptor>(const Params&)>;
+using PluginFactory = std::variant<MappingFactory, MeasuringFactory, DistanceFactory, DescriptorFactory>;
 
 // Everything the framework knows about one plugin. The factory receives Params already
 // checked against `params`.
@@ -149,6 +164,15 @@ PluginDescriptor make_distance_plugin(PluginMetadata meta) {
   return {std::move(meta.name), std::move(meta.version), std::move(meta.summary), std::move(meta.doc),
           std::move(meta.params),
           DistanceFactory([](const Params& p) -> std::unique_ptr<Distance> {
+            return std::make_unique<T>(p);
+          })};
+}
+
+template <class T>
+PluginDescriptor make_descriptor_plugin(PluginMetadata meta) {
+  return {std::move(meta.name), std::move(meta.version), std::move(meta.summary), std::move(meta.doc),
+          std::move(meta.params),
+          DescriptorFactory([](const Params& p) -> std::unique_ptr<ShapeDescriptor> {
             return std::make_unique<T>(p);
           })};
 }

@@ -10,7 +10,7 @@
 
 // Bumped whenever anything a plugin sees (this folder) changes incompatibly.
 // The loader requires an exact match.
-#define SFX_PLUGIN_API_VERSION 2u  // 2: MeshContext::shared_object, MappingFunction::evaluate_in
+#define SFX_PLUGIN_API_VERSION 3u  // 2: MeshContext::shared_object, MappingFunction::evaluate_in; 3: descriptor plugins
 
 #define SFX_DETAIL_STR2(x) #x
 #define SFX_DETAIL_STR(x) SFX_DETAIL_STR2(x)
