@@ -1,7 +1,7 @@
 # The README's main command: the whole method on the project's own generated shapes.
 # 6 classes (biped, fourleg, cup, glasses, teddy, part) × 6 models, generated on first use into
 # data/demo; every mapping × measuring pair with the matching distance, a training sweep on 2
-# models per class, the combined top-3, and the report (results/demo/report.html).
+# models per class, the fusions of every descriptor and of the top 3, and the report (results/demo/report.html).
 sfx: 1
 name: demo
 dataset:
@@ -37,6 +37,10 @@ sweep:
   training: {per_class: 2, seed: 1}
   criterion: pr_area
   top_k: 5
-  combine: {top_k: 3}
+fusion:
+  # Beyond the paper (its §8.2): every size-function descriptor, each matrix replaced by its
+  # per-query ranks, equal weights; and the sweep's top 3 with weights learned on its training set.
+  all-size-functions: {members: size-functions, normalize: rank, weights: equal}
+  top3-learned: {members: {top: 3}, normalize: rank, weights: learned}
 output:
   dir: ../results/demo

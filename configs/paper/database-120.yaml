@@ -39,7 +39,11 @@ sweep:
   training: {per_class: 4, seed: 2008}
   criterion: pr_area
   top_k: 5
-  combine: {top_k: 3}
+fusion:
+  # Beyond the paper (its §8.2): every size-function descriptor, each matrix replaced by its
+  # per-query ranks, equal weights; and the sweep's top 3 with weights learned on its training set.
+  all-size-functions: {members: size-functions, normalize: rank, weights: equal}
+  top3-learned: {members: {top: 3}, normalize: rank, weights: learned}
 evaluation:
   recall_at: [10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 119]
 output:

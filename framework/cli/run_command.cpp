@@ -159,9 +159,11 @@ int run_command(const std::vector<std::string>& args) {
                 << (ties > 0 ? ", tied with " + std::to_string(ties) + " more: the first in experiment order"
                              : std::string())
                 << "; test PR area " << best.test.pr_area << ")\n";
-      if (!result.sweep.combined_of.empty())
-        std::cout << "sweep: combined top " << result.sweep.combined_of.size() << ": test PR area "
-                  << result.sweep.combined_test.pr_area << "\n";
+    }
+    for (const auto& f : result.fusions) {
+      std::cout << "fusion: " << f.id << " of " << f.members.size() << " descriptors, weights " << f.weights_chosen;
+      if (f.tested) std::cout << "; test PR area " << f.test.pr_area << ", FT " << f.test.first_tier;
+      std::cout << "\n";
     }
     std::cout << "results: " << result.out_dir << "/results.json"
               << (ex.output.report ? ", report: " + result.out_dir + "/report.html" : std::string()) << "\n";

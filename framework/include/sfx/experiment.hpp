@@ -47,9 +47,19 @@ struct PluginInstance {
   Params params;            // defaults + the file's values, checked against the schema
 };
 
+// One thing retrieval ranks by: a size-function descriptor (mapping, measuring, distance), a
+// whole-mesh shape descriptor (a `shape_descriptors:` instance) or a fusion of others (`fusion:`).
 struct Descriptor {
-  std::string mapping, measuring, distance;  // instance ids
-  std::string id() const { return mapping + "/" + measuring + "/" + distance; }
+  std::string mapping, measuring, distance;  // instance ids of a size-function descriptor
+  std::string shape;                         // or: the shape-descriptor instance id
+  std::string fusion;                        // or: the fused descriptor's name
+  std::string id() const {
+    if (!fusion.empty()) return fusion;
+    if (!shape.empty()) return shape;
+    return mapping + "/" + measuring + "/" + distance;
+  }
+  bool is_size_function() const { return shape.empty() && fusion.empty(); }
+  const char* kind() const { return !fusion.empty() ? "fusion" : !shape.empty() ? "shape" : "size-function"; }
 };
 
 struct DatasetConfig {
@@ -87,11 +97,26 @@ struct TrainingConfig {
 struct SweepConfig {
   bool enabled = false;
   std::vector<std::string> mappings, measurings;  // instance ids ("all" expanded)
-  std::string distance;
+  std::vector<std::string> distances;             // the ranking is over mapping x measuring x distance
+  std::vector<std::string> shapes;                // shape-descriptor instances ranked beside them
   TrainingConfig training;
   std::string criterion = "pr_area";
   std::size_t top_k = 5;
-  std::size_t combine_top_k = 0;   // 0 = no combined descriptor
+  SourceLocation where;
+};
+
+// A fused descriptor (paper §8.2, "how to automatically choose and combine the descriptors"):
+// its members' matrices, each normalised, summed with weights, over the models every member has.
+struct FusionConfig {
+  std::string name;
+  enum class Members { list, all, size_functions, top } members = Members::size_functions;
+  std::vector<std::string> member_ids;  // Members::list: descriptor ids ('*' matches any text)
+  std::size_t top = 0;                   // Members::top: the sweep's first `top`
+  // rank: each row replaced by the ranks of its entries (ties share their mean rank), over n - 1,
+  // then symmetrised; zscore: each row's finite entries standardised, then symmetrised; mean:
+  // divided by the mean finite distance between training models (all models without a training set).
+  enum class Normalize { rank, zscore, mean } normalize = Normalize::rank;
+  enum class Weights { equal, learned } weights = Weights::equal;
   SourceLocation where;
 };
 
@@ -158,8 +183,10 @@ struct Experiment {
   DatasetConfig dataset;
   SkeletonConfig skeleton;
   std::vector<PluginInstance> mappings, measurings, distances;
-  std::vector<Descriptor> descriptors;  // explicit + product expansions + sweep pairs, no duplicates
+  std::vector<PluginInstance> shapes;   // shape-descriptor instances (`shape_descriptors:`)
+  std::vector<Descriptor> descriptors;  // explicit + product expansions + sweep pairs + shapes, no duplicates
   SweepConfig sweep;
+  std::vector<FusionConfig> fusions;
   EvaluationConfig evaluation;
   OutputConfig output;
   LimitsConfig limits;
@@ -171,7 +198,11 @@ struct Experiment {
   const PluginInstance* mapping(const std::string& id) const;
   const PluginInstance* measuring(const std::string& id) const;
   const PluginInstance* distance(const std::string& id) const;
+  const PluginInstance* shape(const std::string& id) const;
 };
+
+const char* to_string(FusionConfig::Normalize normalize);
+const char* to_string(FusionConfig::Weights weights);
 
 // Parses and validates the structure (keys, types, references between sections). Plugin names
 // and parameters are checked by resolve_experiment(), which needs the registry.

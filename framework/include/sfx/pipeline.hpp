@@ -42,8 +42,8 @@ struct ModelFailure {
 
 struct DescriptorResult {
   Descriptor descriptor;
-  std::vector<std::size_t> models;      // indices into Dataset::models with a size function
-  std::vector<SizeFunction> size_functions;
+  std::vector<std::size_t> models;      // indices into Dataset::models it ranks (sorted)
+  std::vector<SizeFunction> size_functions;  // per model, for a size-function descriptor (else empty)
   DistanceMatrix matrix;
   RetrievalMetrics metrics;             // over all of `models`
   // false: too few models kept a size function to score any query (a plugin failed on nearly
@@ -72,10 +72,18 @@ struct SweepResult {
   bool held_out = true;                 // false: no training set given, both sets are every model
   std::vector<SweepEntry> ranking;      // best first; ties in experiment order
   std::size_t selection_ties = 0;       // descriptors after the first with the same training score
-  std::vector<std::string> combined_of; // descriptors merged by `combine`
-  std::vector<double> combined_weights;
-  RetrievalMetrics combined_test, combined_training;  // the training scores chose the weights
-  DistanceMatrix combined_matrix;       // over all models of the sweep
+};
+
+// A fused descriptor (`fusion:`): its matrix and metrics are in `result` (over the models every
+// member has), as for any descriptor.
+struct FusionResult {
+  std::string id;
+  std::vector<std::string> members;     // descriptor ids
+  std::vector<double> weights;          // one per member, summing to 1
+  std::string normalize, weighting;     // as configured ("learned" may have fallen back to equal)
+  std::string weights_chosen;           // how: "equal", "score^p" (p chosen on training), or why it fell back
+  bool tested = false;                  // with a sweep: training and test scores below
+  RetrievalMetrics training, test;
 };
 
 // Robustness (paper §7.2, Table 1): a variant copy v of model q, retrieved against the clean models.
@@ -119,6 +127,7 @@ struct RunResult {
   std::vector<DescriptorResult> descriptors;  // the evaluated ones, in experiment order
   std::vector<SkippedDescriptor> skipped;    // descriptors that could not be evaluated
   SweepResult sweep;
+  std::vector<FusionResult> fusions;    // their matrices and metrics are among `descriptors`
   RobustnessResult robustness;
   std::vector<PreprocessReport> preprocess;  // per model, what `preprocess:` changed (empty without it)
   // Groups of models whose files hold the same bytes (SHREC 2007 has two such pairs): they are at

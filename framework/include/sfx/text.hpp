@@ -18,6 +18,9 @@ std::vector<std::string> closest_names(const std::string& name, const std::vecto
 // spelling of that hint in every message.
 std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates);
 
+// Whether `text` matches `pattern`, where '*' stands for any run of characters (e.g. "f3/*/w1").
+bool glob_match(const std::string& pattern, const std::string& text);
+
 // "a, b or c"
 std::string join_alternatives(const std::vector<std::string>& items, const std::string& last_sep = " or ");
 

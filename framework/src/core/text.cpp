@@ -42,6 +42,26 @@ std::string did_you_mean(const std::string& name, const std::vector<std::string>
   return close.empty() ? std::string() : "; did you mean '" + close.front() + "'?";
 }
 
+bool glob_match(const std::string& pattern, const std::string& text) {
+  // Greedy with backtracking to the last '*': linear in practice, never exponential.
+  std::size_t p = 0, t = 0, star = std::string::npos, mark = 0;
+  while (t < text.size()) {
+    if (p < pattern.size() && pattern[p] == '*') {
+      star = p++;
+      mark = t;
+    } else if (p < pattern.size() && pattern[p] == text[t]) {
+      ++p, ++t;
+    } else if (star != std::string::npos) {
+      p = star + 1;
+      t = ++mark;
+    } else {
+      return false;
+    }
+  }
+  while (p < pattern.size() && pattern[p] == '*') ++p;
+  return p == pattern.size();
+}
+
 std::string join_alternatives(const std::vector<std::string>& items, const std::string& last_sep) {
   std::string out;
   for (std::size_t i = 0; i < items.size(); ++i) {

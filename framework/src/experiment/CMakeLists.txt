@@ -1,11 +1,11 @@
 # `sfx run`: parsing and resolving experiment files, and the run's stages (stages.hpp), one file each.
 target_sources(sfx PRIVATE
-  combine.cpp
   config.cpp
   dataset.cpp
   dataset_stage.cpp
   descriptors.cpp
   evaluation.cpp
+  fusion.cpp
   matrices.cpp
   outputs.cpp
   plan.cpp

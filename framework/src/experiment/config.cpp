@@ -228,7 +228,7 @@ std::vector<std::string> expand_ids(const Parser& P, const YAML::Node& n, const 
 
 void add_descriptor(std::vector<Descriptor>& out, Descriptor d) {
   for (const auto& e : out)
-    if (e.mapping == d.mapping && e.measuring == d.measuring && e.distance == d.distance) return;
+    if (e.id() == d.id() && e.kind() == std::string(d.kind())) return;
   out.push_back(std::move(d));
 }
 
@@ -274,6 +274,20 @@ std::string canonical_steps(const std::vector<StepConfig>& steps) {
 const PluginInstance* Experiment::mapping(const std::string& id) const { return find_instance(mappings, id); }
 const PluginInstance* Experiment::measuring(const std::string& id) const { return find_instance(measurings, id); }
 const PluginInstance* Experiment::distance(const std::string& id) const { return find_instance(distances, id); }
+const PluginInstance* Experiment::shape(const std::string& id) const { return find_instance(shapes, id); }
+
+const char* to_string(FusionConfig::Normalize normalize) {
+  switch (normalize) {
+    case FusionConfig::Normalize::rank: return "rank";
+    case FusionConfig::Normalize::zscore: return "zscore";
+    case FusionConfig::Normalize::mean: return "mean";
+  }
+  return "?";
+}
+
+const char* to_string(FusionConfig::Weights weights) {
+  return weights == FusionConfig::Weights::learned ? "learned" : "equal";
+}
 
 Experiment parse_experiment(const std::string& path) {
   if (fs::is_directory(fs::path(path)))
@@ -387,7 +401,8 @@ YAML::Node load_document(const std::string& text, const std::string& path) {
 void parse_header(const Parser& P, const YAML::Node& root, const std::string& path, const fs::path& base, Experiment& ex) {
   P.check_keys(root,
                {"sfx", "name", "plugin_paths", "dataset", "skeleton", "mappings", "measurings", "distances",
-                "descriptors", "sweep", "evaluation", "output", "limits", "cache", "preprocess", "robustness"},
+                "shape_descriptors", "descriptors", "sweep", "fusion", "evaluation", "output", "limits", "cache",
+                "preprocess", "robustness"},
                "the experiment file");
   if (!root["sfx"]) P.fail(root, "missing 'sfx: 1' (the schema version) at the top of the file");
   P.integer(root["sfx"], "sfx (schema version)", 1, 1);
@@ -480,7 +495,7 @@ void parse_descriptors(const Parser& P, const YAML::Node& root, Experiment& ex) 
     auto dists = expand_ids(P, d["distance"], ex.distances, "descriptor distance");
     for (const auto& a : maps)
       for (const auto& b : meas)
-        for (const auto& c : dists) add_descriptor(ex.descriptors, {a, b, c});
+        for (const auto& c : dists) add_descriptor(ex.descriptors, {a, b, c, "", ""});
   }
 }
 
@@ -509,7 +524,10 @@ void parse_training(const Parser& P, const YAML::Node& t, TrainingConfig& traini
 void parse_sweep(const Parser& P, const YAML::Node& root, Experiment& ex) {
   const auto s = root["sweep"];
   if (!s) return;
-  P.check_keys(s, {"mappings", "measurings", "distance", "training", "criterion", "top_k", "combine"}, "sweep");
+  if (s.IsMap() && s["combine"])
+    P.fail(s["combine"], "sweep.combine was replaced by the 'fusion:' section; write e.g.\n  fusion:\n    combined: "
+                         "{members: {top: 3}, weights: learned}\n(see configs/README.md)");
+  P.check_keys(s, {"mappings", "measurings", "distance", "shape_descriptors", "training", "criterion", "top_k"}, "sweep");
   auto& sw = ex.sweep;
   sw.enabled = true;
   sw.where = P.at(s);
@@ -522,15 +540,18 @@ void parse_sweep(const Parser& P, const YAML::Node& root, Experiment& ex) {
     P.fail(s["measurings"] ? s["measurings"] : s,
            "sweep.measurings selects no measuring instance; name at least one (or 'all' with a 'measurings:' section)");
   if (!s["distance"]) {
-    if (ex.distances.size() != 1) P.fail(s, "sweep needs 'distance: <instance>'");
-    sw.distance = ex.distances.front().id;
+    if (ex.distances.size() != 1)
+      P.fail(s, "sweep needs 'distance: <instance>' or a list of them (the ranking is over mapping x measuring x distance)");
+    sw.distances = {ex.distances.front().id};
   } else {
-    // One distance: an empty list or several (e.g. 'all' over two) would leave it ambiguous.
-    const auto ids = expand_ids(P, s["distance"], ex.distances, "sweep.distance");
-    if (ids.size() != 1)
-      P.fail(s["distance"], "sweep.distance must name one distance instance, found " + std::to_string(ids.size()));
-    sw.distance = ids.front();
+    sw.distances = expand_ids(P, s["distance"], ex.distances, "sweep.distance");
+    if (sw.distances.empty()) P.fail(s["distance"], "sweep.distance selects no distance instance; name at least one");
+    for (std::size_t k = 0; k < sw.distances.size(); ++k)
+      for (std::size_t j = 0; j < k; ++j)
+        if (sw.distances[j] == sw.distances[k])
+          P.fail(s["distance"], "sweep.distance lists '" + sw.distances[k] + "' twice; name each distance once");
   }
+  if (const auto sh = s["shape_descriptors"]) sw.shapes = expand_ids(P, sh, ex.shapes, "sweep.shape_descriptors");
   if (const auto t = s["training"]) parse_training(P, t, sw.training);
   if (s["criterion"]) {
     sw.criterion = P.name(s["criterion"], "sweep.criterion");
@@ -540,12 +561,9 @@ void parse_sweep(const Parser& P, const YAML::Node& root, Experiment& ex) {
                                  " (valid: " + join_alternatives(criteria, ", ") + ")");
   }
   if (s["top_k"]) sw.top_k = P.integer(s["top_k"], "sweep.top_k", 1, 10000);
-  if (const auto c = s["combine"]) {
-    P.check_keys(c, {"top_k"}, "sweep.combine");
-    sw.combine_top_k = c["top_k"] ? P.integer(c["top_k"], "sweep.combine.top_k", 2, 1000) : 3;
-  }
   for (const auto& a : sw.mappings)
-    for (const auto& b : sw.measurings) add_descriptor(ex.descriptors, {a, b, sw.distance});
+    for (const auto& b : sw.measurings)
+      for (const auto& c : sw.distances) add_descriptor(ex.descriptors, {a, b, c, "", ""});
 }
 
 void parse_evaluation(const Parser& P, const YAML::Node& root, Experiment& ex) {
@@ -602,6 +620,90 @@ void parse_cache(const Parser& P, const YAML::Node& root, Experiment& ex) {
   P.check_keys(c, {"skeletal_graphs", "fields"}, "cache");
   if (c["skeletal_graphs"]) ex.cache.skeletal_graphs = P.boolean(c["skeletal_graphs"], "cache.skeletal_graphs");
   if (c["fields"]) ex.cache.fields = P.boolean(c["fields"], "cache.fields");
+}
+
+// A shape descriptor's id is a descriptor id of its own, and a fused descriptor's name too: they
+// must not collide with each other (size-function ids hold '/', so they cannot).
+void check_instance_names(const Parser& P, const YAML::Node& root, const Experiment& ex) {
+  for (const auto& sh : ex.shapes)
+    if (sh.id.find('/') != std::string::npos)
+      P.fail(root["shape_descriptors"], "shape descriptor name '" + sh.id + "' must not hold '/'");
+}
+
+// `members:` of a fusion: all, size-functions, {top: K} or a list of descriptor ids ('*' = any text).
+void parse_fusion_members(const Parser& P, const YAML::Node& m, FusionConfig& f) {
+  if (m.IsScalar() && m.Scalar() == "all") {
+    f.members = FusionConfig::Members::all;
+  } else if (m.IsScalar() && m.Scalar() == "size-functions") {
+    f.members = FusionConfig::Members::size_functions;
+  } else if (m.IsMap()) {
+    P.check_keys(m, {"top"}, "fusion." + f.name + ".members");
+    if (!m["top"]) P.fail(m, "fusion." + f.name + ".members: write {top: K} for the sweep's first K descriptors");
+    f.members = FusionConfig::Members::top;
+    f.top = P.integer(m["top"], "fusion." + f.name + ".members.top", 2, 100000);
+  } else {
+    f.members = FusionConfig::Members::list;
+    f.member_ids = P.names(m, "fusion." + f.name + ".members");
+  }
+}
+
+FusionConfig parse_fusion(const Parser& P, const YAML::Node& key, const YAML::Node& value) {
+  FusionConfig f;
+  f.name = P.name(key, "fusion name");
+  f.where = P.at(key);
+  if (f.name.find('/') != std::string::npos || f.name == "all")
+    P.fail(key, "fusion name '" + f.name + "' must be a plain name (no '/', not 'all')");
+  const std::string ctx = "fusion." + f.name;
+  if (value.IsNull()) return f;
+  P.check_keys(value, {"members", "normalize", "weights"}, ctx);
+  if (value["members"]) parse_fusion_members(P, value["members"], f);
+  if (const auto n = value["normalize"]) {
+    const std::string v = P.name(n, ctx + ".normalize");
+    if (v == "rank") f.normalize = FusionConfig::Normalize::rank;
+    else if (v == "zscore") f.normalize = FusionConfig::Normalize::zscore;
+    else if (v == "mean") f.normalize = FusionConfig::Normalize::mean;
+    else P.fail(n, ctx + ".normalize must be rank (per-query ranks, symmetrised; the default), zscore or mean, not '" +
+                       v + "'" + did_you_mean(v, {"rank", "zscore", "mean"}));
+  }
+  if (const auto w = value["weights"]) {
+    const std::string v = P.name(w, ctx + ".weights");
+    if (v == "equal") f.weights = FusionConfig::Weights::equal;
+    else if (v == "learned") f.weights = FusionConfig::Weights::learned;
+    else P.fail(w, ctx + ".weights must be equal or learned (on the sweep's training set), not '" + v + "'" +
+                       did_you_mean(v, {"equal", "learned"}));
+  }
+  return f;
+}
+
+void parse_fusions(const Parser& P, const YAML::Node& root, Experiment& ex) {
+  const auto fs_node = root["fusion"];
+  if (!fs_node) return;
+  if (!fs_node.IsMap()) P.fail(fs_node, "fusion must map names to {members, normalize, weights}");
+  std::set<std::string> taken;
+  for (const auto& sh : ex.shapes) taken.insert(sh.id);
+  for (const auto& kv : fs_node) {
+    FusionConfig f = parse_fusion(P, kv.first, kv.second);
+    if (!taken.insert(f.name).second)
+      P.fail(kv.first, "fusion name '" + f.name + "' is already used (by another fusion or a shape descriptor)");
+    if (f.members == FusionConfig::Members::top && !ex.sweep.enabled)
+      P.fail(kv.second["members"], "fusion." + f.name + ".members {top: K} needs a 'sweep:' section to rank by");
+    if (f.weights == FusionConfig::Weights::learned && !(ex.sweep.enabled && ex.sweep.training.mode != TrainingConfig::Mode::none))
+      P.fail(kv.second["weights"], "fusion." + f.name + ".weights: learned needs the sweep's training set "
+                                   "(sweep.training); use equal, or add one");
+    if (f.members == FusionConfig::Members::list)
+      for (const auto& id : f.member_ids) {
+        bool found = false;
+        for (const auto& d : ex.descriptors) found |= glob_match(id, d.id());
+        if (!found) {
+          std::vector<std::string> avail;
+          for (const auto& d : ex.descriptors) avail.push_back(d.id());
+          P.fail(kv.second["members"], "fusion." + f.name + ".members: no descriptor matches '" + id + "'" +
+                                           did_you_mean(id, avail) + " (write mapping/measuring/distance ids, shape "
+                                           "descriptor names, '*' for any text)");
+        }
+      }
+    ex.fusions.push_back(std::move(f));
+  }
 }
 
 VariantConfig parse_variant(const Parser& P, const YAML::Node& key, const YAML::Node& value) {
@@ -673,8 +775,14 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
   if (root["mappings"]) parse_instances(P, root["mappings"], PluginKind::mapping, "mappings", ex.mappings);
   if (root["measurings"]) parse_instances(P, root["measurings"], PluginKind::measuring, "measurings", ex.measurings);
   if (root["distances"]) parse_instances(P, root["distances"], PluginKind::distance, "distances", ex.distances);
+  if (root["shape_descriptors"])
+    parse_instances(P, root["shape_descriptors"], PluginKind::descriptor, "shape_descriptors", ex.shapes);
+  check_instance_names(P, root, ex);
   parse_descriptors(P, root, ex);
+  // Every shape descriptor is a descriptor of its own (its distance is its own).
+  for (const auto& sh : ex.shapes) add_descriptor(ex.descriptors, {"", "", "", sh.id, ""});
   parse_sweep(P, root, ex);
+  parse_fusions(P, root, ex);
   parse_evaluation(P, root, ex);
   parse_output(P, root, base, ex);
   parse_limits(P, root, ex);

@@ -39,6 +39,19 @@ std::string encode_field(const ScalarField& f) {
   return out;
 }
 
+std::string encode_values(const std::vector<double>& v) {
+  std::string out(v.size() * sizeof(double), '\0');
+  if (!v.empty()) std::memcpy(out.data(), v.data(), out.size());
+  return out;
+}
+
+std::optional<std::vector<double>> decode_values(const std::string& bytes) {
+  if (bytes.size() % sizeof(double) != 0) return std::nullopt;
+  std::vector<double> v(bytes.size() / sizeof(double));
+  if (!v.empty()) std::memcpy(v.data(), bytes.data(), bytes.size());
+  return v;
+}
+
 std::optional<ScalarField> decode_field(const std::string& bytes, std::size_t vertices) {
   if (bytes.size() != vertices * sizeof(double)) return std::nullopt;
   ScalarField f;
@@ -107,6 +120,16 @@ ModelFailure load_failure(const std::string& item, const VariantConfig* variant,
   return f;
 }
 
+ModelFailure shape_failure(const std::string& item, const PluginInstance& shape, const std::string& message) {
+  ModelFailure f;
+  f.model = item;
+  f.stage = "descriptor";
+  f.what = f.instance = shape.id;
+  f.plugin = shape.plugin;
+  f.message = message;
+  return f;
+}
+
 ModelFailure mapping_failure(const std::string& item, const PluginInstance& mapping, const std::string& message) {
   ModelFailure f;
   f.model = item;
@@ -144,11 +167,12 @@ struct ItemKeys {
   std::string model;                     // content hash, with what was done to the model
   std::vector<std::string> pairs;        // size function per pair ("" = not needed)
   std::vector<std::string> graphs;       // G^f per mapping ("" = not needed)
+  std::vector<std::string> shapes;       // feature vector per shape descriptor ("" = not needed)
 };
 
 // Cache entries made while computing one item, stored together once it is done.
 struct NewEntries {
-  std::vector<std::pair<std::string, std::string>> size_functions, fields, graph_summaries, graphs;
+  std::vector<std::pair<std::string, std::string>> size_functions, fields, graph_summaries, graphs, features;
 };
 
 class DescriptorStage {
@@ -159,6 +183,7 @@ class DescriptorStage {
     const std::size_t n = plan.items.size();
     out_.size_functions.assign(n, std::vector<std::optional<SizeFunction>>(plan.pairs.size()));
     out_.graph_info.assign(n, std::vector<nlohmann::json>(ex.mappings.size()));
+    out_.features.assign(n, std::vector<std::optional<std::vector<double>>>(ex.shapes.size()));
     out_.reports.resize(n);
     out_.loaded.assign(n, 0);
     out_.content_hash.resize(n);
@@ -240,6 +265,10 @@ class DescriptorStage {
                                  plan_.measuring_keys[plan_.pairs[p].measuring]});
       keys.graphs[plan_.pairs[p].mapping] = cache_key({"graph/1", keys.model, mapping_key, plan_.skeleton_key});
     }
+    keys.shapes.assign(ex_.shapes.size(), "");
+    if (!variant)  // variant copies are retrieved by size functions only
+      for (std::size_t k = 0; k < ex_.shapes.size(); ++k)
+        keys.shapes[k] = cache_key({"shape-descriptor/1", keys.model, plan_.shape_keys[k]});
   }
 
   bool needed(std::size_t i, std::size_t p) const { return plan_.items[i].variant < 0 || plan_.variant_pair[p]; }
@@ -263,6 +292,11 @@ class DescriptorStage {
         }
       }
       if (!sf[p]) all = false;
+    }
+    for (std::size_t k = 0; k < ex_.shapes.size(); ++k) {
+      if (keys.shapes[k].empty()) continue;
+      if (auto bytes = cache_->get("shape-descriptor", keys.shapes[k])) out_.features[i][k] = decode_values(*bytes);
+      if (!out_.features[i][k]) all = false;
     }
     std::optional<PreprocessReport> report;
     if (all && has_report(i)) {
@@ -328,6 +362,8 @@ class DescriptorStage {
         if (plan_.pairs[p].mapping == m && needed(i, p) && !out_.size_functions[i][p]) todo.push_back(p);
       if (!todo.empty()) compute_mapping(i, m, todo, *mesh, context, keys, entries);
     }
+    for (std::size_t k = 0; k < ex_.shapes.size(); ++k)
+      if (!keys.shapes[k].empty() && !out_.features[i][k]) compute_shape(i, k, *mesh, context, keys, entries);
     store(i, keys, mesh->face_count(), entries);
     return true;
   }
@@ -426,6 +462,24 @@ class DescriptorStage {
     }
   }
 
+  // A shape descriptor's feature vector, checked like every plugin output.
+  void compute_shape(std::size_t i, std::size_t k, const TriangleMesh& mesh, const MeshContext& context,
+                     const ItemKeys& keys, NewEntries& entries) {
+    const auto& si = ex_.shapes[k];
+    try {
+      std::vector<double> v = call_plugin("descriptor", si.plugin, [&] { return plan_.shapes[k]->evaluate(mesh, context); });
+      if (v.empty()) throw PluginError("descriptor plugin '" + si.plugin + "' returned an empty feature vector");
+      check_values(v, v.size(), "descriptor plugin '" + si.plugin + "'", "entries");
+      if (cache_) entries.features.emplace_back(keys.shapes[k], encode_values(v));
+      out_.features[i][k] = std::move(v);
+    } catch (const std::exception& e) {
+      fail(shape_failure(name_of(i), si, e.what()));
+    } catch (...) {
+      fail(shape_failure(name_of(i), si,
+                         "descriptor plugin '" + si.plugin + "' threw an exception that is not a std::exception"));
+    }
+  }
+
   // Size functions last: an entry present implies its graph summary (and the model's
   // preprocessing report) was written too.
   void store(std::size_t i, const ItemKeys& keys, std::size_t faces, const NewEntries& entries) {
@@ -436,6 +490,7 @@ class DescriptorStage {
       if (!entries.fields.empty()) cache_->put_many("field", entries.fields);
       if (!entries.graph_summaries.empty()) cache_->put_many("graph", entries.graph_summaries);
       if (!entries.graphs.empty()) cache_->put_many("skeletal-graph", entries.graphs);
+      if (!entries.features.empty()) cache_->put_many("shape-descriptor", entries.features);
       if (!entries.size_functions.empty()) cache_->put_many("size-function", entries.size_functions);
     } catch (const DataError& e) {
       // A damaged file or a full disk costs the cache, not the run: results are computed anyway.

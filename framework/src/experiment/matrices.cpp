@@ -5,6 +5,9 @@
 #include <cmath>
 #include <numeric>
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <sfx/distances.hpp>
 
 #include "stages.hpp"
@@ -42,6 +45,61 @@ DistanceMatrix checked_matrix(const DescriptorResult& res, const Distance& dist,
   }
 }
 
+// A shape descriptor's matrix: its own distance between feature vectors, checked as above.
+DistanceMatrix feature_matrix(const std::vector<const std::vector<double>*>& features, const ShapeDescriptor& shape,
+                              const std::string& id, const std::string& plugin, int threads) {
+  const std::size_t n = features.size();
+  DistanceMatrix m;
+  m.count = n;
+  m.values.assign(n * n, 0.0);
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t a) {
+      for (std::size_t b = a + 1; b < n; ++b) {
+        double v = 0;
+        try {
+          v = shape.distance(*features[a], *features[b]);
+        } catch (const std::exception& e) {
+          throw PluginError("descriptor " + id + ": descriptor plugin '" + plugin + "' failed: " + e.what());
+        } catch (...) {
+          throw PluginError("descriptor " + id + ": descriptor plugin '" + plugin +
+                            "' threw an exception that is not a std::exception");
+        }
+        if (std::isnan(v) || v < 0)
+          throw PluginError("descriptor " + id + ": descriptor plugin '" + plugin + "' returned the distance " +
+                            std::to_string(v) + "; a distance must be >= 0 or +inf (incomparable)");
+        m.values[a * n + b] = m.values[b * n + a] = v;
+      }
+    });
+  });
+  return m;
+}
+
+// The models and matrix of descriptor d.
+void fill_matrix(const Experiment& ex, const Dataset& ds, const RunPlan& plan, const ItemResults& items, std::size_t d,
+                 int threads, DescriptorResult& res) {
+  const std::size_t n = ds.models.size();
+  const std::size_t p = plan.pair_of_descriptor[d];
+  if (res.descriptor.is_size_function()) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (items.size_functions[i][p]) {
+        res.models.push_back(i);
+        res.size_functions.push_back(*items.size_functions[i][p]);
+      }
+    const Distance& dist = *plan.distances[plan.distance_index(ex, res.descriptor.distance)];
+    res.matrix = checked_matrix(res, dist, ex.distance(res.descriptor.distance)->plugin, threads);
+    return;
+  }
+  const std::size_t k = plan.shape_of_descriptor[d];
+  std::vector<const std::vector<double>*> features;
+  for (std::size_t i = 0; i < n; ++i)
+    if (items.features[i][k]) {
+      res.models.push_back(i);
+      features.push_back(&*items.features[i][k]);
+    }
+  res.matrix = feature_matrix(features, *plan.shapes[k], res.descriptor.id(), ex.shapes[k].plugin, threads);
+}
+
 // Every descriptor failed on every model (e.g. explicit skeleton levels outside every f): the
 // failures say why, the retrieval error would only say that nothing was left.
 void refuse_nothing_left(const EvaluatedDescriptors& out, const std::vector<ModelFailure>& failures) {
@@ -70,14 +128,7 @@ EvaluatedDescriptors evaluate_descriptors(const Experiment& ex, const Dataset& d
   for (std::size_t d = 0; d < ex.descriptors.size(); ++d) {
     DescriptorResult res;
     res.descriptor = ex.descriptors[d];
-    const std::size_t p = plan.pair_of_descriptor[d];
-    for (std::size_t i = 0; i < n; ++i)
-      if (items.size_functions[i][p]) {
-        res.models.push_back(i);
-        res.size_functions.push_back(*items.size_functions[i][p]);
-      }
-    const Distance& dist = *plan.distances[plan.distance_index(ex, res.descriptor.distance)];
-    res.matrix = checked_matrix(res, dist, ex.distance(res.descriptor.distance)->plugin, threads);
+    fill_matrix(ex, ds, plan, items, d, threads, res);
     const auto te = std::chrono::steady_clock::now();
     std::vector<std::size_t> local(res.models.size());
     std::iota(local.begin(), local.end(), 0);
@@ -89,7 +140,7 @@ EvaluatedDescriptors evaluate_descriptors(const Experiment& ex, const Dataset& d
       // One descriptor whose plugin failed on (nearly) every model costs that descriptor only.
       res.evaluated = false;
       const std::string reason = "only " + std::to_string(res.models.size()) + " of the " + std::to_string(n) +
-                                 " models have its size function (its failures are listed above), too few to "
+                                 " models have it (its failures are listed above), too few to "
                                  "score any query";
       out.skipped.push_back({res.descriptor.id(), res.models.size(), reason, e.what()});
       log.warn("sfx: warning: descriptor " + res.descriptor.id() + " is left out of the results: " + reason);

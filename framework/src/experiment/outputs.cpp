@@ -158,7 +158,7 @@ std::size_t remove_leftovers(const fs::path& out, const std::set<std::string>& w
   auto drop = [&](const fs::path& p) {
     if (!written.count(p.string()) && fs::is_regular_file(p, ec) && fs::remove(p, ec)) ++removed;
   };
-  for (const char* f : {"metrics.csv", "per_class.csv", "queries.csv", "sweep.csv", "robustness.csv",
+  for (const char* f : {"metrics.csv", "per_class.csv", "queries.csv", "sweep.csv", "fusion.csv", "robustness.csv",
                         "robustness_models.csv", "report.html"})
     drop(out / f);
   auto sweep_folder = [&](const fs::path& dir, std::initializer_list<const char*> exts) {
@@ -231,7 +231,6 @@ void write_metric_tables(const RunResult& r, const fs::path& out, Written& writt
 
 void write_sweep_table(const RunResult& r, const fs::path& out, Written& written) {
   if (!r.sweep.enabled) return;
-  const Metric& criterion = metric_named(r.sweep.criterion);
   std::ostringstream sweep;
   sweep << "rank,descriptor,training_score,training_pr_area,test_queries";
   for (const Metric* m : headline_metrics()) sweep << ",test_" << m->name;
@@ -247,16 +246,35 @@ void write_sweep_table(const RunResult& r, const fs::path& out, Written& written
     }
     sweep << "\n";
   }
-  if (!r.sweep.combined_of.empty()) {
-    const auto& c = r.sweep.combined_test;
-    sweep << "combined,\"" << "combined(" << r.sweep.combined_of.size() << ")\","
-          << fmt(criterion.value(r.sweep.combined_training)) << "," << fmt(r.sweep.combined_training.pr_area) << ","
-          << c.queries;
-    headline_cells(sweep, c);
-    sweep << "\n";
-  }
   write_file_atomic((out / "sweep.csv").string(), sweep.str());
   written.insert((out / "sweep.csv").string());
+}
+
+// fusion.csv: each fused descriptor's members, weights and (with a sweep) its test-set scores;
+// its scores over all models are in metrics.csv like every descriptor's.
+void write_fusion_table(const RunResult& r, const fs::path& out, Written& written) {
+  if (r.fusions.empty()) return;
+  std::ostringstream t;
+  t << "fusion,members,normalize,weighting,weights,training_queries,test_queries";
+  for (const Metric* m : headline_metrics()) t << ",training_" << m->name;
+  for (const Metric* m : headline_metrics()) t << ",test_" << m->name;
+  t << "\n";
+  for (const auto& f : r.fusions) {
+    std::string weights;
+    for (double w : f.weights) weights += (weights.empty() ? "" : " ") + fmt(w);
+    t << csv_escape(f.id) << "," << f.members.size() << "," << f.normalize << "," << csv_escape(f.weights_chosen) << ","
+      << weights;
+    if (f.tested) {
+      t << "," << f.training.queries << "," << f.test.queries;
+      headline_cells(t, f.training);
+      headline_cells(t, f.test);
+    } else {
+      t << std::string(2 + 2 * headline_metrics().size(), ',');  // no sweep: no training and test sets
+    }
+    t << "\n";
+  }
+  write_file_atomic((out / "fusion.csv").string(), t.str());
+  written.insert((out / "fusion.csv").string());
 }
 
 void write_robustness_tables(const RunResult& r, const fs::path& out, Written& written) {
@@ -312,6 +330,7 @@ void write_diagrams(const Experiment& ex, const RunResult& r, const fs::path& ou
       ex.output.binary_diagrams == "compact" ? DescriptorEncoding::compact_single : DescriptorEncoding::exact;
   const std::vector<std::string> stems = diagram_stems(r.dataset);
   for (const auto& d : r.descriptors) {
+    if (!d.descriptor.is_size_function()) continue;
     fs::create_directories(out / "diagrams" / descriptor_file_stem(d.descriptor.id()));
     for (std::size_t m : d.models) {
       const std::string base = diagram_base(out, d, stems, m).string();
@@ -321,7 +340,7 @@ void write_diagrams(const Experiment& ex, const RunResult& r, const fs::path& ou
   }
   parallel_each(r.descriptors.size(), threads, [&](std::size_t i) {
     const auto& d = r.descriptors[i];
-    for (std::size_t k = 0; k < d.models.size(); ++k) {
+    for (std::size_t k = 0; k < d.size_functions.size(); ++k) {
       const fs::path base = diagram_base(out, d, stems, d.models[k]);
       if (ex.output.diagrams) write_file_atomic(base.string() + ".txt", to_diagram_text(d.size_functions[k]));
       if (!ex.output.binary_diagrams.empty())
@@ -345,6 +364,7 @@ std::size_t write_outputs(const Experiment& ex, const RunResult& r,
   Written written;
   write_metric_tables(r, out, written);
   write_sweep_table(r, out, written);
+  write_fusion_table(r, out, written);
   write_robustness_tables(r, out, written);
   if (ex.output.matrices) write_matrices(r, out, threads, written);
   if (ex.output.diagrams || !ex.output.binary_diagrams.empty()) write_diagrams(ex, r, out, threads, written);

@@ -65,10 +65,18 @@ void make_plugin_objects(const Experiment& ex, RunPlan& plan) {
     plan.measurings.push_back(located(m, [&] { return make_measuring(*m.resolved, m.params); }));
   for (const auto& m : ex.distances)
     plan.distances.push_back(located(m, [&] { return make_distance(*m.resolved, m.params); }));
+  for (const auto& m : ex.shapes)
+    plan.shapes.push_back(located(m, [&] { return make_descriptor(*m.resolved, m.params); }));
 }
 
 void make_pairs(const Experiment& ex, RunPlan& plan) {
+  constexpr std::size_t none = static_cast<std::size_t>(-1);
   for (const auto& d : ex.descriptors) {
+    plan.shape_of_descriptor.push_back(d.shape.empty() ? none : index_of(ex.shapes, d.shape));
+    if (!d.is_size_function()) {
+      plan.pair_of_descriptor.push_back(none);
+      continue;
+    }
     const Pair p{index_of(ex.mappings, d.mapping), index_of(ex.measurings, d.measuring)};
     auto it = std::find_if(plan.pairs.begin(), plan.pairs.end(),
                            [&](const Pair& q) { return q.mapping == p.mapping && q.measuring == p.measuring; });
@@ -88,6 +96,7 @@ void make_keys(const Experiment& ex, RunPlan& plan) {
   };
   for (const auto& m : ex.mappings) plan.mapping_keys.push_back(instance_key(m));
   for (const auto& m : ex.measurings) plan.measuring_keys.push_back(instance_key(m));
+  for (const auto& m : ex.shapes) plan.shape_keys.push_back(instance_key(m));
   plan.skeleton_key = ex.skeleton.canonical();
   plan.skeleton.levels = ex.skeleton.levels;
   plan.skeleton.explicit_levels = ex.skeleton.explicit_levels;
@@ -108,7 +117,9 @@ void make_items(const Experiment& ex, const Dataset& ds, RunPlan& plan) {
   plan.variant_pair.assign(plan.pairs.size(), 0);
   plan.robustness_descriptor.assign(ex.descriptors.size(), 0);
   for (std::size_t d = 0; d < ex.descriptors.size(); ++d)
-    if (rob.descriptors.empty() ||
+    if (!ex.descriptors[d].is_size_function()) {
+      continue;  // variants are retrieved by size functions
+    } else if (rob.descriptors.empty() ||
         std::count(rob.descriptors.begin(), rob.descriptors.end(), ex.descriptors[d].id())) {
       plan.variant_pair[plan.pair_of_descriptor[d]] = 1;
       plan.robustness_descriptor[d] = 1;

@@ -114,7 +114,7 @@ void load_plugin_paths(const Experiment& ex, PluginRegistry& registry) {
 
 void resolve_experiment(Experiment& ex, PluginRegistry& registry) {
   load_plugin_paths(ex, registry);
-  for (auto* pool : {&ex.mappings, &ex.measurings, &ex.distances}) {
+  for (auto* pool : {&ex.mappings, &ex.measurings, &ex.distances, &ex.shapes}) {
     for (auto& inst : *pool) {
       try {
         inst.resolved = &registry.get(inst.kind, inst.plugin);

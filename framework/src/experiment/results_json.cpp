@@ -83,7 +83,7 @@ ojson steps_json(const std::vector<StepConfig>& steps) {
 
 ojson plugins_json(const Experiment& ex) {
   ojson plugins = ojson::array();
-  for (const auto* pool : {&ex.mappings, &ex.measurings, &ex.distances})
+  for (const auto* pool : {&ex.mappings, &ex.measurings, &ex.distances, &ex.shapes})
     for (const auto& inst : *pool) plugins.push_back(instance_json(inst));
 
   return plugins;
@@ -144,9 +144,10 @@ ojson descriptors_json(const RunResult& r) {
     }
     const double nm = d.size_functions.empty() ? 1.0 : static_cast<double>(d.size_functions.size());
     descriptors.push_back({{"id", d.descriptor.id()},
-                           {"mapping", d.descriptor.mapping},
-                           {"measuring", d.descriptor.measuring},
-                           {"distance", d.descriptor.distance},
+                           {"kind", d.descriptor.kind()},
+                           {"mapping", or_null(d.descriptor.mapping)},
+                           {"measuring", or_null(d.descriptor.measuring)},
+                           {"distance", or_null(d.descriptor.distance)},
                            {"models", d.models.size()},
                            {"mean_cornerpoints", points / nm},
                            {"mean_cornerlines", lines / nm},
@@ -191,13 +192,23 @@ ojson sweep_json(const Experiment& ex, const RunResult& r) {
     for (std::size_t k = 1; k <= sw.selection_ties; ++k) tied.push_back(sw.ranking[k].descriptor);
     sj["selected_tied_with"] = tied;
   }
-  if (!sw.combined_of.empty())
-    sj["combined"] = {{"of", sw.combined_of},
-                      {"weights", sw.combined_weights},
-                      {"training_score", number(metric_named(sw.criterion).value(sw.combined_training))},
-                      {"training", scores_json(sw.combined_training)},
-                      {"test", scores_json(sw.combined_test)}};
   return sj;
+}
+
+ojson fusions_json(const RunResult& r) {
+  ojson out = ojson::array();
+  for (const auto& f : r.fusions) {
+    ojson fj = {{"id", f.id},
+                {"members", f.members},
+                {"weights", f.weights},
+                {"normalize", f.normalize},
+                {"weighting", f.weighting},
+                {"weights_chosen", f.weights_chosen}};
+    fj["training"] = f.tested ? scores_json(f.training) : ojson(nullptr);
+    fj["test"] = f.tested ? scores_json(f.test) : ojson(nullptr);
+    out.push_back(fj);
+  }
+  return out;
 }
 
 ojson variants_json(const Experiment& ex, const RunResult& r) {
@@ -258,6 +269,7 @@ ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<s
   failures_json(r, j);
   j["descriptors"] = descriptors_json(r);
   if (r.sweep.enabled) j["sweep"] = sweep_json(ex, r);
+  j["fusions"] = fusions_json(r);  // their metrics are under "descriptors", like every descriptor's
   if (!ex.preprocess.empty()) j["preprocess"] = steps_json(ex.preprocess);
   if (r.robustness.enabled) j["robustness"] = robustness_json(ex, r);
   j["cache"] = {{"cached", r.cached},

@@ -115,18 +115,21 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
   r.stage_seconds["evaluation"] = evaluated.evaluation_seconds;
 
   t = Clock::now();
-  if (ex.sweep.enabled) {
-    std::vector<std::size_t> common;
-    r.sweep = detail::run_sweep(ex, ds, r.descriptors, common);
-    detail::combine_top(ex, ds, r.descriptors, common, r.sweep, log);
-  }
+  if (ex.sweep.enabled) r.sweep = detail::run_sweep(ex, ds, r.descriptors);
   r.stage_seconds["sweep"] = seconds_since(t);
+
+  t = Clock::now();
+  detail::FusedDescriptors fused = detail::run_fusions(ex, ds, r.descriptors, r.sweep, options.threads, log);
+  r.fusions = std::move(fused.fusions);
+  r.stage_seconds["fusion"] = seconds_since(t);
 
   t = Clock::now();
   r.robustness = detail::run_robustness(ex, ds, plan, items, r.descriptors, options.threads);
   r.stage_seconds["robustness"] = seconds_since(t);
 
   t = Clock::now();
+  // Fused descriptors are reported like the others, after them (robustness ran on size functions).
+  for (auto& d : fused.descriptors) r.descriptors.push_back(std::move(d));
   r.descriptors.erase(std::remove_if(r.descriptors.begin(), r.descriptors.end(),
                                      [](const DescriptorResult& d) { return !d.evaluated; }),
                       r.descriptors.end());

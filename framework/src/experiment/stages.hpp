@@ -7,7 +7,7 @@
 //   compute_descriptors plan → a size function per item and pair (through the cache)
 //   evaluate_descriptors size functions → distance matrices and retrieval metrics per descriptor
 //   run_sweep           descriptors → the §7.4 ranking on the training set, top_k on the test set
-//   combine_top         ranking → the combined descriptor of the top k (paper §8.2)
+//   run_fusions         descriptors → fused descriptors, evaluated like the others (paper §8.2)
 //   run_robustness      variant copies → their retrieval against the clean collection
 //   write_outputs       RunResult → files (outputs.hpp)
 #pragma once
@@ -69,12 +69,14 @@ struct RunPlan {
   std::vector<std::unique_ptr<MappingFunction>> mappings;
   std::vector<std::unique_ptr<MeasuringFunction>> measurings;
   std::vector<std::unique_ptr<Distance>> distances;
+  std::vector<std::unique_ptr<ShapeDescriptor>> shapes;
   // The distinct (mapping, measuring) pairs behind the descriptors: size functions do not depend
   // on the distance.
   std::vector<Pair> pairs;
-  std::vector<std::size_t> pair_of_descriptor;  // per experiment descriptor
+  std::vector<std::size_t> pair_of_descriptor;  // per experiment descriptor (npos: not a size function)
+  std::vector<std::size_t> shape_of_descriptor;  // per experiment descriptor: index into ex.shapes, or npos
   // Cache keys of the instances, with the code they run (plugin library and libsfx hashes).
-  std::vector<std::string> mapping_keys, measuring_keys;
+  std::vector<std::string> mapping_keys, measuring_keys, shape_keys;
   std::string skeleton_key;
   SkeletonSettings skeleton;
   // The dataset's models first (item i is model i), then each variant's copies.
@@ -96,6 +98,7 @@ RunPlan make_plan(const Experiment& ex, const Dataset& ds);
 
 struct ItemResults {
   std::vector<std::vector<std::optional<SizeFunction>>> size_functions;  // [item][pair]
+  std::vector<std::vector<std::optional<std::vector<double>>>> features;  // [item][shape descriptor]
   std::vector<std::vector<nlohmann::json>> graph_info;                   // [item][mapping]: G^f summary
   std::vector<PreprocessReport> reports;                                 // [item]
   std::vector<char> loaded;                                              // [item]
@@ -149,16 +152,19 @@ std::vector<std::size_t> pick_training(const SweepConfig& sweep, const Dataset& 
 // The models that get robustness variants.
 std::vector<std::size_t> pick_variant_models(const RobustnessConfig& rob, const Dataset& ds);
 
-// ---- sweep (sweep.cpp) and combine (combine.cpp)
+// ---- sweep (sweep.cpp) and fusion (fusion.cpp)
 
 // The descriptors of the sweep ranked on the training set; the top_k scored on the test set.
-// `common` receives the models every sweep descriptor has.
-SweepResult run_sweep(const Experiment& ex, const Dataset& ds, const std::vector<DescriptorResult>& descriptors,
-                      std::vector<std::size_t>& common);
+SweepResult run_sweep(const Experiment& ex, const Dataset& ds, const std::vector<DescriptorResult>& descriptors);
 
-// sweep.combine: the top k's distances mixed with weights chosen on the training set.
-void combine_top(const Experiment& ex, const Dataset& ds, const std::vector<DescriptorResult>& descriptors,
-                 const std::vector<std::size_t>& common, SweepResult& sweep, const RunLog& log);
+// The fused descriptors of the experiment's `fusion:` section, evaluated like any other (over the
+// models every member has), with their members, weights and (with a sweep) training and test scores.
+struct FusedDescriptors {
+  std::vector<FusionResult> fusions;
+  std::vector<DescriptorResult> descriptors;  // one per fusion that could be evaluated
+};
+FusedDescriptors run_fusions(const Experiment& ex, const Dataset& ds, const std::vector<DescriptorResult>& descriptors,
+                             const SweepResult& sweep, int threads, const RunLog& log);
 
 // The evaluated descriptor with this id (it must be there).
 const DescriptorResult& descriptor_result(const std::vector<DescriptorResult>& descriptors, const std::string& id);

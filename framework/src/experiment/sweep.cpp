@@ -11,14 +11,22 @@ namespace sfx::detail {
 
 namespace {
 
-// The experiment descriptors the sweep ranks (evaluated ones of its mappings, measurings and distance).
+template <class List>
+bool listed(const List& list, const std::string& id) {
+  return std::find(list.begin(), list.end(), id) != list.end();
+}
+
+// The experiment descriptors the sweep ranks: the evaluated ones of its mappings x measurings x
+// distances, and its shape descriptors.
 std::vector<std::size_t> sweep_descriptors(const Experiment& ex, const std::vector<DescriptorResult>& descriptors) {
   std::vector<std::size_t> out;
+  const SweepConfig& sw = ex.sweep;
   for (std::size_t d = 0; d < ex.descriptors.size(); ++d) {
     const auto& de = ex.descriptors[d];
-    if (de.distance == ex.sweep.distance && std::count(ex.sweep.mappings.begin(), ex.sweep.mappings.end(), de.mapping) &&
-        std::count(ex.sweep.measurings.begin(), ex.sweep.measurings.end(), de.measuring) && descriptors[d].evaluated)
-      out.push_back(d);
+    const bool in_sweep = de.is_size_function() ? listed(sw.distances, de.distance) && listed(sw.mappings, de.mapping) &&
+                                                      listed(sw.measurings, de.measuring)
+                                                : !de.shape.empty() && listed(sw.shapes, de.shape);
+    if (in_sweep && descriptors[d].evaluated) out.push_back(d);
   }
   if (out.empty()) throw DataError("sweep: every descriptor of the sweep was left out (see above); nothing is left to rank");
   return out;
@@ -65,14 +73,13 @@ RetrievalMetrics score_set(const Experiment& ex, const Dataset& ds, const Descri
 
 }  // namespace
 
-SweepResult run_sweep(const Experiment& ex, const Dataset& ds, const std::vector<DescriptorResult>& descriptors,
-                      std::vector<std::size_t>& common) {
+SweepResult run_sweep(const Experiment& ex, const Dataset& ds, const std::vector<DescriptorResult>& descriptors) {
   SweepResult sw;
   sw.enabled = true;
   sw.criterion = ex.sweep.criterion;
   const Metric& criterion = metric_named(sw.criterion);
   const std::vector<std::size_t> chosen = sweep_descriptors(ex, descriptors);
-  common = common_models(ds, descriptors, chosen);
+  const std::vector<std::size_t> common = common_models(ds, descriptors, chosen);
   split_sets(ex, ds, common, sw);
   for (std::size_t d : chosen) {
     SweepEntry e;

@@ -79,7 +79,7 @@ ojson short_number(double v) {
 
 void check_descriptor(const DescriptorResult& d, const Dataset& ds) {
   const std::string id = d.descriptor.id();
-  if (d.size_functions.size() != d.models.size())
+  if (d.descriptor.is_size_function() && d.size_functions.size() != d.models.size())
     throw Error("render_report: descriptor '" + id + "' has " + std::to_string(d.models.size()) + " models but " +
                 std::to_string(d.size_functions.size()) + " size functions");
   if (d.matrix.count != d.models.size() || d.matrix.values.size() != d.matrix.count * d.matrix.count)
@@ -172,7 +172,7 @@ void PageBuilder::retrieval_section() {
   body_ << "<p class=\"note\">Each chart says its queries: on <b>all models</b>, every labelled model is a query "
            "against all the others; on the <b>test set</b>, the models the sweep did not train on are queries "
            "against each other. Curves further up and to the right are better.";
-  if (sweep_) body_ << " The thick lines are the descriptor selected by the sweep and the combined one.";
+  if (sweep_) body_ << " The thick lines are the descriptor selected by the sweep and the fused ones.";
   if (const ojson* dsj = member(results_, "dataset"))
     if (const ojson* models = member(*dsj, "models"); models && models->is_array() && models->size() <= 33)
       body_ << " E (the E-measure) scores the first 32 results only, so on a collection of " << models->size()
@@ -243,19 +243,17 @@ void PageBuilder::sweep_section() {
             << "</td><td>" << html_escape(text_of(e, "descriptor")) << "</td>" << cell(number_of(&e, "training_score"), 4)
             << cell(number_of(member(e, "training"), "pr_area"), 3) << score_cells(member(e, "test")) << "</tr>\n";
     }
-  if (const ojson* combined = member(sw, "combined")) {
-    std::string mix;
-    const ojson* of = member(*combined, "of");
-    const ojson* w = member(*combined, "weights");
-    for (std::size_t k = 0; of && of->is_array() && k < of->size(); ++k) {
-      if (k) mix += " + ";
-      const double wk = w && w->is_array() && k < w->size() && (*w)[k].is_number() ? (*w)[k].get<double>() : NAN;
-      mix += fixed(wk, 2) + " × " + ((*of)[k].is_string() ? (*of)[k].get<std::string>() : std::string("?"));
+  // Fused descriptors (`fusion:`): scored on the same test set.
+  if (const ojson* fusions = member(results_, "fusions"); fusions && fusions->is_array())
+    for (const auto& f : *fusions) {
+      if (!member(f, "test") || member(f, "test")->is_null()) continue;
+      const ojson* of = member(f, "members");
+      const std::size_t k = of && of->is_array() ? of->size() : 0;
+      body_ << "<tr class=\"combined\"><td>–</td><td>fusion " << html_escape(text_of(f, "id")) << ": " << k
+            << " members, " << html_escape(text_of(f, "normalize")) << " normalised, weights "
+            << html_escape(text_of(f, "weights_chosen")) << "</td><td></td>"
+            << cell(number_of(member(f, "training"), "pr_area"), 3) << score_cells(member(f, "test")) << "</tr>\n";
     }
-    body_ << "<tr class=\"combined\"><td>–</td><td>combined: " << html_escape(mix) << "</td>"
-          << cell(number_of(combined, "training_score"), 4) << cell(number_of(member(*combined, "training"), "pr_area"), 3)
-          << score_cells(member(*combined, "test")) << "</tr>\n";
-  }
   body_ << "</tbody></table>\n<p class=\"note\">Test columns: PR area, nearest neighbour, first and second tier, "
            "E-measure and DCG on the test set.</p></section>\n";
 }
@@ -355,7 +353,7 @@ void PageBuilder::heatmap_section() {
 
 void PageBuilder::diagrams_section() {
   body_ << "<section id=\"diagrams\"><h2>Size functions</h2>\n";
-  if (!selected_run_ || selected_run_->models.empty()) {
+  if (!selected_run_ || selected_run_->models.empty() || selected_run_->size_functions.empty()) {
     body_ << "<p>No size function to show.</p></section>\n";
     return;
   }
@@ -631,10 +629,15 @@ std::string PageBuilder::render() {
         if (!test || test->is_null()) continue;  // beyond sweep.top_k: not scored on the test set
         test_.push_back({text_of(e, "descriptor"), test, text_of(e, "rank") == "1"});
       }
-    if (const ojson* combined = member(*sweep_, "combined"))
-      test_.push_back({"combined", member(*combined, "test"), true});
+    const std::size_t ranked = test_.size();
+    if (const ojson* fusions = member(results_, "fusions"); fusions && fusions->is_array())
+      for (const auto& f : *fusions)
+        if (const ojson* test = member(f, "test"); test && !test->is_null()) {
+          test_.push_back({text_of(f, "id"), test, true});
+          colour_order.insert(colour_order.begin(), text_of(f, "id"));
+        }
     for (std::size_t k = 0; k < test_.size(); ++k)
-      if (k < 5 || test_[k].label == "combined") featured_.push_back(test_[k]);
+      if (k < 5 || k >= ranked) featured_.push_back(test_[k]);
   } else {
     featured_ = all_;
     std::stable_sort(featured_.begin(), featured_.end(), [](const ChartSeries& a, const ChartSeries& b) {
