@@ -1,5 +1,18 @@
 # libsfx: the framework (algorithms, registry, experiments). Each concern's folder under src/
 # adds its own sources to this target.
+# xxHash (Debian libxxhash-dev) for cache keys and content hashes: a private dependency, no
+# installed header includes it.
+find_path(SFX_XXHASH_INCLUDE_DIR xxhash.h)
+find_library(SFX_XXHASH_LIBRARY NAMES xxhash)
+if(NOT SFX_XXHASH_INCLUDE_DIR OR NOT SFX_XXHASH_LIBRARY)
+  message(FATAL_ERROR "xxHash not found (xxhash.h and libxxhash): install libxxhash-dev (scripts/setup.sh does)")
+endif()
+if(NOT TARGET xxHash::xxhash)
+  add_library(xxHash::xxhash UNKNOWN IMPORTED GLOBAL)
+  set_target_properties(xxHash::xxhash PROPERTIES IMPORTED_LOCATION "${SFX_XXHASH_LIBRARY}"
+                        INTERFACE_INCLUDE_DIRECTORIES "${SFX_XXHASH_INCLUDE_DIR}")
+endif()
+
 add_library(sfx SHARED)
 add_library(sfx::sfx ALIAS sfx)
 set_target_properties(sfx PROPERTIES
@@ -16,7 +29,7 @@ target_compile_features(sfx PUBLIC cxx_std_17)
 target_link_libraries(sfx
   PUBLIC Boost::headers nlohmann_json::nlohmann_json
   PRIVATE Boost::filesystem Boost::iostreams OpenMeshCore CGAL::CGAL Eigen3::Eigen
-          yaml-cpp TBB::tbb SQLite::SQLite3 ZLIB::ZLIB ${CMAKE_DL_LIBS})
+          yaml-cpp TBB::tbb SQLite::SQLite3 ZLIB::ZLIB xxHash::xxhash ${CMAKE_DL_LIBS})
 target_compile_definitions(sfx PRIVATE SFX_PLUGIN_INSTALL_DIR="${SFX_PLUGIN_INSTALL_DIR}")
 
 foreach(concern core mesh geometry geodesic graph measures persistence retrieval cache report synth preprocess experiment)

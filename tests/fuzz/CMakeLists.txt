@@ -45,7 +45,7 @@ sfx_fuzz_sources(sfx_fuzz_mesh
   SOURCES ${src}/mesh/mesh_io.cpp ${src}/mesh/read_obj.cpp ${src}/mesh/read_off.cpp ${src}/mesh/read_ply.cpp
           ${src}/mesh/read_stl.cpp ${src}/mesh/repair.cpp ${src}/mesh/triangulate.cpp ${src}/mesh/validate.cpp
           ${src}/geometry/bounding.cpp
-  LIBRARIES OpenMeshCore CGAL::CGAL ZLIB::ZLIB)
+  LIBRARIES OpenMeshCore CGAL::CGAL ZLIB::ZLIB xxHash::xxhash)
 sfx_fuzz_sources(sfx_fuzz_diagram
   SOURCES ${src}/persistence/diagram_io.cpp ${src}/persistence/size_function.cpp
   LIBRARIES ZLIB::ZLIB)

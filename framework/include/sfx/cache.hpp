@@ -20,7 +20,7 @@ using CacheWarningSink = std::function<void(const std::string& message)>;
 // Durability: every put/put_many is one committed transaction (WAL, synchronous=NORMAL), so a
 // process killed at any moment loses at most the transaction in flight; a power loss may also
 // lose the last few commits, never corrupt older ones.
-// Integrity: each value is stored with a 64-bit checksum over (kind, key, value) and verified on
+// Integrity: each value is stored with a 64-bit checksum (XXH3-64) over (kind, key, value) and verified on
 // every read; an entry that fails is treated as missing (get returns nullopt) and reported once
 // per entry through the warning sink. A later put of the same entry replaces it.
 // Threads: one object may be shared by any number of threads. Each call borrows an SQLite
@@ -30,12 +30,15 @@ using CacheWarningSink = std::function<void(const std::string& message)>;
 // fork(): a child process opens its own.
 class DescriptorCache {
  public:
-  static constexpr int kSchemaVersion = 1;
+  // 1: FNV-1a/multiply-rotate keys and checksums; 2: XXH3 (cache_key, file_content_hash, checksums).
+  static constexpr int kSchemaVersion = 2;
 
-  // Opens `path`, creating the file and schema if the file is absent or empty. Throws DataError
-  // naming the file if it cannot be opened or created, is not an SQLite database, is an SQLite
-  // database that is not an sfx cache (left untouched), or is an sfx cache of another schema
-  // version. `warnings` defaults to printing "sfx: warning: ..." on stderr.
+  // Opens `path`, creating the file and schema if the file is absent or empty. A cache of an older
+  // schema version is emptied and rebuilt, said once through `warnings` (its entries are never
+  // read). Throws DataError naming the file if it cannot be opened or created, is not an SQLite
+  // database, is an SQLite database that is not an sfx cache (left untouched), or is an sfx cache
+  // of a newer (or never written) schema version, also left untouched. `warnings` defaults to
+  // printing "sfx: warning: ..." on stderr.
   explicit DescriptorCache(const std::string& path, CacheWarningSink warnings = {});
   ~DescriptorCache();
   DescriptorCache(const DescriptorCache&) = delete;
@@ -60,9 +63,9 @@ class DescriptorCache {
 };
 
 // A stable 128-bit digest (32 lowercase hex digits) of the parts: each part is length-prefixed, so
-// {"ab", "c"}, {"a", "bc"} and {"abc"} differ. Two independent 64-bit hashes (FNV-1a and a
-// word-wise multiply-rotate hash, each with a final avalanche); the result does not depend on the
-// platform, compiler or process, so it can name cache entries on disk.
+// {"ab", "c"}, {"a", "bc"} and {"abc"} differ. XXH3-128 of the parts, each after its length as 8
+// little-endian bytes, in canonical (big-endian) hex; the result does not depend on the platform,
+// compiler or process, so it can name cache entries on disk.
 std::string cache_key(std::initializer_list<std::string> parts);
 // The same for a list built at run time.
 std::string cache_key(const std::vector<std::string>& parts);

@@ -114,8 +114,8 @@ void write_mesh(const TriangleMesh& mesh, const std::string& path);
 void write_ply(const TriangleMesh& mesh, const std::vector<std::array<std::uint8_t, 3>>& face_colors,
                const std::string& path);
 
-// 64-bit FNV-1a of the file's content after gzip decompression, as 16 hex digits (cache keys:
-// a.off and a.off.gz with the same content hash equal).
+// XXH3-128 of the file's content after gzip decompression, as 32 hex digits (what xxh128sum
+// prints for the decompressed file). For cache keys: a.off and a.off.gz of the same content hash equal.
 std::string file_content_hash(const std::string& path);
 
 }  // namespace sfx

@@ -219,22 +219,26 @@ class DescriptorCache::Impl {
 
   // Identify the file before writing anything to it: a foreign file must be left untouched.
   // Fresh = no schema objects and a zero header (also what a creator killed mid-way leaves,
-  // since the schema is created in one transaction).
-  enum class Identity { fresh, cache };
+  // since the schema is created in one transaction). Stale = an sfx cache written by an older
+  // schema (other keys and checksums): its entries can never be read again, so it is rebuilt.
+  enum class Identity { fresh, cache, stale };
 
-  Identity identify(Connection& c) {
+  Identity identify(Connection& c, std::int64_t* found_version = nullptr) {
     // One statement, hence one snapshot: a creator committing in between must not be seen half.
     std::int64_t app = 0, version = 0, objects = 0;
     query_ints(c,
                "SELECT (SELECT application_id FROM pragma_application_id),"
                " (SELECT user_version FROM pragma_user_version), (SELECT count(*) FROM sqlite_master)",
                {&app, &version, &objects});
+    if (found_version) *found_version = version;
     if (app == kApplicationId) {
-      if (version != DescriptorCache::kSchemaVersion)
-        throw DataError("descriptor cache " + quoted(path_) + " has schema version " + std::to_string(version) +
-                        " but this build of sfx reads version " + std::to_string(DescriptorCache::kSchemaVersion) +
-                        "; delete the file (it is only a cache) or use another cache path (with sfx run: another --out, or --no-cache)");
-      return Identity::cache;
+      if (version == DescriptorCache::kSchemaVersion) return Identity::cache;
+      if (version >= 1 && version < DescriptorCache::kSchemaVersion) return Identity::stale;
+      // A newer sfx's cache is left to it; version 0 or below was never written by sfx.
+      throw DataError("descriptor cache " + quoted(path_) + " has schema version " + std::to_string(version) +
+                      " but this build of sfx reads version " + std::to_string(DescriptorCache::kSchemaVersion) +
+                      (version > DescriptorCache::kSchemaVersion ? " (it was made by a newer sfx)" : "") +
+                      "; delete the file (it is only a cache) or use another cache path (with sfx run: another --out, or --no-cache)");
     }
     if (app == 0 && version == 0 && objects == 0) return Identity::fresh;
     std::ostringstream m;
@@ -258,9 +262,14 @@ class DescriptorCache::Impl {
     const Identity identity = identify(c);
     use_wal(c);
     if (identity == Identity::cache) return;
+    std::string rebuilt;  // reported once committed
     exec(c, "BEGIN IMMEDIATE", "starting the schema transaction");
     try {
-      if (identify(c) == Identity::fresh) {  // again under the write lock: another process may have won
+      // Again under the write lock: another process may have created or rebuilt it meanwhile.
+      std::int64_t old_version = 0;
+      const Identity now = identify(c, &old_version);
+      if (now == Identity::stale) rebuilt = discard_stale_schema(c, old_version);
+      if (now != Identity::cache) {
         exec(c, kCreateSchema, "creating the schema");
         exec(c, "PRAGMA application_id=" + std::to_string(kApplicationId), "writing the application id");
         exec(c, "PRAGMA user_version=" + std::to_string(DescriptorCache::kSchemaVersion),
@@ -271,6 +280,39 @@ class DescriptorCache::Impl {
       sqlite3_exec(c.db, "ROLLBACK", nullptr, nullptr, nullptr);
       throw;
     }
+    if (rebuilt.empty()) return;
+    // Best effort: gives the old entries' pages back to the file system (a reader elsewhere may
+    // hold it off; the free pages are then reused as the cache refills).
+    sqlite3_exec(c.db, "VACUUM", nullptr, nullptr, nullptr);
+    warnings_(rebuilt);
+  }
+
+  // Drops every table of an older schema (inside the caller's transaction) and says so. Its
+  // entries are never read: their keys and checksums were computed differently.
+  std::string discard_stale_schema(Connection& c, std::int64_t old_version) {
+    std::int64_t entries = -1;
+    query_row(c, "SELECT count(*) FROM entries", [&](sqlite3_stmt* s) { entries = sqlite3_column_int64(s, 0); });
+    std::vector<std::string> tables;
+    {
+      sqlite3_stmt* s = nullptr;
+      int rc = sqlite3_prepare_v2(c.db, "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%'",
+                                  -1, &s, nullptr);
+      if (rc == SQLITE_OK)
+        while ((rc = sqlite3_step(s)) == SQLITE_ROW)
+          tables.emplace_back(reinterpret_cast<const char*>(sqlite3_column_text(s, 0)));
+      sqlite3_finalize(s);
+      if (rc != SQLITE_DONE) fail(c, rc, "listing the tables of the old schema");
+    }
+    for (const auto& t : tables) {
+      std::string name;  // quoted as an SQL identifier
+      for (char ch : t) name += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+      exec(c, "DROP TABLE \"" + name + "\"", "dropping table " + quoted(t) + " of the old schema");
+    }
+    return "descriptor cache " + quoted(path_) + " was made by an older sfx (cache schema version " +
+           std::to_string(old_version) + ", this build uses version " + std::to_string(DescriptorCache::kSchemaVersion) +
+           ", whose keys and checksums differ); its " +
+           (entries >= 0 ? std::to_string(entries) + " " : std::string()) +
+           "entries are discarded and the cache is rebuilt as results are computed";
   }
 
   void insert(Connection& c, const std::string& kind, const std::string& key, const std::string& value) {

@@ -14,6 +14,9 @@
 #include <sfx/error.hpp>
 #include <sfx/measures.hpp>
 
+#include "core/byte_order.hpp"
+#include "core/crc32.hpp"
+
 namespace sfx {
 
 namespace {
@@ -33,16 +36,7 @@ constexpr std::uint64_t kMaxInflateRatio = 1032;
 
 [[noreturn]] void corrupt(const std::string& what) { throw DataError("skeletal graph descriptor: " + what); }
 
-std::uint32_t crc32_of(const char* data, std::size_t length) {
-  uLong crc = crc32(0L, Z_NULL, 0);
-  std::size_t done = 0;
-  while (done < length) {  // zlib takes uInt lengths
-    const uInt chunk = static_cast<uInt>(std::min<std::size_t>(length - done, 1u << 30));
-    crc = crc32(crc, reinterpret_cast<const Bytef*>(data + done), chunk);
-    done += chunk;
-  }
-  return static_cast<std::uint32_t>(crc);
-}
+using detail::crc32_of;
 
 // Writes little-endian fields into a buffer sized in advance (the exact payload size is known).
 class Writer {
@@ -52,11 +46,7 @@ class Writer {
   void u32(std::uint32_t v) { le(v, 4); }
   void i32(int v) { le(static_cast<std::uint32_t>(v), 4); }
   void u64(std::uint64_t v) { le(v, 8); }
-  void f64(double d) {
-    std::uint64_t v;
-    std::memcpy(&v, &d, sizeof v);
-    le(v, 8);
-  }
+  void f64(double d) { le(detail::bits_of(d), 8); }
   void vec(const Vec3& v) {
     f64(v.x);
     f64(v.y);
@@ -69,7 +59,8 @@ class Writer {
 
  private:
   void le(std::uint64_t v, int n) {
-    for (int i = 0; i < n; ++i) *p_++ = static_cast<char>((v >> (8 * i)) & 0xFF);
+    detail::store_le(p_, v, n);
+    p_ += n;
   }
   char* p_;
 };
@@ -80,12 +71,7 @@ class Reader {
   Reader(const char* data, std::size_t size) : data_(data), size_(size) {}
   std::uint32_t u32(const char* what) { return static_cast<std::uint32_t>(le(4, what)); }
   int i32(const char* what) { return static_cast<int>(static_cast<std::int32_t>(u32(what))); }
-  double f64(const char* what) {
-    const std::uint64_t v = le(8, what);
-    double d;
-    std::memcpy(&d, &v, sizeof d);
-    return d;
-  }
+  double f64(const char* what) { return detail::double_from_bits(le(8, what)); }
   Vec3 vec(const char* what) {
     const double x = f64(what), y = f64(what), z = f64(what);
     return {x, y, z};
@@ -118,8 +104,7 @@ class Reader {
   }
   std::uint64_t le(int n, const char* what) {
     need(static_cast<std::size_t>(n), what);
-    std::uint64_t v = 0;
-    for (int i = 0; i < n; ++i) v |= std::uint64_t(static_cast<unsigned char>(data_[at_ + i])) << (8 * i);
+    const std::uint64_t v = detail::load_le(data_ + at_, n);
     at_ += static_cast<std::size_t>(n);
     return v;
   }
@@ -467,11 +452,7 @@ std::string inflate_payload(const char* data, std::uint64_t stored, std::uint64_
   return out;
 }
 
-std::uint64_t get_le(const std::string& in, std::size_t at, int n) {
-  std::uint64_t v = 0;
-  for (int i = 0; i < n; ++i) v |= std::uint64_t(static_cast<unsigned char>(in[at + i])) << (8 * i);
-  return v;
-}
+std::uint64_t get_le(const std::string& in, std::size_t at, int n) { return detail::load_le(in.data() + at, n); }
 
 }  // namespace
 

@@ -13,6 +13,7 @@
 
 #include <sfx/error.hpp>
 
+#include "core/xxh3.hpp"
 #include "readers.hpp"
 
 namespace sfx {
@@ -216,16 +217,6 @@ TriangleMesh load_mesh(const std::string& path, const MeshLoadOptions& options) 
   return build_mesh(read_polygon_soup(path, options), options);
 }
 
-std::string file_content_hash(const std::string& path) {
-  const std::string content = read_content(path);
-  std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a 64 offset basis
-  for (unsigned char c : content) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return hex;
-}
+std::string file_content_hash(const std::string& path) { return detail::xxh3_128_hex(read_content(path)); }
 
 }  // namespace sfx

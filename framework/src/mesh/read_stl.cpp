@@ -10,6 +10,7 @@
 #include <numeric>
 #include <string>
 
+#include "core/byte_order.hpp"
 #include "readers.hpp"
 #include "text_scanner.hpp"
 
@@ -63,23 +64,16 @@ void weld(const std::vector<Vec3>& corners, PolygonSoup& soup) {
   }
 }
 
-std::uint32_t read_u32_le(const unsigned char* p) {
-  return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
-}
+using detail::load_le32;
 
-float read_f32_le(const unsigned char* p) {
-  const std::uint32_t bits = read_u32_le(p);
-  float f;
-  std::memcpy(&f, &bits, sizeof f);
-  return f;
-}
+float read_f32_le(const unsigned char* p) { return detail::float_from_bits(load_le32(p)); }
 
 PolygonSoup parse_binary(std::string_view content, const std::string& source, const ReadLimits& limits) {
   if (content.size() < 84)
     throw MeshError(source + ": binary STL is " + std::to_string(content.size()) +
                     " bytes, shorter than its 84-byte header; the file is truncated");
   const auto* bytes = reinterpret_cast<const unsigned char*>(content.data());
-  const std::uint64_t n = read_u32_le(bytes + 80);
+  const std::uint64_t n = load_le32(bytes + 80);
   const std::uint64_t expected = 84 + 50 * n;
   if (content.size() != expected) {
     const std::uint64_t size = content.size(), records = (size - 84) / 50;
@@ -171,7 +165,7 @@ PolygonSoup parse_stl(std::string_view content, const std::string& source, const
   // Binary files may also begin with "solid"; a size matching the binary layout decides.
   if (content.size() >= 84) {
     const auto* bytes = reinterpret_cast<const unsigned char*>(content.data());
-    if (content.size() == 84 + 50 * std::uint64_t(read_u32_le(bytes + 80))) return parse_binary(content, source, limits);
+    if (content.size() == 84 + 50 * std::uint64_t(load_le32(bytes + 80))) return parse_binary(content, source, limits);
   }
   // ASCII STL never holds NUL bytes; binary files nearly always do (high bytes of the count).
   const std::size_t first = content.find_first_not_of(" \t\r\n");

@@ -9,10 +9,11 @@
 #include <limits>
 #include <vector>
 
-#include <zlib.h>
-
 #include <sfx/error.hpp>
 #include <sfx/persistence.hpp>
+
+#include "core/byte_order.hpp"
+#include "core/crc32.hpp"
 
 namespace sfx {
 
@@ -77,52 +78,15 @@ bool parse_number(const std::string& token, double& value, bool& out_of_range) {
 }
 
 // Little-endian writer/reader of fixed-width fields.
-void put_u16(std::string& out, std::uint16_t v) {
-  for (int i = 0; i < 2; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
-}
-void put_u32(std::string& out, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
-}
-void put_f64(std::string& out, double d) {
-  std::uint64_t v;
-  std::memcpy(&v, &d, sizeof v);
-  for (int i = 0; i < 8; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
-}
-std::uint64_t get_le(const std::string& in, std::size_t at, int bytes) {
-  std::uint64_t v = 0;
-  for (int i = 0; i < bytes; ++i) v |= std::uint64_t(static_cast<unsigned char>(in[at + i])) << (8 * i);
-  return v;
-}
-double get_f64(const std::string& in, std::size_t at) {
-  const std::uint64_t v = get_le(in, at, 8);
-  double d;
-  std::memcpy(&d, &v, sizeof d);
-  return d;
-}
+void put_u16(std::string& out, std::uint16_t v) { detail::append_le(out, v, 2); }
+void put_u32(std::string& out, std::uint32_t v) { detail::append_le(out, v, 4); }
+void put_f64(std::string& out, double d) { detail::append_le(out, detail::bits_of(d), 8); }
+void put_f32(std::string& out, float f) { detail::append_le(out, detail::bits_of(f), 4); }
+std::uint64_t get_le(const std::string& in, std::size_t at, int bytes) { return detail::load_le(in.data() + at, bytes); }
+double get_f64(const std::string& in, std::size_t at) { return detail::double_from_bits(get_le(in, at, 8)); }
+float get_f32(const std::string& in, std::size_t at) { return detail::float_from_bits(detail::load_le32(in.data() + at)); }
 
-std::uint32_t crc32_of(const std::string& bytes, std::size_t length) {
-  uLong crc = crc32(0L, Z_NULL, 0);
-  const auto* data = reinterpret_cast<const Bytef*>(bytes.data());
-  std::size_t done = 0;
-  while (done < length) {  // zlib takes uInt lengths
-    const uInt chunk = static_cast<uInt>(std::min<std::size_t>(length - done, 1u << 30));
-    crc = crc32(crc, data + done, chunk);
-    done += chunk;
-  }
-  return static_cast<std::uint32_t>(crc);
-}
-
-void put_f32(std::string& out, float f) {
-  std::uint32_t v;
-  std::memcpy(&v, &f, sizeof v);
-  put_u32(out, v);
-}
-float get_f32(const std::string& in, std::size_t at) {
-  const auto v = static_cast<std::uint32_t>(get_le(in, at, 4));
-  float f;
-  std::memcpy(&f, &v, sizeof f);
-  return f;
-}
+std::uint32_t crc32_of(const std::string& bytes, std::size_t length) { return detail::crc32_of(bytes.data(), length); }
 
 // Unsigned LEB128, at most 5 bytes for a u32; the decoder accepts only the shortest form, so
 // that a valid descriptor has exactly one byte sequence.

@@ -1,4 +1,4 @@
-// cache_key(): a stable, unambiguous 128-bit digest made of two independent 64-bit hashes.
+// cache_key(): a stable, unambiguous 128-bit digest (XXH3-128 of the length-prefixed parts).
 #include <catch2/catch.hpp>
 
 #include <bitset>
@@ -18,14 +18,15 @@ int bits_differ(std::uint64_t a, std::uint64_t b) { return static_cast<int>(std:
 }  // namespace
 
 TEST_CASE("cache_key matches an independent reimplementation", "[cache][cache_key]") {
-  // From tests/unit/cache/cache_key_reference.py (written from the specification, not from the
-  // C++). The digest names entries on disk: if this fails, existing caches silently stop hitting.
-  CHECK(sfx::cache_key({}) == "f52a15e9a9b5e89bfe31ac2e42510bd6");
-  CHECK(sfx::cache_key({""}) == "813f0174a2367c134174f4d81bc01dfd");
-  CHECK(sfx::cache_key({"abc"}) == "a1a433b5485553708126f793ca47a62a");
-  CHECK(sfx::cache_key({"ab", "c"}) == "482f6f543bbc54659e943a3ae0257ab3");
-  CHECK(sfx::cache_key({"mesh-17.off", "f3-geodesic", "samples=64"}) == "e85aed5dccb855069eb0b08057f15820");
-  CHECK(sfx::cache_key({std::string(1000, 'x')}) == "452c09f0e3cc50d410918efd148f37fb");
+  // From tests/unit/cache/cache_key_reference.py (the encoding written from the specification and
+  // hashed by xxh128sum, not by the C++). The digest names entries on disk: if this fails, existing
+  // caches silently stop hitting unless DescriptorCache::kSchemaVersion changes with it.
+  CHECK(sfx::cache_key({}) == "99aa06d3014798d86001c324468d497f");  // XXH3-128 of no bytes
+  CHECK(sfx::cache_key({""}) == "2c0a8a99dc147d5445c3b49d035665b2");
+  CHECK(sfx::cache_key({"abc"}) == "45bcdc88efffd44520b986a5e7fe1438");
+  CHECK(sfx::cache_key({"ab", "c"}) == "f2eda2708bcfd51cc05c0ee4c9f60440");
+  CHECK(sfx::cache_key({"mesh-17.off", "f3-geodesic", "samples=64"}) == "106482f8613e6c538b3ec3112b18c83b");
+  CHECK(sfx::cache_key({std::string(1000, 'x')}) == "9ded8b00f48e420af32d4d8b7c06495d");
 }
 
 TEST_CASE("cache_key is 32 lowercase hex digits and the same for both overloads", "[cache][cache_key]") {
@@ -77,7 +78,7 @@ TEST_CASE("cache_key: no collisions among 200000 similar inputs, in either half"
   CHECK(second.size() == 200000);
 }
 
-TEST_CASE("cache_key: flipping any input bit flips about half the bits of each hash", "[cache][cache_key]") {
+TEST_CASE("cache_key: flipping any input bit flips about half the bits of each half", "[cache][cache_key]") {
   std::mt19937_64 rng(20240601);
   const int trials = 100;
   for (std::size_t size : {1u, 7u, 8u, 9u, 24u, 61u}) {

@@ -167,12 +167,15 @@ TEST_CASE("an SQLite database of another program is refused and left untouched",
   CHECK(sql_text(path, "PRAGMA journal_mode") == "delete");  // not switched to WAL
 }
 
-TEST_CASE("a cache of another schema version is refused, naming both versions", "[cache][errors]") {
+TEST_CASE("a cache of a newer or never written schema version is refused, naming both versions", "[cache][errors]") {
   TempDir dir;
   const std::string path = dir.file("future.sqlite");
   { DescriptorCache cache(path); }
   sql_exec(path, "PRAGMA user_version = 7");
-  require_data_error([&] { DescriptorCache cache(path); }, {path, "schema version 7", "reads version 1", "delete"});
+  const std::string before = read_bytes(path);
+  require_data_error([&] { DescriptorCache cache(path); },
+                     {path, "schema version 7", "reads version 2", "made by a newer sfx", "delete"});
+  CHECK(read_bytes(path) == before);  // left to the newer sfx
   sql_exec(path, "PRAGMA user_version = 0");
   require_data_error([&] { DescriptorCache cache(path); }, {path, "schema version 0"});
 }

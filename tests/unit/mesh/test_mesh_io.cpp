@@ -199,12 +199,12 @@ TEST_CASE("write then read gives the same mesh", "[mesh_io]") {
   }
 }
 
-TEST_CASE("content hash is FNV-1a 64 of the decompressed bytes", "[mesh_io]") {
+TEST_CASE("content hash is XXH3-128 of the decompressed bytes", "[mesh_io]") {
   TempDir dir;
-  // Reference values of 64-bit FNV-1a: "" -> cbf29ce484222325, "a" -> af63dc4c8601ec8c.
-  CHECK(sfx::file_content_hash(dir.write("empty.off", "")) == "cbf29ce484222325");
-  CHECK(sfx::file_content_hash(dir.write("a.off", "a")) == "af63dc4c8601ec8c");
-  CHECK(sfx::file_content_hash(sfx_test::write_gz(dir, "a.off.gz", "a")) == "af63dc4c8601ec8c");
+  // What xxh128sum prints: "" -> 99aa06d3014798d86001c324468d497f, "a" -> a96faf705af16834e6c632b61e964e1f.
+  CHECK(sfx::file_content_hash(dir.write("empty.off", "")) == "99aa06d3014798d86001c324468d497f");
+  CHECK(sfx::file_content_hash(dir.write("a.off", "a")) == "a96faf705af16834e6c632b61e964e1f");
+  CHECK(sfx::file_content_hash(sfx_test::write_gz(dir, "a.off.gz", "a")) == "a96faf705af16834e6c632b61e964e1f");
   const std::string off = sfx_test::to_off(sfx_test::cube());
   std::string changed = off;
   changed[changed.size() - 2] = '4';
