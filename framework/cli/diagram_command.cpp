@@ -27,18 +27,19 @@ std::string describe(const std::optional<DescriptorEncoding>& e) {
   return "?";
 }
 
-}  // namespace
+po::options_description diagram_options() {
+  po::options_description d;
+  d.add_options()("to", po::value<std::string>()->value_name("text|exact|compact|compact-exact")->default_value("text"),
+                  "the form to print or write (see above)")(
+      "out", po::value<std::string>()->value_name("FILE"), "write to FILE instead of printing (binary forms need it)")(
+      "info", "print the form found, the counts, the sizes of both binary forms and the compact bound");
+  return d;
+}
 
-int diagram_command(const std::vector<std::string>& args) {
-  po::options_description opts("sfx diagram options");
-  std::string file, to = "text", out;
-  opts.add_options()("file", po::value(&file), "size function file")("to", po::value(&to), "form")(
-      "out", po::value(&out), "output file")("info", "summary only");
-  po::positional_options_description pos;
-  pos.add("file", 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(opts).positional(pos).run(), vm);
-  po::notify(vm);
+int run(const po::variables_map& vm) {
+  const std::string file = option_value<std::string>(vm, "file");
+  const std::string to = option_value<std::string>(vm, "to");
+  const std::string out = option_value<std::string>(vm, "out");
   if (file.empty()) {
     std::cerr << "sfx diagram: needs a FILE (try `sfx help diagram`)\n";
     return 2;
@@ -47,7 +48,7 @@ int diagram_command(const std::vector<std::string>& args) {
     std::cerr << "sfx diagram: --to must be text, exact, compact or compact-exact, found '" << to << "'\n";
     return 2;
   }
-  if (vm.count("info") && (vm.count("to") || vm.count("out"))) {
+  if (vm.count("info") && (!vm["to"].defaulted() || vm.count("out"))) {
     std::cerr << "sfx diagram: --info only describes FILE; run it without --to and --out\n";
     return 2;
   }
@@ -81,6 +82,23 @@ int diagram_command(const std::vector<std::string>& args) {
                                                             : DescriptorEncoding::exact;
   write_size_function_file(out, sf, target);
   return 0;
+}
+
+}  // namespace
+
+Command diagram_command() {
+  return {"diagram",
+          "show a size function (text or .sfxd) or convert it between forms",
+          "  Reads a size function, as diagram text (`birth death` per line, `inf` for cornerlines; what\n"
+          "  output.diagrams writes, GUDHI and Hera read) or as an .sfxd binary descriptor (output.binary_diagrams),\n"
+          "  and prints it as text, or writes it to --out in the form --to names:\n"
+          "    exact          binary version 1, binary64, lossless (20 bytes per cornerpoint)\n"
+          "    compact-exact  binary version 2, binary64, lossless (17 bytes per cornerpoint)\n"
+          "    compact        binary version 2, binary32 (9 bytes per cornerpoint); every value rounded to the\n"
+          "                   nearest float, so no point moves more than 2^-24 of the largest value\n",
+          {{"file", "FILE", "a size function: diagram text or an .sfxd descriptor"}},
+          diagram_options,
+          run};
 }
 
 }  // namespace sfx::cli

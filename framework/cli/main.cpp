@@ -18,42 +18,18 @@ namespace po = boost::program_options;
 
 namespace {
 
-const char* const kUsage =
-    "usage: sfx <command> [options]\n"
-    "\n"
-    "commands:\n"
-    "  run EXPERIMENT.yaml [-j N] [--out DIR] [--quiet] [--strict] [--no-cache]\n"
-    "                           run an experiment: descriptors, distances, evaluation, sweep, report\n"
-    "  plugins [--kind K] [--json] [--doc] [--plugin-path DIR]... [--experiment FILE]\n"
-    "                           list the loaded plugins with their parameters\n"
-    "  skeleton MESH --mapping NAME [--levels N] [--param k=v]... --out PREFIX\n"
-    "                           write a mesh's skeletal graph (OBJ) and its regions (PLY)\n"
-    "  preprocess MESH --step NAME[:k=v,...]... --out FILE\n"
-    "                           repair a mesh, polygon soup or point cloud into a closed 2-manifold\n"
-    "  synth --out DIR [--per-class N] [--seed S] [--faces F]\n"
-    "                           generate the project's own classed shapes (closed manifolds)\n"
-    "  diagram FILE [--to text|exact|compact|compact-exact] [--out FILE] [--info]\n"
-    "                           show a size function (text or .sfxd) or convert it between forms\n"
-    "  help [COMMAND]           show help for a command\n"
-    "\n"
-    "options:\n"
-    "  --version                print the version and the plugin API/ABI it was built for\n"
-    "\n"
-    "exit status: 0 success, 1 run failure, 2 usage or configuration error,\n"
-    "             3 finished but some models (or descriptors) failed (see stderr / results.json)\n";
-
 int help(const std::vector<std::string>& args) {
   if (args.empty()) {
-    std::cout << kUsage;
+    std::cout << sfx::cli::overview();
     return 0;
   }
   if (args.size() > 1) {
     std::cerr << "sfx help: takes one topic, found " << args.size() << " ('" << args[1] << "' is extra)\n";
     return 2;
   }
-  const auto text = sfx::cli::command_help(args[0]);
+  const auto text = sfx::cli::help_topic(args[0]);
   if (text.empty()) {
-    std::cerr << "sfx: unknown command '" << args[0] << "'\n" << kUsage;
+    std::cerr << "sfx: unknown command '" << args[0] << "'\n" << sfx::cli::overview();
     return 2;
   }
   std::cout << text;
@@ -65,7 +41,7 @@ int help(const std::vector<std::string>& args) {
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
-    std::cerr << kUsage;
+    std::cerr << sfx::cli::overview();
     return 2;
   }
   const std::string command = args[0];
@@ -77,16 +53,11 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (command == "help" || command == "--help" || command == "-h") return help(rest);
-    if (std::find_if(rest.begin(), rest.end(), [](const std::string& a) { return a == "--help" || a == "-h"; }) !=
-            rest.end() &&
-        !sfx::cli::command_help(command).empty())
+    const sfx::cli::Command* known = sfx::cli::find_command(command);
+    if (known && std::find_if(rest.begin(), rest.end(),
+                              [](const std::string& a) { return a == "--help" || a == "-h"; }) != rest.end())
       return help({command});
-    if (command == "run") return sfx::cli::run_command(rest);
-    if (command == "plugins") return sfx::cli::plugins_command(rest);
-    if (command == "skeleton") return sfx::cli::skeleton_command(rest);
-    if (command == "synth") return sfx::cli::synth_command(rest);
-    if (command == "preprocess") return sfx::cli::preprocess_command(rest);
-    if (command == "diagram") return sfx::cli::diagram_command(rest);
+    if (known) return known->run(sfx::cli::parse_command_line(*known, rest));
     std::cerr << "sfx: unknown command '" << command << "' (try `sfx help`)\n";
     return 2;
   } catch (const po::error& e) {

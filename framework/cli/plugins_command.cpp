@@ -68,18 +68,23 @@ void load_plugins(PluginRegistry& registry, const std::vector<std::string>& fold
   for (const auto& problem : registry.problems()) std::cerr << "sfx: warning: " << problem.message << "\n";
 }
 
-int plugins_command(const std::vector<std::string>& args) {
-  po::options_description opts("sfx plugins options");
-  std::string kind, experiment;
-  std::vector<std::string> folders;
-  opts.add_options()("kind", po::value(&kind), "only this kind: mapping, measuring or distance")(
+namespace {
+
+po::options_description plugins_options() {
+  po::options_description d;
+  d.add_options()("kind", po::value<std::string>()->value_name("mapping|measuring|distance"), "only this kind")(
       "json", "print JSON")("doc", "include each plugin's long documentation")(
-      "plugin-path", po::value(&folders), "also load the plugins in this folder")(
-      "experiment", po::value(&experiment), "also load the folders of this experiment's plugin_paths");
-  po::variables_map vm;
-  // No positional arguments: a stray word is an error, not silently ignored.
-  po::store(po::command_line_parser(args).options(opts).positional({}).run(), vm);
-  po::notify(vm);
+      "plugin-path", po::value<std::vector<std::string>>()->value_name("DIR")->composing(),
+      "also load the plugins in this folder")(
+      "experiment", po::value<std::string>()->value_name("EXPERIMENT.yaml"),
+      "also load the folders of this experiment's plugin_paths (as `sfx run` does)");
+  return d;
+}
+
+int run(const po::variables_map& vm) {
+  const std::string kind = option_value<std::string>(vm, "kind");
+  const std::string experiment = option_value<std::string>(vm, "experiment");
+  const auto folders = option_value<std::vector<std::string>>(vm, "plugin-path");
 
   std::optional<PluginKind> only;
   if (!kind.empty()) {
@@ -120,6 +125,19 @@ int plugins_command(const std::vector<std::string>& args) {
     std::cerr << "\n";
   }
   return 0;
+}
+
+}  // namespace
+
+Command plugins_command() {
+  return {"plugins",
+          "list the loaded plugins with their parameters",
+          "  Lists the plugins found in the built-in plugin folder and in $SFX_PLUGIN_PATH (colon-separated),\n"
+          "  then in each --plugin-path folder and in the experiment's plugin_paths (as `sfx run` loads\n"
+          "  them), with version, library file and every parameter (type, default, range or choices, doc).\n",
+          {},
+          plugins_options,
+          run};
 }
 
 }  // namespace sfx::cli

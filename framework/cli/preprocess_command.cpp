@@ -32,18 +32,22 @@ void print_preprocess_report(const std::string& source, const PreprocessReport& 
   }
 }
 
-int preprocess_command(const std::vector<std::string>& args) {
-  po::options_description opts("sfx preprocess options");
-  std::string mesh_path, out;
-  std::vector<std::string> steps_text;
-  bool keep_scale = false;
-  opts.add_options()("mesh", po::value(&mesh_path), "mesh or point cloud")("step", po::value(&steps_text), "step")(
-      "out", po::value(&out), "output mesh")("keep-scale", po::bool_switch(&keep_scale), "no normalization");
-  po::positional_options_description pos;
-  pos.add("mesh", 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(opts).positional(pos).run(), vm);
-  po::notify(vm);
+namespace {
+
+po::options_description preprocess_options() {
+  po::options_description d;
+  d.add_options()("step", po::value<std::vector<std::string>>()->value_name("NAME[:name=value,...]")->composing(),
+                  "a repair step, applied in the order given (`sfx help preprocess-steps`)")(
+      "out", po::value<std::string>()->value_name("FILE")->required(), "the repaired mesh (.off or .ply)")(
+      "keep-scale", po::bool_switch(), "keep the coordinates (default: normalized into the unit sphere)");
+  return d;
+}
+
+int run(const po::variables_map& vm) {
+  const std::string mesh_path = option_value<std::string>(vm, "mesh");
+  const std::string out = option_value<std::string>(vm, "out");
+  const auto steps_text = option_value<std::vector<std::string>>(vm, "step");
+  const bool keep_scale = option_value<bool>(vm, "keep-scale");
   if (mesh_path.empty() || out.empty()) {
     std::cerr << "sfx preprocess: needs MESH and --out FILE (try `sfx help preprocess`)\n";
     return 2;
@@ -58,6 +62,21 @@ int preprocess_command(const std::vector<std::string>& args) {
   std::cout << mesh_path << ": valid closed 2-manifold, " << mesh.vertex_count() << " vertices, " << mesh.face_count()
             << " faces; wrote " << out << "\n";
   return 0;
+}
+
+}  // namespace
+
+Command preprocess_command() {
+  return {"preprocess",
+          "repair a mesh, polygon soup or point cloud into a closed 2-manifold",
+          "  Applies the steps in order (as a `preprocess:` block of an experiment would), validates the result\n"
+          "  as a closed 2-manifold, writes it (.off or .ply; normalized into the unit sphere unless\n"
+          "  --keep-scale) and prints what every step changed. MESH may be a point cloud (.xyz/.pwn, PLY with\n"
+          "  normals) when the first step is from-points. Steps: from-points, orient (alias from-soup), stitch,\n"
+          "  fill-holes, components, remesh, simplify; `sfx help preprocess-steps` lists their parameters.\n",
+          {{"mesh", "MESH", "the mesh, polygon soup or point cloud to repair"}},
+          preprocess_options,
+          run};
 }
 
 }  // namespace sfx::cli

@@ -15,18 +15,31 @@ namespace po = boost::program_options;
 
 namespace sfx::cli {
 
-int skeleton_command(const std::vector<std::string>& args) {
-  po::options_description opts("sfx skeleton options");
-  std::string mesh_path, mapping, out;
-  int levels = 15;
-  std::vector<std::string> params, preprocess, folders;
-  opts.add_options()("plugin-path", po::value(&folders), "plugin folder")("preprocess", po::value(&preprocess), "step")("mesh", po::value(&mesh_path), "mesh file")("mapping", po::value(&mapping), "mapping plugin")(
-      "levels", po::value(&levels), "levels")("param", po::value(&params), "name=value")("out", po::value(&out), "prefix");
-  po::positional_options_description pos;
-  pos.add("mesh", 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(opts).positional(pos).run(), vm);
-  po::notify(vm);
+namespace {
+
+po::options_description skeleton_options() {
+  po::options_description d;
+  d.add_options()("mapping", po::value<std::string>()->value_name("NAME")->required(), "the mapping plugin")(
+      "levels", po::value<int>()->value_name("N")->default_value(15),
+      "levels of the skeletal graph, 1 to 10000 (as skeleton.levels in an experiment)")(
+      "param", po::value<std::vector<std::string>>()->value_name("name=value")->composing(),
+      "a parameter of the mapping plugin")(
+      "preprocess", po::value<std::vector<std::string>>()->value_name("STEP[:name=value,...]")->composing(),
+      "a repair step applied before (`sfx help preprocess-steps`)")(
+      "plugin-path", po::value<std::vector<std::string>>()->value_name("DIR")->composing(),
+      "also load the plugins in this folder")(
+      "out", po::value<std::string>()->value_name("PREFIX")->required(), "where to write the two files");
+  return d;
+}
+
+int run(const po::variables_map& vm) {
+  const std::string mesh_path = option_value<std::string>(vm, "mesh");
+  const std::string mapping = option_value<std::string>(vm, "mapping");
+  const std::string out = option_value<std::string>(vm, "out");
+  const int levels = option_value<int>(vm, "levels");
+  const auto params = option_value<std::vector<std::string>>(vm, "param");
+  const auto preprocess = option_value<std::vector<std::string>>(vm, "preprocess");
+  const auto folders = option_value<std::vector<std::string>>(vm, "plugin-path");
   if (mesh_path.empty() || mapping.empty() || out.empty()) {
     std::cerr << "sfx skeleton: needs MESH, --mapping NAME and --out PREFIX (try `sfx help skeleton`)\n";
     return 2;
@@ -79,6 +92,18 @@ int skeleton_command(const std::vector<std::string>& args) {
             << graph.refinement_rounds << " refinement rounds)\n"
             << "wrote " << out << ".graph.obj and " << out << ".regions.ply\n";
   return 0;
+}
+
+}  // namespace
+
+Command skeleton_command() {
+  return {"skeleton",
+          "write a mesh's skeletal graph (OBJ) and its regions (PLY)",
+          "  Writes PREFIX.graph.obj (nodes at region barycenters, one line per arc, plus the contours) and\n"
+          "  PREFIX.regions.ply (the mesh coloured by region), to open in any mesh viewer.\n",
+          {{"mesh", "MESH", "the mesh file (.off, .obj, .ply, .stl, optionally .gz)"}},
+          skeleton_options,
+          run};
 }
 
 }  // namespace sfx::cli

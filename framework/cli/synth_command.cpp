@@ -13,18 +13,25 @@ namespace po = boost::program_options;
 
 namespace sfx::cli {
 
-int synth_command(const std::vector<std::string>& args) {
-  po::options_description opts("sfx synth options");
-  std::string out;
-  // Signed, so that a negative count is refused instead of wrapping to 2^64 - 1.
-  long long per_class = 6, faces = 4000;
-  std::string seed_text = "1";  // parsed below: program_options would wrap -1 to 2^64 - 1
-  opts.add_options()("out", po::value(&out), "folder")("per-class", po::value(&per_class), "models per class")(
-      "seed", po::value(&seed_text), "seed")("faces", po::value(&faces), "target faces per model");
-  po::variables_map vm;
-  // No positional arguments: a stray word is an error, not silently ignored.
-  po::store(po::command_line_parser(args).options(opts).positional({}).run(), vm);
-  po::notify(vm);
+namespace {
+
+po::options_description synth_options() {
+  po::options_description d;
+  // Signed, so that a negative count is refused instead of wrapping to 2^64 - 1; the seed is
+  // parsed below, since program_options would wrap -1 to 2^64 - 1.
+  d.add_options()("out", po::value<std::string>()->value_name("DIR")->required(), "the folder to write")(
+      "per-class", po::value<long long>()->value_name("N")->default_value(6), "models per class, 1 to 1000")(
+      "seed", po::value<std::string>()->value_name("S")->default_value("1"),
+      "random seed, 0 to 2^64 - 1 (the same seed gives the same files)")(
+      "faces", po::value<long long>()->value_name("F")->default_value(4000), "faces per model, 1000 to 1000000");
+  return d;
+}
+
+int run(const po::variables_map& vm) {
+  const std::string out = option_value<std::string>(vm, "out");
+  const long long per_class = option_value<long long>(vm, "per-class");
+  const long long faces = option_value<long long>(vm, "faces");
+  const std::string seed_text = option_value<std::string>(vm, "seed");
   if (out.empty()) {
     std::cerr << "sfx synth: needs --out DIR (try `sfx help synth`)\n";
     return 2;
@@ -59,6 +66,18 @@ int synth_command(const std::vector<std::string>& args) {
   std::cout << "wrote " << models.size() << " models in " << synth_classes().size() << " classes and "
             << out << "/classes.csv\n";
   return 0;
+}
+
+}  // namespace
+
+Command synth_command() {
+  return {"synth",
+          "generate the project's own classed shapes (closed manifolds)",
+          "  Generates closed 2-manifold meshes in classes (biped, fourleg, cup, glasses, teddy, part) with\n"
+          "  intra-class variation and random similarity transforms, plus DIR/classes.csv. Deterministic for a seed.\n",
+          {},
+          synth_options,
+          run};
 }
 
 }  // namespace sfx::cli

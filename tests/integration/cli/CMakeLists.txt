@@ -1,4 +1,5 @@
-sfx_add_test(test_cli SOURCES test_cli.cpp LIBRARIES nlohmann_json::nlohmann_json LABELS integration)
+# Links the command table (sfx_cli_commands) to check the help of every command against it.
+sfx_add_test(test_cli SOURCES test_cli.cpp LIBRARIES sfx_cli_commands nlohmann_json::nlohmann_json LABELS integration)
 target_compile_definitions(test_cli PRIVATE SFX_EXECUTABLE="$<TARGET_FILE:sfx-cli>")
 add_dependencies(test_cli sfx-cli)
 get_property(plugin_ids GLOBAL PROPERTY SFX_BUILTIN_PLUGIN_IDS)

@@ -13,8 +13,10 @@
 #include <sstream>
 
 #include <boost/filesystem.hpp>
+#include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
+#include "commands.hpp"
 #include "support/temp_dir.hpp"
 
 namespace fs = boost::filesystem;
@@ -586,4 +588,59 @@ TEST_CASE("sfx diagram shows a size function and converts between text and the b
   CHECK(run_sfx("diagram " + text + " --to compact").status == 2);  // binary needs --out
   CHECK(run_sfx("diagram " + text + " --to zip --out x").status == 2);
   CHECK(run_sfx("help diagram").status == 0);
+}
+
+namespace {
+
+// Runs of white space as one space: program_options wraps long descriptions.
+std::string collapsed(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    const bool space = c == ' ' || c == '\n' || c == '\t';
+    if (space && (out.empty() || out.back() == ' ')) continue;
+    out += space ? ' ' : c;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("every command's help is generated from its options: each option and operand is shown with its doc", "[cli]") {
+  namespace po = boost::program_options;
+  const auto overview = run_sfx("help");
+  REQUIRE(overview.status == 0);
+  REQUIRE(sfx::cli::commands().size() >= 6);
+  for (const auto& c : sfx::cli::commands()) {
+    INFO("sfx " << c.name);
+    const std::string usage = sfx::cli::usage_line(c, 11);
+    CHECK_THAT(overview.out, Contains(c.summary));
+    CHECK_THAT(collapsed(overview.out), Contains(collapsed(usage)));
+    const auto help = run_sfx("help " + c.name);
+    REQUIRE(help.status == 0);
+    CHECK(help.out == sfx::cli::command_help(c));
+    CHECK(help.out.rfind("usage: sfx " + usage + "\n", 0) == 0);
+    CHECK(run_sfx(c.name + " --help").out == help.out);
+    CHECK(run_sfx(c.name + " -h").out == help.out);
+    const std::string flat = collapsed(help.out);
+    for (const auto& o : c.operands) {
+      CHECK_THAT(usage, Contains(o.metavar));
+      CHECK_THAT(flat, Contains(o.metavar + " " + o.doc));
+    }
+    const po::options_description options = c.options();
+    REQUIRE_FALSE(options.options().empty());
+    for (const auto& d : options.options()) {
+      const std::string name = "--" + d->long_name();
+      INFO(name);
+      const std::string written = d->canonical_display_name(po::command_line_style::allow_dash_for_short);
+      CHECK_THAT(usage, Contains(written.size() == 2 && written[0] == '-' ? written : name));
+      CHECK_THAT(flat, Contains(name));
+      CHECK_THAT(flat, Contains(collapsed(d->description())));
+      if (d->semantic()->max_tokens() > 0) {  // the value's name, as the usage line shows it
+        const std::string value = d->format_parameter();
+        CHECK_THAT(usage, Contains(value.substr(0, value.find(' '))));
+      }
+    }
+  }
+  CHECK_THAT(run_sfx("help skeleton").out, Contains("--levels N (=15)"));
+  CHECK_THAT(run_sfx("help run").out, Contains("usage: sfx run EXPERIMENT.yaml [-j N] [--out DIR] [--quiet]"));
 }
