@@ -24,9 +24,10 @@ using synth::Random;
 
 constexpr std::size_t kMinFaces = 1000;
 constexpr std::size_t kMaxFaces = 1000000;
-// CGAL's surface mesher with radius bound r gives about area / (kAreaPerFace * r^2) faces (measured
-// on these classes); only the first attempt relies on it, later ones correct from the count.
-constexpr double kAreaPerFace = 0.9;
+// CGAL Mesh_3's facet refinement with size bound r gives about area / (kAreaPerFace * r^2) faces
+// (measured on these classes: the 36 demo models average 4000 faces for a 4000 target); only the
+// first attempt relies on it, later ones correct from the count.
+constexpr double kAreaPerFace = 0.95;
 constexpr double kDistanceRatio = 0.3;  // distance bound / radius bound
 // Distance bound / feature radius: a tube of radius rho then gets edges of about
 // sqrt(8 rho d) ~ 1.4 rho however coarse the target, so thin handles and rims stay open.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -22,6 +23,18 @@ long euler_characteristic(const TriangleMesh& mesh) {
     for (int i = 0; i < 3; ++i) edges.insert(std::minmax(t[i], t[(i + 1) % 3]));
   return static_cast<long>(mesh.vertices.size()) - static_cast<long>(edges.size()) +
          static_cast<long>(mesh.triangles.size());
+}
+
+std::size_t bad_directed_edges(const TriangleMesh& mesh) {
+  std::map<std::pair<sfx::VertexId, sfx::VertexId>, int> count;
+  for (const auto& t : mesh.triangles)
+    for (int i = 0; i < 3; ++i) ++count[{t[i], t[(i + 1) % 3]}];
+  std::size_t bad = 0;
+  for (const auto& [edge, n] : count) {
+    const auto back = count.find({edge.second, edge.first});
+    if (n != 1 || back == count.end() || back->second != 1) ++bad;
+  }
+  return bad;
 }
 
 std::size_t edge_components(const TriangleMesh& mesh) {

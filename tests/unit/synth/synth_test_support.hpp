@@ -12,6 +12,9 @@ namespace synth_test {
 
 // V - E + F, counting each undirected edge once.
 long euler_characteristic(const sfx::TriangleMesh& mesh);
+// Directed edges that break "closed, consistently oriented 2-manifold": each a->b must occur
+// once and b->a once (a vertex fan that is not one disc is not checked here). 0 when sound.
+std::size_t bad_directed_edges(const sfx::TriangleMesh& mesh);
 // Connected components through shared edges.
 std::size_t edge_components(const sfx::TriangleMesh& mesh);
 // Signed enclosed volume (positive when faces are counter-clockwise seen from outside).

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <thread>
 
 #include <sfx/error.hpp>
 #include <sfx/mesh_io.hpp>
@@ -27,6 +28,7 @@ void check_mesh(const sfx::TriangleMesh& mesh, const std::string& cls, std::size
   const sfx::MeshValidation v = sfx::validate_mesh(mesh);
   INFO(v.message(mesh.source));
   REQUIRE(v.ok());
+  CHECK(bad_directed_edges(mesh) == 0);
   CHECK(edge_components(mesh) == 1);
   CHECK(euler_characteristic(mesh) == 2 - 2 * kExpectedGenus.at(cls));
   CHECK(signed_volume(mesh) > 0);
@@ -91,6 +93,22 @@ TEST_CASE("synth: a seed gives the same mesh and byte-identical files", "[synth]
     CHECK(fa.size() > 1000);
     CHECK(fa == read_file(dir.path() + "/b.off"));
   }
+}
+
+TEST_CASE("synth: a shape does not depend on the thread or on work running beside it", "[synth]") {
+  // sfx run generates on the calling thread, but nothing may tie the mesher to one thread's
+  // state (its random sources, allocation history): two threads at once give the same meshes.
+  const sfx::TriangleMesh glasses = sfx::generate_shape("glasses", 8, 2000);
+  const sfx::TriangleMesh biped = sfx::generate_shape("biped", 8, 2000);
+  sfx::TriangleMesh glasses_t, biped_t;
+  std::thread a([&] { glasses_t = sfx::generate_shape("glasses", 8, 2000); });
+  std::thread b([&] { biped_t = sfx::generate_shape("biped", 8, 2000); });
+  a.join();
+  b.join();
+  CHECK(glasses_t.triangles == glasses.triangles);
+  CHECK(glasses_t.vertices == glasses.vertices);
+  CHECK(biped_t.triangles == biped.triangles);
+  CHECK(biped_t.vertices == biped.vertices);
 }
 
 TEST_CASE("synth: different seeds give different shapes, not only different placements", "[synth]") {
