@@ -10,9 +10,10 @@
 #include <CGAL/Labeled_mesh_domain_3.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_criteria_3.h>
+#include <CGAL/Mesh_3/Mesher_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/Random.h>
-#include <CGAL/refine_mesh_3.h>
+#include <CGAL/refine_mesh_3.h>  // parameters::manifold()
 
 #include <functional>
 #include <string>
@@ -67,10 +68,15 @@ TriangleMesh mesh_implicit_surface(const Field& field, const std::vector<Vec3>& 
     c3t3.set_dimension(v, 2);
     c3t3.set_index(v, surface_index);
   }
-  // No optimizers: they move vertices, so the surface would no longer be exactly the refined one,
-  // and the perturber and exuder only improve tetrahedra we discard.
-  CGAL::refine_mesh_3(c3t3, domain, criteria, params::no_perturb(), params::no_exude(), params::no_odt(),
-                      params::no_lloyd(), params::no_reset_c3t3(), params::manifold());
+  // Delaunay refinement only, no optimizers: they move vertices off the refined surface, and the
+  // perturber and exuder only improve tetrahedra we discard. This is what
+  //   refine_mesh_3(c3t3, domain, criteria, no_perturb(), no_exude(), no_odt(), no_lloyd(),
+  //                 no_reset_c3t3(), manifold())
+  // runs (the same meshes, byte for byte), but refine_mesh_3 also instantiates the four
+  // optimizers, which made this file compile in 24 s instead of 15.
+  CGAL::Mesh_3::Mesher_3<C3t3, Criteria, Domain> mesher(c3t3, domain, criteria,
+                                                         params::manifold().mesh_topology);
+  mesher.refine_mesh();
 
   // Vertices numbered in order of first use; the complex's facet order is deterministic. Each
   // facet is listed with its normal leaving the inside cell when one side is inside (orient()
