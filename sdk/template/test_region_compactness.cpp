@@ -5,23 +5,16 @@
 #include <cmath>
 
 #include <sfx/plugin.hpp>
+#include <sfx/testing.hpp>
 
 void sfx_register_region_compactness(sfx::Registrar&);
 
-namespace {
-struct Collect final : sfx::Registrar {
-  std::vector<sfx::PluginDescriptor> plugins;
-  void add(sfx::PluginDescriptor d) override { plugins.push_back(std::move(d)); }
-};
-}  // namespace
-
 TEST_CASE("a flat disc has compactness 1, a band less") {
-  Collect c;
-  sfx_register_region_compactness(c);
-  REQUIRE(c.plugins.size() == 1);
-  const auto& d = c.plugins[0];
-  REQUIRE(d.kind() == sfx::PluginKind::measuring);
-  auto phi = std::get<sfx::MeasuringFactory>(d.factory)(sfx::default_params(d.params));
+  sfx::testing::CollectingRegistrar registered;
+  sfx_register_region_compactness(registered);
+  REQUIRE(registered.names(sfx::PluginKind::measuring) == std::vector<std::string>{"region-compactness"});
+  CHECK(registered.find("region-compactness")->version == "1.0.0");
+  const auto phi = registered.make<sfx::MeasuringFunction>("region-compactness");  // the schema's defaults
 
   // Two regions of a hand-made graph: a unit disc (boundary 2π) and a 10×0.1 band (boundary 2×10).
   sfx::SkeletalGraph g;

@@ -8,13 +8,13 @@
 #include <string>
 #include <vector>
 
+#include <sfx/geodesic_solver.hpp>
 #include <sfx/mesh.hpp>
 #include <sfx/scalar_field.hpp>
 
 namespace sfx {
 
-class MeshContext;  // sfx/plugin.hpp
-
+// The framework's GeodesicSolver (sfx/geodesic_solver.hpp) with its three engines:
 // heat:     the heat method on CGAL's intrinsic Delaunay triangulation (fast; ~1% mean error):
 //           the values of CGAL's Heat_method_3 (same matrices, formulas and Eigen factorizations;
 //           tested equal), with the per-query work on flat arrays (2-3x faster per query),
@@ -24,39 +24,27 @@ class MeshContext;  // sfx/plugin.hpp
 // exact:    CGAL Surface_mesh_shortest_path (Mitchell-Mount-Papadimitriou; exact polyhedral
 //           distances, slow on large meshes).
 // dijkstra: shortest paths along mesh edges (an upper bound; error depends on the triangulation).
-enum class GeodesicMethod { heat, exact, dijkstra };
-
-const char* to_string(GeodesicMethod method);
-// "heat" | "exact" | "dijkstra"; anything else throws ConfigError listing the alternatives.
-GeodesicMethod parse_geodesic_method(const std::string& name);
-// The names accepted by parse_geodesic_method, in enum order (for plugin schemas).
-std::vector<std::string> geodesic_method_names();
-
-// Built once per mesh (the expensive part: for heat the two sparse factorizations), then answers
-// many single- or multi-source queries. The mesh must outlive the solver and must be a connected,
-// oriented 2-manifold triangle mesh without unused vertices (the constructor checks and throws
-// MeshError naming the mesh and the offending element).
-// Queries on one solver are serialized internally, so a const solver may be shared by threads.
-class GeodesicSolver {
+//
+// The mesh must outlive the solver and must be a connected, oriented 2-manifold triangle mesh
+// without unused vertices (the constructor checks and throws MeshError naming the mesh and the
+// offending element). Queries are serialized internally.
+class MeshGeodesicSolver final : public GeodesicSolver {
  public:
-  explicit GeodesicSolver(const TriangleMesh& mesh, GeodesicMethod method = GeodesicMethod::heat);
-  ~GeodesicSolver();
-  GeodesicSolver(GeodesicSolver&&) noexcept;
-  GeodesicSolver& operator=(GeodesicSolver&&) noexcept;
-  GeodesicSolver(const GeodesicSolver&) = delete;
-  GeodesicSolver& operator=(const GeodesicSolver&) = delete;
+  explicit MeshGeodesicSolver(const TriangleMesh& mesh, GeodesicMethod method = GeodesicMethod::heat);
+  ~MeshGeodesicSolver() override;
+  MeshGeodesicSolver(MeshGeodesicSolver&&) noexcept;
+  MeshGeodesicSolver& operator=(MeshGeodesicSolver&&) noexcept;
+  MeshGeodesicSolver(const MeshGeodesicSolver&) = delete;
+  MeshGeodesicSolver& operator=(const MeshGeodesicSolver&) = delete;
 
-  // g(v, source) for every vertex v (0 at the source).
-  std::vector<double> distances_from(VertexId source) const;
-  // min over the sources of g(v, s), computed in one solve. Throws sfx::Error on an empty list or
-  // a vertex id out of range. For heat, CGAL diffuses from all sources at once and takes the
-  // nearest source potential; on SHREC meshes that is ~1.5x the error of the minimum of single
-  // solves (human 1.off, 5 sources: mean |error| 0.020 vs 0.012 in the unit sphere), for one
-  // solve instead of one per source.
-  std::vector<double> distances_from(const std::vector<VertexId>& sources) const;
+  using GeodesicSolver::distances_from;
+  // For heat, CGAL diffuses from all sources at once and takes the nearest source potential; on
+  // SHREC meshes that is ~1.5x the error of the minimum of single solves (human 1.off, 5 sources:
+  // mean |error| 0.020 vs 0.012 in the unit sphere), for one solve instead of one per source.
+  std::vector<double> distances_from(const std::vector<VertexId>& sources) const override;
 
-  const TriangleMesh& mesh() const { return *mesh_; }
-  GeodesicMethod method() const { return method_; }
+  const TriangleMesh& mesh() const override { return *mesh_; }
+  GeodesicMethod method() const override { return method_; }
 
   class Backend;  // one per method, defined in framework/src/geodesic/
 
@@ -85,13 +73,7 @@ std::vector<VertexId> farthest_point_samples(const GeodesicSolver& solver, std::
 ScalarField integral_geodesic_distance(const TriangleMesh& mesh, std::size_t samples,
                                        GeodesicMethod method = GeodesicMethod::heat);
 // The same on a solver already built for the mesh (shared with other plugins through
-// MeshContext::shared; the result is bit-identical to building a new one).
+// shared_geodesic_solver; the result is bit-identical to building a new one).
 ScalarField integral_geodesic_distance(const GeodesicSolver& solver, std::size_t samples);
-
-// The GeodesicSolver of `method` on `mesh`, made once per mesh and shared through its context
-// (key "sfx.geodesic-solver/<method>"): f3 and f4 on one mesh use one solver. `context` must be
-// the context of `mesh`.
-std::shared_ptr<const GeodesicSolver> shared_geodesic_solver(const MeshContext& context, const TriangleMesh& mesh,
-                                                            GeodesicMethod method);
 
 }  // namespace sfx

@@ -1,4 +1,5 @@
-// The framework's MeshContext: per-mesh values computed lazily, once, whichever thread asks first.
+// The framework's MeshContext: per-mesh values computed lazily, once, whichever thread asks first
+// (what make_mesh_context returns).
 #pragma once
 
 #include <map>

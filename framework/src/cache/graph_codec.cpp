@@ -12,7 +12,7 @@
 #include <zlib.h>
 
 #include <sfx/error.hpp>
-#include <sfx/measures.hpp>
+#include <sfx/skeletal_graph.hpp>  // check_skeletal_graph
 
 namespace sfx {
 

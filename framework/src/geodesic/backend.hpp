@@ -1,4 +1,4 @@
-// Internal: the per-method engines behind GeodesicSolver. Each CGAL engine lives in its own
+// Internal: the per-method engines behind MeshGeodesicSolver. Each CGAL engine lives in its own
 // translation unit so that no file pays for more CGAL than it uses.
 #pragma once
 
@@ -12,21 +12,21 @@
 
 namespace sfx {
 
-class GeodesicSolver::Backend {
+class MeshGeodesicSolver::Backend {
  public:
   virtual ~Backend() = default;
-  // Sources are valid, distinct and non-empty (checked by GeodesicSolver). Not thread-safe:
+  // Sources are valid, distinct and non-empty (checked by MeshGeodesicSolver). Not thread-safe:
   // the solver serializes calls.
   virtual std::vector<double> distances(const std::vector<VertexId>& sources) = 0;
 
-  std::mutex mutex;  // held by GeodesicSolver around distances()
+  std::mutex mutex;  // held by MeshGeodesicSolver around distances()
 };
 
 namespace detail {
 
-std::unique_ptr<GeodesicSolver::Backend> make_heat_backend(const TriangleMesh& mesh);
-std::unique_ptr<GeodesicSolver::Backend> make_exact_backend(const TriangleMesh& mesh);
-std::unique_ptr<GeodesicSolver::Backend> make_dijkstra_backend(const TriangleMesh& mesh);
+std::unique_ptr<MeshGeodesicSolver::Backend> make_heat_backend(const TriangleMesh& mesh);
+std::unique_ptr<MeshGeodesicSolver::Backend> make_exact_backend(const TriangleMesh& mesh);
+std::unique_ptr<MeshGeodesicSolver::Backend> make_dijkstra_backend(const TriangleMesh& mesh);
 
 // "geodesic (heat): <mesh source or 'mesh'>: " for error messages.
 std::string geodesic_context(const TriangleMesh& mesh, GeodesicMethod method);

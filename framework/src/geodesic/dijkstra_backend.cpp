@@ -18,7 +18,7 @@ namespace {
 // holds one per relaxation, about three times as many), and shallower. The distances it yields
 // do not depend on the queue: with positive edge lengths each final distance is the minimum over
 // the neighbours u of dist(u) + |uv|, a fixed point of the graph alone.
-class DijkstraBackend final : public GeodesicSolver::Backend {
+class DijkstraBackend final : public MeshGeodesicSolver::Backend {
  public:
   explicit DijkstraBackend(const TriangleMesh& mesh) : adjacency_(vertex_adjacency(mesh)) {
     const std::size_t n = adjacency_.offsets.size() - 1;
@@ -120,7 +120,7 @@ class DijkstraBackend final : public GeodesicSolver::Backend {
 
 }  // namespace
 
-std::unique_ptr<GeodesicSolver::Backend> make_dijkstra_backend(const TriangleMesh& mesh) {
+std::unique_ptr<MeshGeodesicSolver::Backend> make_dijkstra_backend(const TriangleMesh& mesh) {
   return std::make_unique<DijkstraBackend>(mesh);
 }
 

@@ -14,7 +14,7 @@ namespace {
 using ShortestPathTraits = CGAL::Surface_mesh_shortest_path_traits<CgalKernel, CgalMesh>;
 using ShortestPath = CGAL::Surface_mesh_shortest_path<ShortestPathTraits>;
 
-class ExactBackend final : public GeodesicSolver::Backend {
+class ExactBackend final : public MeshGeodesicSolver::Backend {
  public:
   explicit ExactBackend(const TriangleMesh& mesh)
       : context_(geodesic_context(mesh, GeodesicMethod::exact)),
@@ -47,7 +47,7 @@ class ExactBackend final : public GeodesicSolver::Backend {
 
 }  // namespace
 
-std::unique_ptr<GeodesicSolver::Backend> make_exact_backend(const TriangleMesh& mesh) {
+std::unique_ptr<MeshGeodesicSolver::Backend> make_exact_backend(const TriangleMesh& mesh) {
   return std::make_unique<ExactBackend>(mesh);
 }
 

@@ -364,7 +364,7 @@ ProtrusionTips protrusion_tips(const TriangleMesh& mesh, double scale, double th
 
 ScalarField curvature_geodesic_distance(const TriangleMesh& mesh, double scale, double threshold,
                                         GeodesicMethod method, ProtrusionTips* tips_out) {
-  const GeodesicSolver solver(mesh, method);  // first: it checks the mesh
+  const MeshGeodesicSolver solver(mesh, method);  // first: it checks the mesh
   return curvature_geodesic_distance(solver, scale, threshold, tips_out);
 }
 

@@ -1,4 +1,4 @@
-// GeodesicSolver (input checks, dispatch to one engine), farthest-point sampling and the
+// MeshGeodesicSolver (input checks, dispatch to one engine), farthest-point sampling and the
 // normalized integral geodesic distance f3.
 #include <sfx/geodesic.hpp>
 
@@ -87,26 +87,24 @@ void check_mesh(const TriangleMesh& mesh, GeodesicMethod method) {
 
 }  // namespace
 
-GeodesicSolver::GeodesicSolver(const TriangleMesh& mesh, GeodesicMethod method) : mesh_(&mesh), method_(method) {
+GeodesicSolver::~GeodesicSolver() = default;
+
+MeshGeodesicSolver::MeshGeodesicSolver(const TriangleMesh& mesh, GeodesicMethod method) : mesh_(&mesh), method_(method) {
   check_mesh(mesh, method);
   switch (method) {
     case GeodesicMethod::heat: backend_ = detail::make_heat_backend(mesh); break;
     case GeodesicMethod::exact: backend_ = detail::make_exact_backend(mesh); break;
     case GeodesicMethod::dijkstra: backend_ = detail::make_dijkstra_backend(mesh); break;
   }
-  if (!backend_) throw Error("GeodesicSolver: unknown geodesic method " + std::to_string(static_cast<int>(method)));
+  if (!backend_) throw Error("MeshGeodesicSolver: unknown geodesic method " + std::to_string(static_cast<int>(method)));
 }
 
-GeodesicSolver::~GeodesicSolver() = default;
-GeodesicSolver::GeodesicSolver(GeodesicSolver&&) noexcept = default;
-GeodesicSolver& GeodesicSolver::operator=(GeodesicSolver&&) noexcept = default;
+MeshGeodesicSolver::~MeshGeodesicSolver() = default;
+MeshGeodesicSolver::MeshGeodesicSolver(MeshGeodesicSolver&&) noexcept = default;
+MeshGeodesicSolver& MeshGeodesicSolver::operator=(MeshGeodesicSolver&&) noexcept = default;
 
-std::vector<double> GeodesicSolver::distances_from(VertexId source) const {
-  return distances_from(std::vector<VertexId>{source});
-}
-
-std::vector<double> GeodesicSolver::distances_from(const std::vector<VertexId>& sources) const {
-  if (!backend_) throw Error("GeodesicSolver::distances_from: the solver was moved from");
+std::vector<double> MeshGeodesicSolver::distances_from(const std::vector<VertexId>& sources) const {
+  if (!backend_) throw Error("MeshGeodesicSolver::distances_from: the solver was moved from");
   if (sources.empty())
     throw Error(detail::geodesic_context(*mesh_, method_) + "distances_from() needs at least one source vertex");
   std::vector<VertexId> unique(sources);
@@ -156,16 +154,20 @@ std::vector<VertexId> farthest_point_samples(const GeodesicSolver& solver, std::
   return samples;
 }
 
+std::unique_ptr<GeodesicSolver> make_geodesic_solver(const TriangleMesh& mesh, GeodesicMethod method) {
+  return std::make_unique<MeshGeodesicSolver>(mesh, method);
+}
+
 std::shared_ptr<const GeodesicSolver> shared_geodesic_solver(const MeshContext& context, const TriangleMesh& mesh,
                                                             GeodesicMethod method) {
   return context.shared<GeodesicSolver>(std::string("sfx.geodesic-solver/") + to_string(method),
-                                        [&] { return std::make_shared<const GeodesicSolver>(mesh, method); });
+                                        [&] { return make_geodesic_solver(mesh, method); });
 }
 
 ScalarField integral_geodesic_distance(const TriangleMesh& mesh, std::size_t samples, GeodesicMethod method) {
   if (samples == 0)
     throw ConfigError("integral geodesic distance: 'samples' must be at least 1 (got 0)");
-  return integral_geodesic_distance(GeodesicSolver(mesh, method), samples);
+  return integral_geodesic_distance(MeshGeodesicSolver(mesh, method), samples);
 }
 
 ScalarField integral_geodesic_distance(const GeodesicSolver& solver, std::size_t samples) {

@@ -152,7 +152,7 @@ struct Face {
   double cot_i, cot_j, cot_k;
 };
 
-class HeatBackend final : public GeodesicSolver::Backend {
+class HeatBackend final : public MeshGeodesicSolver::Backend {
  public:
   explicit HeatBackend(const TriangleMesh& mesh)
       : context_(geodesic_context(mesh, GeodesicMethod::heat)), mesh_(mesh),
@@ -321,7 +321,7 @@ class HeatBackend final : public GeodesicSolver::Backend {
 
   std::string context_;
   const TriangleMesh& mesh_;
-  std::unique_ptr<GeodesicSolver::Backend> upper_bound_;  // Dijkstra
+  std::unique_ptr<MeshGeodesicSolver::Backend> upper_bound_;  // Dijkstra
   std::vector<int> to_unknown_;  // input vertex -> unknown index
   std::vector<Face> faces_;
   Solver heat_, poisson_;
@@ -331,7 +331,7 @@ class HeatBackend final : public GeodesicSolver::Backend {
 
 }  // namespace
 
-std::unique_ptr<GeodesicSolver::Backend> make_heat_backend(const TriangleMesh& mesh) {
+std::unique_ptr<MeshGeodesicSolver::Backend> make_heat_backend(const TriangleMesh& mesh) {
   return std::make_unique<HeatBackend>(mesh);
 }
 

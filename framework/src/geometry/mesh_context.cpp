@@ -35,3 +35,11 @@ std::shared_ptr<const void> LazyMeshContext::shared_object(const std::string& ke
 }
 
 }  // namespace sfx
+
+namespace sfx {
+
+std::unique_ptr<MeshContext> make_mesh_context(const TriangleMesh& mesh) {
+  return std::make_unique<LazyMeshContext>(mesh);
+}
+
+}  // namespace sfx

@@ -18,7 +18,7 @@ class HausdorffDistance final : public sfx::Distance {
 SFX_PLUGIN_LIBRARY(hausdorff, "1.0.0") {
   registrar.add(sfx::make_distance_plugin<HausdorffDistance>({
       "hausdorff",
-      "1.0.0",
+      library_version,
       "Hausdorff distance between the cornerpoint/cornerline sets of two size functions",
       "d_H(A, B) = max(max_{p in A} min_{q in B ∪ Δ} c(p, q), max_{q in B} min_{p in A ∪ Δ} c(p, q)) with the "
       "formal series seen as sets (multiplicities ignored) and Δ the diagonal (paper §5 mentions it as an "

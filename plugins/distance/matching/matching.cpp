@@ -18,7 +18,7 @@ class MatchingDistance final : public sfx::Distance {
 SFX_PLUGIN_LIBRARY(matching, "1.0.0") {
   registrar.add(sfx::make_distance_plugin<MatchingDistance>({
       "matching",
-      "1.0.0",
+      library_version,
       "Matching distance between size functions (bottleneck distance, max-norm)",
       "d_match(l1, l2) = min over bijections σ of max_i d(a_i, b_σ(i)) between the formal series of "
       "cornerpoints and cornerlines, each augmented with the diagonal (paper §5). Ground cost between "

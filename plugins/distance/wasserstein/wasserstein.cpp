@@ -33,7 +33,7 @@ class WassersteinDistance final : public sfx::Distance {
 SFX_PLUGIN_LIBRARY(wasserstein, "1.0.0") {
   registrar.add(sfx::make_distance_plugin<WassersteinDistance>({
       "wasserstein",
-      "1.0.0",
+      library_version,
       "p-Wasserstein distance between size functions",
       "W_p(l1, l2) = (min over bijections σ of Σ_i c(a_i, b_σ(i))^p)^(1/p) between the formal series of "
       "cornerpoints and cornerlines, each augmented with the diagonal. c between cornerpoints is the L_q norm "

@@ -23,7 +23,7 @@ class BarycenterDistance final : public MappingFunction {
 
 SFX_PLUGIN_LIBRARY(barycenter_distance, "1.0.0") {
   registrar.add(sfx::make_mapping_plugin<BarycenterDistance>({
-      "barycenter-distance", "1.0.0",
+      "barycenter-distance", library_version,
       "Euclidean distance from the surface barycenter (paper 4.2, f1)",
       "f1(v) = |v - P_B|, where P_B is the barycenter of the surface: the centroids of the "
       "triangles weighted by their areas (so it does not depend on how densely the surface is "

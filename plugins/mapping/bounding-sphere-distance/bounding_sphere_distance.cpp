@@ -23,7 +23,7 @@ class BoundingSphereDistance final : public MappingFunction {
 
 SFX_PLUGIN_LIBRARY(bounding_sphere_distance, "1.0.0") {
   registrar.add(sfx::make_mapping_plugin<BoundingSphereDistance>({
-      "bounding-sphere-distance", "1.0.0",
+      "bounding-sphere-distance", library_version,
       "Euclidean distance from the centre of the minimal enclosing sphere (paper 4.2, f2)",
       "f2(v) = |v - P_S|, where P_S is the centre of the smallest sphere enclosing all vertices "
       "(computed by CGAL with exact predicates, hence unique and independent of vertex order). "

@@ -1,8 +1,10 @@
 // Mapping function `curvature-geodesic` (paper §4.2, f4): minus the geodesic distance from the
-// nearest protrusion tip. The algorithm is sfx::curvature_geodesic_distance (sfx/features.hpp).
+// nearest protrusion tip. The algorithm is sfx::curvature_geodesic_distance (the framework's
+// sfx/features.hpp); the geodesic solver it shares with integral-geodesic comes through the SDK
+// (sfx/geodesic_solver.hpp).
 #include <sfx/features.hpp>
+#include <sfx/geodesic_solver.hpp>
 #include <sfx/plugin.hpp>
-
 
 namespace {
 
@@ -29,9 +31,10 @@ class CurvatureGeodesic final : public MappingFunction {
 
 }  // namespace
 
-SFX_PLUGIN_LIBRARY(curvature_geodesic, "1.0.0") {
+// 1.1.0: ties kept in the intrinsic triangulation.
+SFX_PLUGIN_LIBRARY(curvature_geodesic, "1.1.0") {
   registrar.add(sfx::make_mapping_plugin<CurvatureGeodesic>({
-      "curvature-geodesic", "1.1.0",  // 1.1.0: ties kept in the intrinsic triangulation
+      "curvature-geodesic", library_version,
       "minus the geodesic distance from the nearest protrusion tip (paper 4.2, f4)",
       "f4(v) = -min_i g(v, p_i), g the geodesic distance, {p_i} the tips of the protrusions at "
       "scale r = `scale` (the mesh is normalized into the unit sphere, so r is a fraction of the "

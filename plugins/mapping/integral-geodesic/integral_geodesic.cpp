@@ -1,8 +1,10 @@
 // Mapping function `integral-geodesic` (paper §4.2, f3): Hilaga et al.'s normalized integral
-// geodesic distance. The algorithm is sfx::integral_geodesic_distance (sfx/geodesic.hpp).
+// geodesic distance. The algorithm is sfx::integral_geodesic_distance (the framework's
+// sfx/geodesic.hpp); the geodesic solver it shares with curvature-geodesic comes through the SDK
+// (sfx/geodesic_solver.hpp).
 #include <sfx/geodesic.hpp>
+#include <sfx/geodesic_solver.hpp>
 #include <sfx/plugin.hpp>
-
 
 namespace {
 
@@ -28,9 +30,10 @@ class IntegralGeodesic final : public MappingFunction {
 
 }  // namespace
 
-SFX_PLUGIN_LIBRARY(integral_geodesic, "1.0.0") {
+// 1.1.0: ties kept in the intrinsic triangulation; a spread below 2% is constant.
+SFX_PLUGIN_LIBRARY(integral_geodesic, "1.1.0") {
   registrar.add(sfx::make_mapping_plugin<IntegralGeodesic>({
-      "integral-geodesic", "1.1.0",  // 1.1.0: ties kept in the intrinsic triangulation; a spread below 2% is constant
+      "integral-geodesic", library_version,
       "normalized integral geodesic distance of Hilaga et al. (paper 4.2, f3)",
       "f3(v) = sum_i g(v, b_i) * area(b_i), normalized to [0, 1] as (f - min) / (max - min), or 0 everywhere "
       "when max - min is below 2% of max (the estimate's own variation on a sphere is 0.6%). "

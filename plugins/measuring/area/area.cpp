@@ -1,6 +1,6 @@
-// Measuring function `area`: area of the region (paper 4.3). The algorithm is in sfx/measures.hpp.
-#include <sfx/measures.hpp>
+// Measuring function `area`: area of the region (paper 4.3).
 #include <sfx/plugin.hpp>
+#include <sfx/region_measures.hpp>
 
 namespace {
 
@@ -10,7 +10,10 @@ class Area final : public MeasuringFunction {
  public:
   explicit Area(const Params&) {}
   std::vector<double> evaluate(const SizeGraphInput& input) const override {
-    return region_areas(input.graph);
+    std::vector<double> out;
+    out.reserve(input.graph.nodes.size());
+    for (const Region& r : input.graph.nodes) out.push_back(r.area);
+    return require_finite(std::move(out), "area");
   }
 };
 
@@ -18,7 +21,7 @@ class Area final : public MeasuringFunction {
 
 SFX_PLUGIN_LIBRARY(area, "1.0.0") {
   registrar.add(sfx::make_measuring_plugin<Area>({
-      "area", "1.0.0",
+      "area", library_version,
       "area of the region (paper 4.3)",
       "phi(v_R) = area(R): the sum of the areas of the triangles of the region R, the triangles "
       "cut by a level set counted by their clipped pieces (Region::area). Invariances: the mesh "

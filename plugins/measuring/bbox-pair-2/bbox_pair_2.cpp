@@ -1,7 +1,7 @@
 // Measuring function `bbox-pair-2`: distance of the node from the nearer of the bounding-box
-// face centres P3, P4 (paper 4.3). The algorithm is in sfx/measures.hpp.
-#include <sfx/measures.hpp>
+// face centres P3, P4 (paper 4.3).
 #include <sfx/plugin.hpp>
+#include <sfx/region_measures.hpp>
 
 namespace {
 
@@ -11,15 +11,17 @@ class BboxPair2 final : public MeasuringFunction {
  public:
   explicit BboxPair2(const Params&) {}
   std::vector<double> evaluate(const SizeGraphInput& input) const override {
-    return bounding_box_pair_distances(input, 2);
+    if (input.graph.nodes.empty()) return {};  // no box needed
+    return face_pair_distances(input.graph, box_face_centers(input), 2);
   }
 };
 
 }  // namespace
 
-SFX_PLUGIN_LIBRARY(bbox_pair_2, "1.0.0") {
+// 1.1.0: the box is searched in the mesh's principal frame.
+SFX_PLUGIN_LIBRARY(bbox_pair_2, "1.1.0") {
   registrar.add(sfx::make_measuring_plugin<BboxPair2>({
-      "bbox-pair-2", "1.1.0",  // 1.1.0: the box is searched in the mesh's principal frame
+      "bbox-pair-2", library_version,
       "distance of the node from the nearer of the bounding-box face centres P3, P4 (paper 4.3)",
       "phi(v_R) = phi_{P3,P4}(v_R) = min(|v_R - P3|, |v_R - P4|), where v_R is the node's "
       "embedding (Region::barycenter) and P1..P6 are the centres of the faces of the minimal "

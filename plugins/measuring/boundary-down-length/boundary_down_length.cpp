@@ -1,7 +1,7 @@
 // Measuring function `boundary-down-length`: length of the descending boundary B-(R) (paper
-// 4.3). The algorithm is in sfx/measures.hpp.
-#include <sfx/measures.hpp>
+// 4.3).
 #include <sfx/plugin.hpp>
+#include <sfx/region_measures.hpp>
 
 namespace {
 
@@ -11,7 +11,9 @@ class BoundaryDownLength final : public MeasuringFunction {
  public:
   explicit BoundaryDownLength(const Params&) {}
   std::vector<double> evaluate(const SizeGraphInput& input) const override {
-    return boundary_lengths(input.graph, BoundarySide::descending);
+    return require_finite(boundary_side_sums(input.graph, BoundarySide::descending,
+                                             [](const BoundaryComponent& arc) { return arc.length; }),
+                          "boundary length");
   }
 };
 
@@ -19,7 +21,7 @@ class BoundaryDownLength final : public MeasuringFunction {
 
 SFX_PLUGIN_LIBRARY(boundary_down_length, "1.0.0") {
   registrar.add(sfx::make_measuring_plugin<BoundaryDownLength>({
-      "boundary-down-length", "1.0.0",
+      "boundary-down-length", library_version,
       "length of the descending boundary B-(R) (paper 4.3)",
       "phi(v_R) = sum of the lengths of the components of B-(R), the contours of R whose outgoing"
       " direction is descending (f decreases walking out of R: the arcs where R is the upper "

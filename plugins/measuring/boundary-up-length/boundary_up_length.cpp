@@ -1,7 +1,6 @@
 // Measuring function `boundary-up-length`: length of the ascending boundary B+(R) (paper 4.3).
-// The algorithm is in sfx/measures.hpp.
-#include <sfx/measures.hpp>
 #include <sfx/plugin.hpp>
+#include <sfx/region_measures.hpp>
 
 namespace {
 
@@ -11,7 +10,9 @@ class BoundaryUpLength final : public MeasuringFunction {
  public:
   explicit BoundaryUpLength(const Params&) {}
   std::vector<double> evaluate(const SizeGraphInput& input) const override {
-    return boundary_lengths(input.graph, BoundarySide::ascending);
+    return require_finite(boundary_side_sums(input.graph, BoundarySide::ascending,
+                                             [](const BoundaryComponent& arc) { return arc.length; }),
+                          "boundary length");
   }
 };
 
@@ -19,7 +20,7 @@ class BoundaryUpLength final : public MeasuringFunction {
 
 SFX_PLUGIN_LIBRARY(boundary_up_length, "1.0.0") {
   registrar.add(sfx::make_measuring_plugin<BoundaryUpLength>({
-      "boundary-up-length", "1.0.0",
+      "boundary-up-length", library_version,
       "length of the ascending boundary B+(R) (paper 4.3)",
       "phi(v_R) = sum of the lengths of the components of B+(R), the contours of R whose outgoing"
       " direction is ascending (f increases walking out of R: the arcs where R is the lower "

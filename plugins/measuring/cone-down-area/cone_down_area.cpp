@@ -1,7 +1,7 @@
 // Measuring function `cone-down-area`: pseudo-cone area over the descending boundary B-(R)
-// (paper 4.3). The algorithm is in sfx/measures.hpp.
-#include <sfx/measures.hpp>
+// (paper 4.3).
 #include <sfx/plugin.hpp>
+#include <sfx/region_measures.hpp>
 
 namespace {
 
@@ -10,8 +10,14 @@ using namespace sfx;
 class ConeDownArea final : public MeasuringFunction {
  public:
   explicit ConeDownArea(const Params&) {}
+  // Each component B_i of the boundary side is the base of a pseudo-cone with apex at its
+  // barycenter (the length-weighted centroid of the polyline).
   std::vector<double> evaluate(const SizeGraphInput& input) const override {
-    return boundary_cone_areas(input.graph, BoundarySide::descending);
+    return require_finite(boundary_side_sums(input.graph, BoundarySide::descending,
+                                             [](const BoundaryComponent& arc) {
+                                               return pseudo_cone_area(arc.polyline, arc.barycenter);
+                                             }),
+                          "pseudo-cone area");
   }
 };
 
@@ -19,7 +25,7 @@ class ConeDownArea final : public MeasuringFunction {
 
 SFX_PLUGIN_LIBRARY(cone_down_area, "1.0.0") {
   registrar.add(sfx::make_measuring_plugin<ConeDownArea>({
-      "cone-down-area", "1.0.0",
+      "cone-down-area", library_version,
       "pseudo-cone area over the descending boundary B-(R) (paper 4.3)",
       "phi(v_R) = sum over the components B_i of B-(R) (descending contours: R is the upper "
       "region) of the lateral area of the pseudo-cone whose base is the closed polyline of B_i "

@@ -1,7 +1,7 @@
 // Measuring function `mapping-value`: mean of the mapping function over the region (Reeb-graph
-// persistence; not in the paper). The algorithm is in sfx/measures.hpp.
-#include <sfx/measures.hpp>
+// persistence; not in the paper).
 #include <sfx/plugin.hpp>
+#include <sfx/region_measures.hpp>
 
 namespace {
 
@@ -11,7 +11,10 @@ class MappingValue final : public MeasuringFunction {
  public:
   explicit MappingValue(const Params&) {}
   std::vector<double> evaluate(const SizeGraphInput& input) const override {
-    return mapping_values(input.graph);
+    std::vector<double> out;
+    out.reserve(input.graph.nodes.size());
+    for (const Region& r : input.graph.nodes) out.push_back(r.f_mean);
+    return require_finite(std::move(out), "mean of f");
   }
 };
 
@@ -19,7 +22,7 @@ class MappingValue final : public MeasuringFunction {
 
 SFX_PLUGIN_LIBRARY(mapping_value, "1.0.0") {
   registrar.add(sfx::make_measuring_plugin<MappingValue>({
-      "mapping-value", "1.0.0",
+      "mapping-value", library_version,
       "mean of the mapping function over the region (Reeb-graph persistence; not in the paper)",
       "phi(v_R) = the area-weighted mean of f over R (Region::f_mean). Not one of the paper's "
       "measuring functions: with it the size function of (G^f, phi) is the classic 0-dimensional "

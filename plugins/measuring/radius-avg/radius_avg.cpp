@@ -1,24 +1,19 @@
 // Measuring function `radius-avg`: average distance of the region barycenter from its vertices
-// (paper 4.3, r_av). The algorithm is in sfx/measures.hpp.
-#include <sfx/measures.hpp>
+// (paper 4.3, r_av).
 #include <sfx/plugin.hpp>
+#include <sfx/region_measures.hpp>
 
 namespace {
 
 using namespace sfx;
 
-// One component of the radii of every region.
-std::vector<double> radii(const SizeGraphInput& input, double RegionRadii::*which) {
-  std::vector<double> out;
-  for (const auto& r : region_radii(input.graph)) out.push_back(r.*which);
-  return out;
-}
-
 class RadiusAvg final : public MeasuringFunction {
  public:
   explicit RadiusAvg(const Params&) {}
   std::vector<double> evaluate(const SizeGraphInput& input) const override {
-    return radii(input, &RegionRadii::mean);
+    std::vector<double> out;
+    for (const RegionRadii& r : region_radii(input.graph)) out.push_back(r.mean);
+    return out;
   }
 };
 
@@ -26,7 +21,7 @@ class RadiusAvg final : public MeasuringFunction {
 
 SFX_PLUGIN_LIBRARY(radius_avg, "1.0.0") {
   registrar.add(sfx::make_measuring_plugin<RadiusAvg>({
-      "radius-avg", "1.0.0",
+      "radius-avg", library_version,
       "average distance of the region barycenter from its vertices (paper 4.3, r_av)",
       "phi(v_R) = (1/|V(R)|) * sum over the vertices v of R of |C - v| (plain mean over the "
       "vertices), where C is the barycenter of the triangles of R (Region::barycenter: the "

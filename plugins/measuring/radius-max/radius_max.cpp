@@ -1,24 +1,19 @@
 // Measuring function `radius-max`: maximum distance of the region barycenter from its vertices
-// (paper 4.3, r_max). The algorithm is in sfx/measures.hpp.
-#include <sfx/measures.hpp>
+// (paper 4.3, r_max).
 #include <sfx/plugin.hpp>
+#include <sfx/region_measures.hpp>
 
 namespace {
 
 using namespace sfx;
 
-// One component of the radii of every region.
-std::vector<double> radii(const SizeGraphInput& input, double RegionRadii::*which) {
-  std::vector<double> out;
-  for (const auto& r : region_radii(input.graph)) out.push_back(r.*which);
-  return out;
-}
-
 class RadiusMax final : public MeasuringFunction {
  public:
   explicit RadiusMax(const Params&) {}
   std::vector<double> evaluate(const SizeGraphInput& input) const override {
-    return radii(input, &RegionRadii::max);
+    std::vector<double> out;
+    for (const RegionRadii& r : region_radii(input.graph)) out.push_back(r.max);
+    return out;
   }
 };
 
@@ -26,7 +21,7 @@ class RadiusMax final : public MeasuringFunction {
 
 SFX_PLUGIN_LIBRARY(radius_max, "1.0.0") {
   registrar.add(sfx::make_measuring_plugin<RadiusMax>({
-      "radius-max", "1.0.0",
+      "radius-max", library_version,
       "maximum distance of the region barycenter from its vertices (paper 4.3, r_max)",
       "phi(v_R) = max over the vertices v of R of |C - v|, where C is the barycenter of the "
       "triangles of R (Region::barycenter: the area-weighted centroid of its clipped triangle "

@@ -1,24 +1,19 @@
 // Measuring function `radius-min`: minimum distance of the region barycenter from its vertices
-// (paper 4.3, r_min). The algorithm is in sfx/measures.hpp.
-#include <sfx/measures.hpp>
+// (paper 4.3, r_min).
 #include <sfx/plugin.hpp>
+#include <sfx/region_measures.hpp>
 
 namespace {
 
 using namespace sfx;
 
-// One component of the radii of every region.
-std::vector<double> radii(const SizeGraphInput& input, double RegionRadii::*which) {
-  std::vector<double> out;
-  for (const auto& r : region_radii(input.graph)) out.push_back(r.*which);
-  return out;
-}
-
 class RadiusMin final : public MeasuringFunction {
  public:
   explicit RadiusMin(const Params&) {}
   std::vector<double> evaluate(const SizeGraphInput& input) const override {
-    return radii(input, &RegionRadii::min);
+    std::vector<double> out;
+    for (const RegionRadii& r : region_radii(input.graph)) out.push_back(r.min);
+    return out;
   }
 };
 
@@ -26,7 +21,7 @@ class RadiusMin final : public MeasuringFunction {
 
 SFX_PLUGIN_LIBRARY(radius_min, "1.0.0") {
   registrar.add(sfx::make_measuring_plugin<RadiusMin>({
-      "radius-min", "1.0.0",
+      "radius-min", library_version,
       "minimum distance of the region barycenter from its vertices (paper 4.3, r_min)",
       "phi(v_R) = min over the vertices v of R of |C - v|, where C is the barycenter of the "
       "triangles of R (Region::barycenter: the area-weighted centroid of its clipped triangle "

@@ -4,8 +4,11 @@
 // A plugin library is one .cpp (or a few) that ends with
 //
 //   SFX_PLUGIN_LIBRARY(my_library, "1.0.0") {
-//     registrar.add(sfx::make_measuring_plugin<MyMeasure>({...descriptor...}));
+//     registrar.add(sfx::make_measuring_plugin<MyMeasure>({"my-measure", library_version, ...}));
 //   }
+//
+// The body sees `library_version` (the macro's second argument): a library with one plugin gives
+// it as the plugin's version, so that the version is stated once.
 //
 // Built by sfx_add_plugin() it becomes a shared library exporting `sfx_plugin_info` through
 // BOOST_DLL_ALIAS; compiled without SFX_PLUGIN_SHARED_LIBRARY (e.g. into a test) it only defines
@@ -61,6 +64,10 @@ class MeshContext {
   virtual std::shared_ptr<const void> shared_object(const std::string& key, const std::type_info& type,
                                                     const std::function<std::shared_ptr<const void>()>& make) const = 0;
 };
+
+// A context for `mesh` (which must outlive it), the same kind the framework gives plugins: for a
+// plugin evaluated without one (MappingFunction::evaluate, SizeGraphInput::context null, tests).
+std::unique_ptr<MeshContext> make_mesh_context(const TriangleMesh& mesh);
 
 // f: mesh vertices -> R. The mesh is validated and normalized into the unit sphere.
 // Must be invariant under the transformations the plugin's doc claims. Implementations are
@@ -195,13 +202,17 @@ using PluginInfoFunction = const PluginInfo*();
 #define SFX_DETAIL_PLUGIN_ENTRY(ID, VERSION)
 #endif
 
-// Defines `void sfx_register_ID(sfx::Registrar& registrar)` (its body follows the macro),
-// `const char* sfx_library_version_ID()` and, in a shared build, the library's exported entry.
+// Defines `void sfx_register_ID(sfx::Registrar& registrar)`, `const char* sfx_library_version_ID()`
+// and, in a shared build, the library's exported entry. The body that follows the macro receives
+// `registrar` and `const char* library_version` (= VERSION).
 // (In-tree, sfx_add_plugin compiles the source once without the entry and adds the entry from a
 // generated unit that calls those two functions, so the tests' static bundle reuses the objects.)
-#define SFX_PLUGIN_LIBRARY(ID, VERSION)                           \
-  void sfx_register_##ID(::sfx::Registrar& registrar);           \
-  const char* sfx_library_version_##ID();                         \
-  const char* sfx_library_version_##ID() { return VERSION; }      \
-  SFX_DETAIL_PLUGIN_ENTRY(ID, VERSION)                            \
-  void sfx_register_##ID(::sfx::Registrar& registrar)
+#define SFX_PLUGIN_LIBRARY(ID, VERSION)                                                           \
+  void sfx_register_##ID(::sfx::Registrar& registrar);                                           \
+  const char* sfx_library_version_##ID();                                                         \
+  const char* sfx_library_version_##ID() { return VERSION; }                                      \
+  SFX_DETAIL_PLUGIN_ENTRY(ID, VERSION)                                                            \
+  static void sfx_detail_register_##ID(::sfx::Registrar& registrar, const char* library_version); \
+  void sfx_register_##ID(::sfx::Registrar& registrar) { sfx_detail_register_##ID(registrar, VERSION); } \
+  static void sfx_detail_register_##ID(::sfx::Registrar& registrar,                               \
+                                       [[maybe_unused]] const char* library_version)

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <sfx/error.hpp>
 #include <sfx/geometry.hpp>
 #include <sfx/mesh.hpp>
 
@@ -61,5 +62,51 @@ struct SkeletalGraph {
 // Number of connected components and of independent cycles (first Betti number) of G^f.
 std::size_t connected_components(const SkeletalGraph& graph);
 std::size_t independent_cycles(const SkeletalGraph& graph);
+
+// Throws DataError if an arc joins a missing node or a node to itself, if a region lists a
+// missing arc or an arc it is not an end of, or if an arc is missing from an end's boundary.
+// Header-only: plugins and the graph cache check graphs they did not build the same way.
+inline void check_skeletal_graph(const SkeletalGraph& graph) {
+  const auto node_name = [](std::size_t n) { return "skeletal graph node " + std::to_string(n); };
+  const auto arc_name = [](std::size_t a) { return "skeletal graph arc " + std::to_string(a); };
+  const std::size_t nodes = graph.nodes.size();
+  const std::size_t arcs = graph.arcs.size();
+  for (std::size_t a = 0; a < arcs; ++a) {
+    const auto& arc = graph.arcs[a];
+    if (arc.lower >= nodes || arc.upper >= nodes)
+      throw DataError(arc_name(a) + " joins nodes " + std::to_string(arc.lower) + " and " +
+                      std::to_string(arc.upper) + ", but the graph has only " + std::to_string(nodes) +
+                      " nodes");
+    if (arc.lower == arc.upper)
+      throw DataError(arc_name(a) + " joins node " + std::to_string(arc.lower) +
+                      " to itself; a contour separates two distinct regions");
+  }
+  // Each arc must appear exactly once in the boundary of each of its two ends.
+  std::vector<int> seen_lower(arcs, 0), seen_upper(arcs, 0);
+  for (std::size_t n = 0; n < nodes; ++n) {
+    for (ArcId a : graph.nodes[n].boundary) {
+      if (a >= arcs)
+        throw DataError(node_name(n) + " lists boundary arc " + std::to_string(a) +
+                        ", but the graph has only " + std::to_string(arcs) + " arcs");
+      const auto& arc = graph.arcs[a];
+      if (arc.lower == n)
+        ++seen_lower[a];
+      else if (arc.upper == n)
+        ++seen_upper[a];
+      else
+        throw DataError(node_name(n) + " lists boundary arc " + std::to_string(a) +
+                        ", which joins nodes " + std::to_string(arc.lower) + " and " +
+                        std::to_string(arc.upper) + " instead");
+    }
+  }
+  for (std::size_t a = 0; a < arcs; ++a) {
+    if (seen_lower[a] != 1 || seen_upper[a] != 1)
+      throw DataError(arc_name(a) + " appears " + std::to_string(seen_lower[a]) +
+                      " time(s) in the boundary of its lower node " +
+                      std::to_string(graph.arcs[a].lower) + " and " + std::to_string(seen_upper[a]) +
+                      " time(s) in that of its upper node " + std::to_string(graph.arcs[a].upper) +
+                      "; expected once in each");
+  }
+}
 
 }  // namespace sfx

@@ -10,7 +10,11 @@
 
 // Bumped whenever anything a plugin sees (this folder) changes incompatibly.
 // The loader requires an exact match.
-#define SFX_PLUGIN_API_VERSION 2u  // 2: MeshContext::shared_object, MappingFunction::evaluate_in
+// 2: MeshContext::shared_object, MappingFunction::evaluate_in.
+// 3: sfx/region_measures.hpp, sfx/geodesic_solver.hpp (abstract GeodesicSolver, shared per mesh),
+//    check_skeletal_graph in sfx/skeletal_graph.hpp, make_mesh_context, and SFX_PLUGIN_LIBRARY's
+//    body receives library_version.
+#define SFX_PLUGIN_API_VERSION 3u
 
 #define SFX_DETAIL_STR2(x) #x
 #define SFX_DETAIL_STR(x) SFX_DETAIL_STR2(x)

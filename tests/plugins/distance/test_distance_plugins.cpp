@@ -2,6 +2,7 @@
 // of real meshes (SHREC 2007), where they must equal the framework functions they adapt.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -13,34 +14,18 @@
 #include <sfx/registry.hpp>
 #include <sfx/skeleton.hpp>
 
-namespace sfx::testing {
-void register_builtin_plugins(sfx::Registrar&);
-}
+#include "support/builtin_plugins.hpp"
 
 namespace {
 
-class Collect : public sfx::Registrar {
- public:
-  void add(sfx::PluginDescriptor d) override { plugins[d.name] = std::move(d); }
-  std::map<std::string, sfx::PluginDescriptor> plugins;
-};
-
-const Collect& builtin() {
-  static Collect c = [] {
-    Collect r;
-    sfx::testing::register_builtin_plugins(r);
-    return r;
-  }();
-  return c;
-}
+const sfx::testing::CollectingRegistrar& builtin() { return sfx::testing::builtin_plugins(); }
 
 std::unique_ptr<sfx::Distance> make(const std::string& name, const sfx::Params& params) {
-  const auto& d = builtin().plugins.at(name);
-  return std::get<sfx::DistanceFactory>(d.factory)(params);
+  return std::get<sfx::DistanceFactory>(builtin().find(sfx::PluginKind::distance, name)->factory)(params);
 }
 
 std::unique_ptr<sfx::Distance> make(const std::string& name) {
-  return make(name, sfx::default_params(builtin().plugins.at(name).params));
+  return make(name, sfx::default_params(builtin().find(name)->params));
 }
 
 // Size function of a real mesh: f = distance from the centre of the bounding sphere (rotation
@@ -66,21 +51,23 @@ sfx::SizeFunction mesh_size_function(const std::string& file, double angle = 0) 
 }  // namespace
 
 TEST_CASE("distance plugins are registered with valid descriptors", "[plugins][distance]") {
-  for (const char* name : {"matching", "hausdorff", "wasserstein"}) {
+  const std::vector<std::string> names = builtin().names(sfx::PluginKind::distance);
+  for (const char* name : {"matching", "hausdorff", "wasserstein"})
+    CHECK(std::count(names.begin(), names.end(), name) == 1);
+  for (const std::string& name : names) {  // every distance plugin
     INFO(name);
-    REQUIRE(builtin().plugins.count(name) == 1);
-    const auto& d = builtin().plugins.at(name);
+    const auto& d = *builtin().find(sfx::PluginKind::distance, name);
     CHECK(d.kind() == sfx::PluginKind::distance);
     CHECK_NOTHROW(sfx::validate_descriptor(d, "builtin"));
     // The doc states the definition and the cornerline convention.
     CHECK(d.doc.find("cornerline") != std::string::npos);
     CHECK(d.doc.find("diagonal") != std::string::npos);
   }
-  const auto& params = builtin().plugins.at("wasserstein").params;
+  const auto& params = builtin().find("wasserstein")->params;
   REQUIRE(params.size() == 2);
   CHECK(params[0].name == "p");
   CHECK(params[1].name == "internal_p");
-  CHECK(builtin().plugins.at("matching").params.empty());
+  CHECK(builtin().find("matching")->params.empty());
 }
 
 TEST_CASE("distance plugins on size functions of real meshes", "[plugins][distance][dataset]") {
@@ -116,7 +103,7 @@ TEST_CASE("wasserstein plugin parameters", "[plugins][distance]") {
   sfx::SizeFunction a, b;
   a.cornerpoints = {{0, 2, 2}};
   b.cornerpoints = {{0, 2.5, 1}};
-  sfx::Params params = sfx::default_params(builtin().plugins.at("wasserstein").params);
+  sfx::Params params = sfx::default_params(builtin().find("wasserstein")->params);
   CHECK(make("wasserstein", params)->evaluate(a, b) == 1.5);
   params.set("p", 2.0);
   CHECK(make("wasserstein", params)->evaluate(a, b) == Approx(std::sqrt(1.25)).epsilon(1e-15));

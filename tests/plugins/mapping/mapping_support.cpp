@@ -40,24 +40,8 @@ double great_circle(const Vec3& a, const Vec3& b) {
   return r * std::acos(c);
 }
 
-const PluginDescriptor* CollectingRegistrar::find(const std::string& name) const {
-  for (const auto& d : plugins)
-    if (d.name == name) return &d;
-  return nullptr;
-}
-
 std::unique_ptr<MappingFunction> make_builtin_mapping(const std::string& name, const Params& overrides) {
-  static const CollectingRegistrar registrar = [] {
-    CollectingRegistrar r;
-    register_builtin_plugins(r);
-    return r;
-  }();
-  const PluginDescriptor* d = registrar.find(name);
-  if (!d || d->kind() != PluginKind::mapping)
-    throw std::runtime_error("no built-in mapping plugin named '" + name + "'");
-  Params params = default_params(d->params);
-  for (const auto& [key, value] : overrides.values()) params.set(key, value);
-  return std::get<MappingFactory>(d->factory)(params);
+  return builtin_plugins().make<MappingFunction>(name, overrides);
 }
 
 }  // namespace sfx::testing

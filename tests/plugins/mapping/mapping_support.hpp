@@ -1,5 +1,5 @@
 // Helpers shared by the mapping tests: the pipeline's normalization, a symmetry-breaking
-// deformation, and the built-in plugins collected through a Registrar.
+// deformation, and the built-in mapping plugins by name.
 #pragma once
 
 #include <memory>
@@ -9,9 +9,9 @@
 #include <sfx/mesh.hpp>
 #include <sfx/plugin.hpp>
 
-namespace sfx::testing {
+#include "support/builtin_plugins.hpp"
 
-void register_builtin_plugins(sfx::Registrar& registrar);
+namespace sfx::testing {
 
 // What the framework does before any plugin runs: centre of the minimal enclosing sphere to the
 // origin, radius 1.
@@ -23,14 +23,6 @@ TriangleMesh deformed(const TriangleMesh& mesh, double amount = 0.03);
 
 // Great-circle distance on the sphere of radius |a| centred at the origin.
 double great_circle(const Vec3& a, const Vec3& b);
-
-// Registrar that keeps every descriptor it is given.
-class CollectingRegistrar : public Registrar {
- public:
-  void add(PluginDescriptor descriptor) override { plugins.push_back(std::move(descriptor)); }
-  const PluginDescriptor* find(const std::string& name) const;
-  std::vector<PluginDescriptor> plugins;
-};
 
 // The built-in plugin `name` (must be a mapping plugin), its factory called with the schema's
 // defaults overridden by `overrides`.

@@ -1,4 +1,4 @@
-// GeodesicSolver, farthest-point sampling and the integral geodesic distance on analytic shapes.
+// MeshGeodesicSolver, farthest-point sampling and the integral geodesic distance on analytic shapes.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -67,7 +67,7 @@ TEST_CASE("geodesic method names parse and print", "[geodesic]") {
 
 TEST_CASE("exact geodesics on a fine icosphere match great circles within 1e-3", "[geodesic]") {
   const TriangleMesh sphere = sfx::testing::icosphere(4);  // 2562 vertices
-  const GeodesicSolver solver(sphere, GeodesicMethod::exact);
+  const MeshGeodesicSolver solver(sphere, GeodesicMethod::exact);
   const std::vector<double> d = solver.distances_from(VertexId{0});
   const ErrorStats e = sphere_error(sphere, 0, d);
   INFO("max relative error " << e.max_relative << ", mean " << e.mean_relative);
@@ -79,7 +79,7 @@ TEST_CASE("exact geodesics on a fine icosphere match great circles within 1e-3",
 
 TEST_CASE("heat geodesics on an icosphere are within a few percent of great circles", "[geodesic]") {
   const TriangleMesh sphere = sfx::testing::icosphere(4);  // edge length ~0.07
-  const GeodesicSolver solver(sphere, GeodesicMethod::heat);
+  const MeshGeodesicSolver solver(sphere, GeodesicMethod::heat);
   for (VertexId source : {VertexId{0}, VertexId{1000}, VertexId{2561}}) {
     const std::vector<double> d = solver.distances_from(source);
     const ErrorStats e = sphere_error(sphere, source, d);
@@ -103,7 +103,7 @@ TEST_CASE("heat geodesics stay accurate along a tube 1300 edge lengths long", "[
   // ~700 edge lengths (it returns DBL_MAX); the solver clamps by the edge-path distance.
   const double rho = 0.05, length = 60;
   const TriangleMesh tube = sfx::testing::capsule(rho, length, 8, 2, 1200);
-  const GeodesicSolver solver(tube, GeodesicMethod::heat);
+  const MeshGeodesicSolver solver(tube, GeodesicMethod::heat);
   const std::vector<double> d = solver.distances_from(VertexId{0});  // the pole at z = -L/2 - rho
   double worst = 0;
   for (std::size_t v = 0; v < tube.vertex_count(); ++v) {
@@ -118,7 +118,7 @@ TEST_CASE("heat geodesics stay accurate along a tube 1300 edge lengths long", "[
 
 TEST_CASE("dijkstra geodesics are an upper bound with a larger error", "[geodesic]") {
   const TriangleMesh sphere = sfx::testing::icosphere(3);
-  const GeodesicSolver exact(sphere, GeodesicMethod::exact), dijkstra(sphere, GeodesicMethod::dijkstra);
+  const MeshGeodesicSolver exact(sphere, GeodesicMethod::exact), dijkstra(sphere, GeodesicMethod::dijkstra);
   const std::vector<double> de = exact.distances_from(VertexId{5}), dd = dijkstra.distances_from(VertexId{5});
   for (std::size_t v = 0; v < sphere.vertex_count(); ++v) REQUIRE(dd[v] >= de[v] - 1e-9);
   const ErrorStats ee = sphere_error(sphere, 5, de), ed = sphere_error(sphere, 5, dd);
@@ -133,14 +133,14 @@ TEST_CASE("dijkstra geodesics are an upper bound with a larger error", "[geodesi
 TEST_CASE("multi-source distances are the minimum over the sources", "[geodesic]") {
   const TriangleMesh sphere = sfx::testing::icosphere(4);
   const std::vector<VertexId> sources{0, 3, 100};
-  const GeodesicSolver reference(sphere, GeodesicMethod::exact);
+  const MeshGeodesicSolver reference(sphere, GeodesicMethod::exact);
   std::vector<double> truth(sphere.vertex_count(), 1e300);
   for (VertexId s : sources) {
     const std::vector<double> d = reference.distances_from(s);
     for (std::size_t v = 0; v < d.size(); ++v) truth[v] = std::min(truth[v], d[v]);
   }
   for (auto method : {GeodesicMethod::exact, GeodesicMethod::dijkstra, GeodesicMethod::heat}) {
-    const GeodesicSolver solver(sphere, method);
+    const MeshGeodesicSolver solver(sphere, method);
     const std::vector<double> multi = solver.distances_from(sources);
     std::vector<double> expected(sphere.vertex_count(), 1e300);
     for (VertexId s : sources) {
@@ -157,7 +157,7 @@ TEST_CASE("multi-source distances are the minimum over the sources", "[geodesic]
                            << worst_truth << " (mean " << mean_truth << ")");
     for (VertexId s : sources) CHECK(multi[s] == 0.0);
     // Rigorous bounds of the geodesic distance: Euclidean below, edge paths above.
-    const std::vector<double> edge_paths = GeodesicSolver(sphere, GeodesicMethod::dijkstra).distances_from(sources);
+    const std::vector<double> edge_paths = MeshGeodesicSolver(sphere, GeodesicMethod::dijkstra).distances_from(sources);
     std::size_t outside = 0;
     for (std::size_t v = 0; v < multi.size(); ++v) {
       double euclidean = 1e300;
@@ -183,33 +183,33 @@ TEST_CASE("geodesic solver rejects bad meshes and bad queries with specific erro
     const auto offset = static_cast<VertexId>(two.vertex_count());
     for (const Vec3& p : sphere.vertices) two.vertices.push_back(p + Vec3(3, 0, 0));
     for (Triangle t : sphere.triangles) two.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
-    CHECK_THROWS_WITH(GeodesicSolver(two, GeodesicMethod::heat), Catch::Contains("several components"));
+    CHECK_THROWS_WITH(MeshGeodesicSolver(two, GeodesicMethod::heat), Catch::Contains("several components"));
   }
   SECTION("unused vertex") {
     TriangleMesh m = sphere;
     m.vertices.push_back({5, 5, 5});
-    CHECK_THROWS_AS(GeodesicSolver(m, GeodesicMethod::dijkstra), MeshError);
-    CHECK_THROWS_WITH(GeodesicSolver(m, GeodesicMethod::dijkstra),
+    CHECK_THROWS_AS(MeshGeodesicSolver(m, GeodesicMethod::dijkstra), MeshError);
+    CHECK_THROWS_WITH(MeshGeodesicSolver(m, GeodesicMethod::dijkstra),
                       Catch::Contains("vertex " + std::to_string(m.vertex_count() - 1)) &&
                           Catch::Contains("belongs to no triangle"));
   }
   SECTION("index out of range") {
     TriangleMesh m = sphere;
     m.triangles[7][1] = 999;
-    CHECK_THROWS_WITH(GeodesicSolver(m, GeodesicMethod::exact),
+    CHECK_THROWS_WITH(MeshGeodesicSolver(m, GeodesicMethod::exact),
                       Catch::Contains("triangle 7") && Catch::Contains("vertex 999"));
   }
   SECTION("inconsistent orientation") {
     TriangleMesh m = sphere;
     std::swap(m.triangles[4][1], m.triangles[4][2]);
-    CHECK_THROWS_AS(GeodesicSolver(m, GeodesicMethod::heat), MeshError);
-    CHECK_THROWS_WITH(GeodesicSolver(m, GeodesicMethod::heat), Catch::Contains("oriented 2-manifold"));
+    CHECK_THROWS_AS(MeshGeodesicSolver(m, GeodesicMethod::heat), MeshError);
+    CHECK_THROWS_WITH(MeshGeodesicSolver(m, GeodesicMethod::heat), Catch::Contains("oriented 2-manifold"));
   }
   SECTION("empty mesh") {
-    CHECK_THROWS_AS(GeodesicSolver(TriangleMesh{}, GeodesicMethod::heat), MeshError);
+    CHECK_THROWS_AS(MeshGeodesicSolver(TriangleMesh{}, GeodesicMethod::heat), MeshError);
   }
   SECTION("bad queries") {
-    const GeodesicSolver solver(sphere, GeodesicMethod::dijkstra);
+    const MeshGeodesicSolver solver(sphere, GeodesicMethod::dijkstra);
     CHECK_THROWS_WITH(solver.distances_from(std::vector<VertexId>{}), Catch::Contains("at least one source"));
     CHECK_THROWS_WITH(solver.distances_from(VertexId{42}), Catch::Contains("source vertex 42 is out of range"));
   }
@@ -217,7 +217,7 @@ TEST_CASE("geodesic solver rejects bad meshes and bad queries with specific erro
 
 TEST_CASE("farthest-point sampling starts farthest from the barycenter and is a prefix sequence", "[geodesic]") {
   const TriangleMesh capsule = sfx::testing::renormalize(sfx::testing::deformed(sfx::testing::capsule(0.3, 2.0)));
-  const GeodesicSolver solver(capsule, GeodesicMethod::heat);
+  const MeshGeodesicSolver solver(capsule, GeodesicMethod::heat);
   std::vector<std::vector<double>> fields;
   const std::vector<VertexId> s16 = farthest_point_samples(solver, 16, &fields);
   REQUIRE(s16.size() == 16);
@@ -241,7 +241,7 @@ TEST_CASE("farthest-point sampling starts farthest from the barycenter and is a 
   CHECK(std::equal(s8.begin(), s8.end(), s16.begin()));
 
   const TriangleMesh tiny = sfx::testing::icosphere(0);
-  const GeodesicSolver tiny_solver(tiny, GeodesicMethod::dijkstra);
+  const MeshGeodesicSolver tiny_solver(tiny, GeodesicMethod::dijkstra);
   CHECK(farthest_point_samples(tiny_solver, 100).size() == 12);
   CHECK(farthest_point_samples(tiny_solver, 0).empty());
 }
@@ -256,8 +256,8 @@ TEST_CASE("farthest-point samples do not depend on the vertex order", "[geodesic
   for (auto& t : shuffled.triangles)
     for (auto& v : t) v = perm[v];
   for (auto method : {GeodesicMethod::heat, GeodesicMethod::dijkstra}) {
-    const std::vector<VertexId> a = farthest_point_samples(GeodesicSolver(mesh, method), 24);
-    const std::vector<VertexId> b = farthest_point_samples(GeodesicSolver(shuffled, method), 24);
+    const std::vector<VertexId> a = farthest_point_samples(MeshGeodesicSolver(mesh, method), 24);
+    const std::vector<VertexId> b = farthest_point_samples(MeshGeodesicSolver(shuffled, method), 24);
     REQUIRE(a.size() == b.size());
     for (std::size_t i = 0; i < a.size(); ++i) CHECK(perm[a[i]] == b[i]);
   }

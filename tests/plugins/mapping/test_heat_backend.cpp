@@ -1,4 +1,4 @@
-// The heat backend of GeodesicSolver re-implements the per-query work of CGAL's
+// The heat backend of MeshGeodesicSolver re-implements the per-query work of CGAL's
 // Surface_mesh_geodesic_distances_3 (intrinsic Delaunay) on flat arrays for speed, on its own
 // intrinsic Delaunay triangulation (ties kept); these cases hold it to CGAL's own class, clamped
 // the same way, on shapes that exercise every branch: smooth, bumpy (many intrinsic flips),
@@ -43,7 +43,7 @@ std::vector<double> cgal_reference(const TriangleMesh& tm, const std::vector<Ver
   Heat heat(mesh);
   for (VertexId s : sources) heat.add_source(Mesh::Vertex_index(s));
   heat.estimate_geodesic_distances(dist);
-  std::vector<double> out = GeodesicSolver(tm, GeodesicMethod::dijkstra).distances_from(sources);
+  std::vector<double> out = MeshGeodesicSolver(tm, GeodesicMethod::dijkstra).distances_from(sources);
   for (std::size_t v = 0; v < out.size(); ++v) {
     const double d = dist[Mesh::Vertex_index(static_cast<Mesh::size_type>(v))];
     if (!(d <= out[v])) continue;
@@ -93,7 +93,7 @@ TEST_CASE("heat backend agrees with CGAL's heat method to rounding", "[geodesic]
   cases.push_back({"star with 5 arms", jittered(sfx::testing::star(5))});
   cases.push_back({"tube 1300 edges long", jittered(sfx::testing::capsule(0.05, 60, 8, 2, 1200))});
   for (const Case& c : cases) {
-    const GeodesicSolver solver(c.mesh, GeodesicMethod::heat);
+    const MeshGeodesicSolver solver(c.mesh, GeodesicMethod::heat);
     const std::size_t n = c.mesh.vertex_count();
     const std::vector<std::vector<VertexId>> queries{
         {0}, {static_cast<VertexId>(n / 2)}, {static_cast<VertexId>(n - 1)}, {1, static_cast<VertexId>(n / 3), static_cast<VertexId>(2 * n / 3)}};
@@ -117,10 +117,10 @@ TEST_CASE("heat distances do not depend on the pose or the numbering, also on co
   };
   for (const TriangleMesh& mesh : {sfx::testing::uv_sphere(40, 20), sfx::testing::capsule(0.3, 2.0, 24, 6, 20)}) {
     const std::size_t n = mesh.vertex_count();
-    const std::vector<double> reference = GeodesicSolver(mesh, GeodesicMethod::heat).distances_from(VertexId{5});
+    const std::vector<double> reference = MeshGeodesicSolver(mesh, GeodesicMethod::heat).distances_from(VertexId{5});
     TriangleMesh turned = mesh;
     for (Vec3& p : turned.vertices) p = rotate(p) + Vec3{3, -1, 2};
-    const std::vector<double> after_turn = GeodesicSolver(turned, GeodesicMethod::heat).distances_from(VertexId{5});
+    const std::vector<double> after_turn = MeshGeodesicSolver(turned, GeodesicMethod::heat).distances_from(VertexId{5});
     CHECK(worst_difference(after_turn, reference) < 1e-9);
     // Renumbered: vertex v becomes n - 1 - v.
     TriangleMesh renumbered = mesh;
@@ -128,7 +128,7 @@ TEST_CASE("heat distances do not depend on the pose or the numbering, also on co
     for (Triangle& t : renumbered.triangles)
       for (VertexId& v : t) v = static_cast<VertexId>(n - 1 - v);
     const std::vector<double> after_renumbering =
-        GeodesicSolver(renumbered, GeodesicMethod::heat).distances_from(static_cast<VertexId>(n - 1 - 5));
+        MeshGeodesicSolver(renumbered, GeodesicMethod::heat).distances_from(static_cast<VertexId>(n - 1 - 5));
     std::vector<double> back(n);
     for (std::size_t v = 0; v < n; ++v) back[v] = after_renumbering[n - 1 - v];
     CHECK(worst_difference(back, reference) < 1e-9);
@@ -138,7 +138,7 @@ TEST_CASE("heat distances do not depend on the pose or the numbering, also on co
 TEST_CASE("heat backend answers repeated queries identically", "[geodesic][heat]") {
   // The query buffers are reused; an earlier query must not leak into a later one.
   const TriangleMesh mesh = sfx::testing::deformed(sfx::testing::icosphere(3));
-  const GeodesicSolver solver(mesh, GeodesicMethod::heat);
+  const MeshGeodesicSolver solver(mesh, GeodesicMethod::heat);
   const std::vector<double> first = solver.distances_from(VertexId{7});
   (void)solver.distances_from(std::vector<VertexId>{1, 2, 3, 400});
   CHECK(solver.distances_from(VertexId{7}) == first);
@@ -162,5 +162,5 @@ TEST_CASE("dijkstra backend equals Bellman-Ford relaxation exactly", "[geodesic]
         if (relaxed[b] + w < relaxed[a]) relaxed[a] = relaxed[b] + w, changed = true;
       }
   }
-  CHECK(GeodesicSolver(mesh, GeodesicMethod::dijkstra).distances_from(sources) == relaxed);
+  CHECK(MeshGeodesicSolver(mesh, GeodesicMethod::dijkstra).distances_from(sources) == relaxed);
 }

@@ -96,7 +96,7 @@ void check_class(const std::string& cls) {
           for (std::size_t v = 0; v < f.size(); ++v)
             if (f[v] == 0.0) tips.push_back(static_cast<VertexId>(v));
           REQUIRE_FALSE(tips.empty());
-          const std::vector<double> d = GeodesicSolver(mesh, GeodesicMethod::dijkstra).distances_from(tips);
+          const std::vector<double> d = MeshGeodesicSolver(mesh, GeodesicMethod::dijkstra).distances_from(tips);
           std::size_t above = 0, below = 0;
           double sum_f = 0, sum_d = 0;
           for (std::size_t v = 0; v < f.size(); ++v) {

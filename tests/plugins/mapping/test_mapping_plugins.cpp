@@ -50,15 +50,20 @@ double max_abs_difference(const ScalarField& a, const ScalarField& b) {
 }  // namespace
 
 TEST_CASE("the four mapping plugins are registered with documented schemas", "[mapping][plugins]") {
-  sfx::testing::CollectingRegistrar registrar;
-  sfx::testing::register_builtin_plugins(registrar);
+  const sfx::testing::CollectingRegistrar& registrar = sfx::testing::builtin_plugins();
   for (const char* name : kMappings) {
     const PluginDescriptor* d = registrar.find(name);
     REQUIRE(d != nullptr);
     CHECK(d->kind() == PluginKind::mapping);
-    // Bumped when the values change (cache keys hold the version): f3 1.0.1 turns rounding-level spreads into a constant.
-    CHECK(d->version == (std::string(name) == "integral-geodesic" || std::string(name) == "curvature-geodesic" ? "1.1.0" : "1.0.0"));
-    CHECK_THAT(d->doc, Catch::Contains("nvariances"));
+    // Bumped when the values change (cache keys hold the version): f3 1.1.0 turns rounding-level
+    // spreads into a constant.
+    const bool geodesic = std::string(name) == "integral-geodesic" || std::string(name) == "curvature-geodesic";
+    CHECK(d->version == (geodesic ? "1.1.0" : "1.0.0"));
+  }
+  for (const std::string& name : registrar.names(PluginKind::mapping)) {  // every mapping plugin
+    INFO(name);
+    const PluginDescriptor* d = registrar.find(PluginKind::mapping, name);
+    CHECK_THAT(d->doc, Catch::Contains("nvariance"));
     CHECK_FALSE(d->summary.empty());
     for (const ParamSpec& p : d->params) CHECK_FALSE(p.doc.empty());
   }

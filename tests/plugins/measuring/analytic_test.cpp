@@ -7,7 +7,7 @@
 #include <cmath>
 #include <map>
 
-#include <sfx/measures.hpp>
+#include <sfx/region_measures.hpp>
 #include <sfx/mesh_io.hpp>
 #include <sfx/skeleton.hpp>
 
@@ -32,11 +32,7 @@ std::map<std::size_t, NodeId> node_by_interval(const SkeletalGraph& g) {
   return out;
 }
 
-std::vector<std::string> all_measures() {
-  auto names = sfx::test::graph_only_measures();
-  for (const char* b : {"bbox-pair-1", "bbox-pair-2", "bbox-pair-3"}) names.push_back(b);
-  return names;
-}
+std::vector<std::string> all_measures() { return sfx::test::all_measures(); }
 
 // p -> (a p.x, b p.y, c p.z)
 TriangleMesh scaled_axes(TriangleMesh m, double a, double b, double c) {

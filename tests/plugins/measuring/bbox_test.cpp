@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include <sfx/measures.hpp>
+#include <sfx/region_measures.hpp>
 
 #include "measuring_support.hpp"
 

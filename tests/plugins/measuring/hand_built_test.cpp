@@ -2,11 +2,12 @@
 // (the arithmetic is in the comments).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include <sfx/error.hpp>
-#include <sfx/measures.hpp>
+#include <sfx/region_measures.hpp>
 #include <sfx/registry.hpp>
 
 #include "measuring_support.hpp"
@@ -245,13 +246,11 @@ TEST_CASE("malformed graphs are refused with a message naming the element", "[me
 }
 
 TEST_CASE("measuring plugin descriptors are complete", "[measuring][plugins]") {
-  for (const char* name :
-       {"area", "radius-min", "radius-max", "radius-avg", "boundary-up-length", "boundary-down-length",
-        "cone-up-area", "cone-down-area", "mapping-value"}) {
+  REQUIRE(sfx::test::all_measures().size() >= 12);  // the paper's eleven and mapping-value
+  for (const auto& name : sfx::test::all_measures()) {
     INFO(name);
     const auto* d = sfx::test::find_plugin(PluginKind::measuring, name);
     REQUIRE(d != nullptr);
-    CHECK(d->version == "1.0.0");
     CHECK_FALSE(d->summary.empty());
     CHECK(d->doc.find("nvarian") != std::string::npos);  // every doc states its invariances
     CHECK(d->params.empty());
@@ -284,12 +283,22 @@ TEST_CASE("geometric measures move with the graph: isometries keep them, scaling
     for (auto& x : v) x *= factor;
     return v;
   };
-  for (const char* name : {"radius-min", "radius-max", "radius-avg", "boundary-up-length",
-                           "boundary-down-length"}) {
+  // Which power of s each graph-only measure scales with; a new one must say here.
+  const std::vector<std::string> lengths = {"radius-min", "radius-max", "radius-avg", "boundary-up-length",
+                                            "boundary-down-length"};
+  const std::vector<std::string> areas = {"cone-up-area", "cone-down-area", "area"};
+  std::vector<std::string> covered = lengths;
+  covered.insert(covered.end(), areas.begin(), areas.end());
+  covered.push_back("mapping-value");
+  std::sort(covered.begin(), covered.end());
+  std::vector<std::string> all = sfx::test::graph_only_measures();
+  std::sort(all.begin(), all.end());
+  CHECK(covered == all);
+  for (const auto& name : lengths) {
     INFO(name);
     require_values(measure(name, h), scaled(measure(name, g), s));
   }
-  for (const char* name : {"cone-up-area", "cone-down-area", "area"}) {
+  for (const auto& name : areas) {
     INFO(name);
     require_values(measure(name, h), scaled(measure(name, g), s * s));
   }

@@ -1,45 +1,22 @@
-// Helpers for the measuring-function tests: the built-in plugins collected through a Registrar,
-// and evaluation of one plugin (by name) on a graph.
+// Helpers for the measuring-function tests: the built-in measuring plugins by name (from the
+// collected registration, support/builtin_plugins.hpp) and evaluation of one plugin on a graph.
 #pragma once
 
-#include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <sfx/plugin.hpp>
 
-namespace sfx::testing {
-void register_builtin_plugins(sfx::Registrar& registrar);
-}  // namespace sfx::testing
+#include "support/builtin_plugins.hpp"
 
 namespace sfx::test {
 
-class CollectingRegistrar : public Registrar {
- public:
-  void add(PluginDescriptor descriptor) override { descriptors.push_back(std::move(descriptor)); }
-  std::vector<PluginDescriptor> descriptors;
-};
-
-inline const std::vector<PluginDescriptor>& builtin_plugins() {
-  static const std::vector<PluginDescriptor> all = [] {
-    CollectingRegistrar r;
-    sfx::testing::register_builtin_plugins(r);
-    return r.descriptors;
-  }();
-  return all;
-}
-
 inline const PluginDescriptor* find_plugin(PluginKind kind, const std::string& name) {
-  for (const auto& d : builtin_plugins())
-    if (d.kind() == kind && d.name == name) return &d;
-  return nullptr;
+  return sfx::testing::builtin_plugins().find(kind, name);
 }
 
 inline std::unique_ptr<MeasuringFunction> make_measure(const std::string& name) {
-  const auto* d = find_plugin(PluginKind::measuring, name);
-  if (!d) throw std::runtime_error("measuring plugin '" + name + "' is not among the built-in plugins");
-  return std::get<MeasuringFactory>(d->factory)(default_params(d->params));
+  return sfx::testing::builtin_plugins().make<MeasuringFunction>(name);
 }
 
 inline std::vector<double> measure(const std::string& name, const SkeletalGraph& graph,
@@ -47,11 +24,20 @@ inline std::vector<double> measure(const std::string& name, const SkeletalGraph&
   return make_measure(name)->evaluate(SizeGraphInput{mesh, f, graph});
 }
 
-// The paper's measuring functions plus mapping-value; the bbox-pair-* ones need a mesh.
+// Every built-in measuring plugin.
+inline const std::vector<std::string>& all_measures() {
+  static const std::vector<std::string> names = sfx::testing::builtin_plugins().names(PluginKind::measuring);
+  return names;
+}
+
+// Those that read the graph only: all but the bbox-pair-* ones, which need the mesh's box.
 inline const std::vector<std::string>& graph_only_measures() {
-  static const std::vector<std::string> names = {
-      "area",         "radius-min",     "radius-max",   "radius-avg",   "boundary-up-length",
-      "boundary-down-length", "cone-up-area", "cone-down-area", "mapping-value"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& n : all_measures())
+      if (n.rfind("bbox-pair-", 0) != 0) out.push_back(n);
+    return out;
+  }();
   return names;
 }
 

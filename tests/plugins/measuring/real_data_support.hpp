@@ -7,9 +7,9 @@
 #include <cmath>
 #include <string>
 
-#include <sfx/measures.hpp>
 #include <sfx/mesh_context.hpp>
 #include <sfx/mesh_io.hpp>
+#include <sfx/region_measures.hpp>
 #include <sfx/skeleton.hpp>
 
 #include "measuring_support.hpp"
@@ -25,11 +25,9 @@ inline void check_measures_on_mesh(const TriangleMesh& mesh) {
   const auto f = sfx::testing::distance_field(mesh, sfx::testing::area_barycenter(mesh));
   const auto g = build_skeletal_graph(mesh, f);
   std::map<std::string, std::vector<double>> v;
-  for (const auto& name : graph_only_measures()) v[name] = measure(name, g, mesh, f);
-  // One context for the three, as the pipeline does: CGAL's oriented bounding box once per mesh.
+  // One context for all, as the pipeline does: CGAL's oriented bounding box once per mesh.
   const LazyMeshContext context(mesh);
-  for (const char* name : {"bbox-pair-1", "bbox-pair-2", "bbox-pair-3"})
-    v[name] = make_measure(name)->evaluate(SizeGraphInput{mesh, f, g, &context});
+  for (const auto& name : all_measures()) v[name] = make_measure(name)->evaluate(SizeGraphInput{mesh, f, g, &context});
   for (const auto& [name, values] : v) {
     INFO(name);
     REQUIRE(values.size() == g.node_count());

@@ -42,10 +42,8 @@ SkeletalGraph chain_graph() {
 }  // namespace
 
 TEST_CASE("shared measuring plugins load and agree with the static ones", "[measuring][plugins]") {
-  const std::vector<std::string> names = {"area", "radius-min", "radius-max", "radius-avg",
-                                          "boundary-up-length", "boundary-down-length", "cone-up-area",
-                                          "cone-down-area", "mapping-value", "bbox-pair-1", "bbox-pair-2",
-                                          "bbox-pair-3"};
+  const std::vector<std::string>& names = sfx::test::all_measures();
+  REQUIRE_FALSE(names.empty());
   const auto g = chain_graph();
   TriangleMesh mesh;  // only its vertices matter (bounding box)
   mesh.vertices = {{-1, -2, -2}, {1, -2, -2}, {-1, 2, -2}, {-1, -2, 2}, {1, 2, 2}, {1, 2, -2}};

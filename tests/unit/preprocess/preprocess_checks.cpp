@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <limits>
-#include <sfx/measures.hpp>
 #include <sfx/persistence.hpp>
 #include <sfx/skeleton.hpp>
 
@@ -30,7 +29,9 @@ Params params(std::initializer_list<std::pair<const char*, ParamValue>> values) 
 SizeFunction barycenter_size_function(const TriangleMesh& mesh) {
   const ScalarField f = distance_field(mesh, area_barycenter(mesh));
   const SkeletalGraph graph = build_skeletal_graph(mesh, f);
-  return size_function(graph, mapping_values(graph));
+  std::vector<double> f_means;  // the measuring function mapping-value
+  for (const Region& r : graph.nodes) f_means.push_back(r.f_mean);
+  return size_function(graph, f_means);
 }
 
 double directed_hausdorff(const std::vector<Vec3>& a, const std::vector<Vec3>& b, std::size_t stride) {

@@ -268,6 +268,8 @@ TEST_CASE("the built-in plugin files load and match the statically linked plugin
     CHECK(a.params.size() == b.params.size());
     // Each plugin's file is named after it, in the plugin folder.
     CHECK(shared.plugins()[i]->library_path == std::string(SFX_PLUGIN_BUILD_DIR) + "/" + a.name + ".so");
+    // One plugin per built-in library, whose version is stated once (SFX_PLUGIN_LIBRARY's).
+    CHECK(a.version == shared.plugins()[i]->library_version);
   }
 }
 

@@ -1,3 +1,0 @@
-target_sources(sfx PRIVATE
-  measures.cpp
-  measures_bbox.cpp)
