@@ -2,6 +2,8 @@
 #
 # Builds one sfx plugin library as a MODULE named NAME (kebab-case, the plugin's folder name).
 # Its source must define the entry with SFX_PLUGIN_LIBRARY(<NAME with '-' -> '_'>, "version").
+# LIBRARIES: what the plugin links besides sfx (privately), e.g. Eigen3::Eigen or Spectra::Spectra
+# after their find_package(); the target is sfx-plugin-NAME. Documented in sdk/README.md.
 # Used by every in-tree plugin and, after find_package(sfx), by plugins built out of tree.
 # In-tree, the same objects also go into the static plugin bundle used by the tests.
 function(sfx_add_plugin name)
