@@ -10,6 +10,8 @@
 #include <string>
 
 #include <sfx/error.hpp>
+#include <sfx/geodesic.hpp>
+#include <sfx/geodesic_solver.hpp>
 #include <sfx/mesh_context.hpp>
 #include <sfx/plugin.hpp>
 
@@ -231,4 +233,27 @@ TEST_CASE("a mapping plugin that does not use the context gives the same field t
     const auto f = make_builtin_mapping(name);
     CHECK(f->evaluate_in(mesh, context).values == f->evaluate(mesh).values);
   }
+}
+
+TEST_CASE("the SDK's geodesic solver is the framework's, one per mesh and method in a context",
+          "[mapping][geodesic]") {
+  const TriangleMesh mesh = sfx::testing::renormalize(sfx::testing::deformed(sfx::testing::icosphere(2)));
+  const std::vector<VertexId> sources = {0, 7};
+  const std::unique_ptr<MeshContext> context = make_mesh_context(mesh);
+  for (const std::string& name : geodesic_method_names()) {
+    INFO(name);
+    const GeodesicMethod method = parse_geodesic_method(name);
+    const std::unique_ptr<GeodesicSolver> solver = make_geodesic_solver(mesh, method);
+    CHECK(solver->method() == method);
+    CHECK(&solver->mesh() == &mesh);
+    const std::vector<double> expected = MeshGeodesicSolver(mesh, method).distances_from(sources);
+    CHECK(solver->distances_from(sources) == expected);
+    const auto shared = shared_geodesic_solver(*context, mesh, method);
+    CHECK(shared == shared_geodesic_solver(*context, mesh, method));
+    CHECK(shared->distances_from(sources) == expected);
+    CHECK(shared->distances_from(VertexId{7}) == MeshGeodesicSolver(mesh, method).distances_from(VertexId{7}));
+  }
+  CHECK(shared_geodesic_solver(*context, mesh, GeodesicMethod::heat) !=
+        shared_geodesic_solver(*context, mesh, GeodesicMethod::dijkstra));
+  CHECK_THROWS_AS(make_geodesic_solver(TriangleMesh{}, GeodesicMethod::heat), MeshError);
 }

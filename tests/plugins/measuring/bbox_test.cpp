@@ -58,8 +58,13 @@ TEST_CASE("bbox-pair-k are distances to the nearer centre of the k-th smallest f
   auto check_all = [&](const TriangleMesh& mesh, const SkeletalGraph& g) {
     for (int k = 1; k <= 3; ++k) {
       INFO("bbox-pair-" << k);
-      const auto got = measure("bbox-pair-" + std::to_string(k), g, mesh);
+      const std::string name = "bbox-pair-" + std::to_string(k);
+      const auto got = measure(name, g, mesh);
       REQUIRE(got.size() == embed.size());
+      // The box the framework shares through the mesh's context is the one computed without it.
+      const ScalarField f;
+      const auto context = make_mesh_context(mesh);
+      CHECK(sfx::test::make_measure(name)->evaluate(SizeGraphInput{mesh, f, g, context.get()}) == got);
       for (std::size_t i = 0; i < got.size(); ++i) {
         INFO("node " << i);
         CHECK(got[i] == Approx(want[k - 1][i]).margin(1e-6));
