@@ -9,9 +9,7 @@
 #include <sfx/plugin.hpp>
 #include <sfx/registry.hpp>
 
-namespace sfx::testing {
-void register_builtin_plugins(sfx::Registrar& registrar);
-}
+#include "support/builtin_plugins.hpp"
 
 namespace {
 
