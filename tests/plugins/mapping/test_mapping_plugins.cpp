@@ -10,6 +10,8 @@
 #include <string>
 
 #include <sfx/error.hpp>
+#include <sfx/geodesic.hpp>
+#include <sfx/geodesic_solver.hpp>
 #include <sfx/mesh_context.hpp>
 #include <sfx/plugin.hpp>
 
@@ -50,15 +52,20 @@ double max_abs_difference(const ScalarField& a, const ScalarField& b) {
 }  // namespace
 
 TEST_CASE("the four mapping plugins are registered with documented schemas", "[mapping][plugins]") {
-  sfx::testing::CollectingRegistrar registrar;
-  sfx::testing::register_builtin_plugins(registrar);
+  const sfx::testing::CollectingRegistrar& registrar = sfx::testing::builtin_plugins();
   for (const char* name : kMappings) {
     const PluginDescriptor* d = registrar.find(name);
     REQUIRE(d != nullptr);
     CHECK(d->kind() == PluginKind::mapping);
-    // Bumped when the values change (cache keys hold the version): f3 1.0.1 turns rounding-level spreads into a constant.
-    CHECK(d->version == (std::string(name) == "integral-geodesic" || std::string(name) == "curvature-geodesic" ? "1.1.0" : "1.0.0"));
-    CHECK_THAT(d->doc, Catch::Contains("nvariances"));
+    // Bumped when the values change (cache keys hold the version): f3 1.1.0 turns rounding-level
+    // spreads into a constant.
+    const bool geodesic = std::string(name) == "integral-geodesic" || std::string(name) == "curvature-geodesic";
+    CHECK(d->version == (geodesic ? "1.1.0" : "1.0.0"));
+  }
+  for (const std::string& name : registrar.names(PluginKind::mapping)) {  // every mapping plugin
+    INFO(name);
+    const PluginDescriptor* d = registrar.find(PluginKind::mapping, name);
+    CHECK_THAT(d->doc, Catch::Contains("nvariance"));
     CHECK_FALSE(d->summary.empty());
     for (const ParamSpec& p : d->params) CHECK_FALSE(p.doc.empty());
   }
@@ -226,4 +233,27 @@ TEST_CASE("a mapping plugin that does not use the context gives the same field t
     const auto f = make_builtin_mapping(name);
     CHECK(f->evaluate_in(mesh, context).values == f->evaluate(mesh).values);
   }
+}
+
+TEST_CASE("the SDK's geodesic solver is the framework's, one per mesh and method in a context",
+          "[mapping][geodesic]") {
+  const TriangleMesh mesh = sfx::testing::renormalize(sfx::testing::deformed(sfx::testing::icosphere(2)));
+  const std::vector<VertexId> sources = {0, 7};
+  const std::unique_ptr<MeshContext> context = make_mesh_context(mesh);
+  for (const std::string& name : geodesic_method_names()) {
+    INFO(name);
+    const GeodesicMethod method = parse_geodesic_method(name);
+    const std::unique_ptr<GeodesicSolver> solver = make_geodesic_solver(mesh, method);
+    CHECK(solver->method() == method);
+    CHECK(&solver->mesh() == &mesh);
+    const std::vector<double> expected = MeshGeodesicSolver(mesh, method).distances_from(sources);
+    CHECK(solver->distances_from(sources) == expected);
+    const auto shared = shared_geodesic_solver(*context, mesh, method);
+    CHECK(shared == shared_geodesic_solver(*context, mesh, method));
+    CHECK(shared->distances_from(sources) == expected);
+    CHECK(shared->distances_from(VertexId{7}) == MeshGeodesicSolver(mesh, method).distances_from(VertexId{7}));
+  }
+  CHECK(shared_geodesic_solver(*context, mesh, GeodesicMethod::heat) !=
+        shared_geodesic_solver(*context, mesh, GeodesicMethod::dijkstra));
+  CHECK_THROWS_AS(make_geodesic_solver(TriangleMesh{}, GeodesicMethod::heat), MeshError);
 }
