@@ -367,7 +367,8 @@ TEST_CASE("a sweep reports only its top_k on the test set", "[cli]") {
                                             "mappings: {f1: barycenter-distance}\n"
                                             "measurings: {a: area, r: radius-avg, m: radius-max}\n"
                                             "distances: {m: matching}\nsweep: {mappings: all, measurings: all, "
-                                            "distance: m, training: {per_class: 2}, top_k: 2, combine: {top_k: 2}}\noutput: {dir: " +
+                                            "distance: m, training: {per_class: 2}, top_k: 2}\n"
+                                            "fusion: {top2: {members: {top: 2}, weights: learned}}\noutput: {dir: " +
                                             dir.file("out") + "}\n");
   REQUIRE(run_sfx("run --quiet " + e).status == 0);
   std::ifstream in(dir.file("out") + "/results.json");
@@ -379,9 +380,14 @@ TEST_CASE("a sweep reports only its top_k on the test set", "[cli]") {
   CHECK(ranking[2]["test"].is_null());
   CHECK(ranking[2]["training"]["queries"] == 4);
   CHECK(results["sweep"]["held_out"] == true);  // 4 and 4: equal sizes, still a held-out split
-  // The combined descriptor's training scores (which chose its weights) are reported too.
-  CHECK(results["sweep"]["combined"]["training"]["queries"] == 4);
-  CHECK(results["sweep"]["combined"]["training_score"].is_number());
+  // The fused descriptor's training scores (which chose its weights) and test scores are reported.
+  REQUIRE(results["fusions"].size() == 1);
+  CHECK(results["fusions"][0]["id"] == "top2");
+  CHECK(results["fusions"][0]["members"].size() == 2);
+  CHECK(results["fusions"][0]["training"]["queries"] == 4);
+  CHECK(results["fusions"][0]["test"]["queries"] == 4);
+  CHECK(results["fusions"][0]["weights_chosen"].is_string());
+  CHECK_THAT(slurp(dir.file("out") + "/fusion.csv"), Contains("\ntop2,2,rank,"));
   const std::string csv_out = slurp(dir.file("out") + "/sweep.csv");
   CHECK_THAT(csv_out, Contains("\n3," + ranking[2]["descriptor"].get<std::string>() + ","));
   CHECK_THAT(csv_out, Contains(",,,,,,,\n"));
@@ -404,19 +410,19 @@ TEST_CASE("a sweep reports only its top_k on the test set", "[cli]") {
     models.insert(cells[1]);
   }
   CHECK(models.size() == 8);
-  REQUIRE(sums.size() == 3);
+  REQUIRE(sums.size() == 4);  // three descriptors and the fusion
   for (const auto& d : results["descriptors"]) {
     const auto& [sum, count] = sums[d["id"].get<std::string>()];
     CHECK(count == 8);
     CHECK(sum / count == Approx(d["metrics"]["pr_area"].get<double>()).epsilon(1e-5));
   }
-  // combine with a single ranked pair: said, not silently skipped.
+  // A fusion of the top 2 when the sweep ranks one: said, not silently skipped.
   std::string one = slurp(e);
   one.replace(one.find("measurings: {a: area, r: radius-avg, m: radius-max}"), 51, "measurings: {q: radius-min}");
   const std::string e1 = dir.write("one.yaml", one);
   const auto single = run_sfx("run " + e1);
   CHECK(single.status == 0);
-  CHECK_THAT(single.err, Contains("sweep.combine asks for the top 2 descriptors, but the sweep ranks only 1"));
+  CHECK_THAT(single.err, Contains("fusion 'top2' has 1 evaluated member(s); a fusion needs two or more"));
   // A new measuring function on the same mapping and models: the fields come from the cache, counted.
   CHECK(std::regex_search(single.err, std::regex("mapping fields: [1-8] cached, 0 computed")));
 }

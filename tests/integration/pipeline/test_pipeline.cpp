@@ -6,7 +6,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <sys/stat.h>
@@ -51,7 +53,8 @@ std::string experiment_text(const fs::path& dir, const std::string& samples = "8
          "mappings:\n  f1: barycenter-distance\n  f3: {plugin: integral-geodesic, params: {samples: " + samples + "}}\n"
          "measurings:\n  area: area\n  rmin: radius-min\n"
          "distances:\n  match: matching\n"
-         "sweep: {mappings: all, measurings: all, distance: match, training: {per_class: 2, seed: 3}, combine: {top_k: 2}}\n"
+         "sweep: {mappings: all, measurings: all, distance: match, training: {per_class: 2, seed: 3}}\n"
+         "fusion: {top2: {members: {top: 2}, normalize: mean, weights: learned}}\n"
          "output: {dir: " + (dir / "out").string() + ", report: false, binary_diagrams: compact}\n";
 }
 
@@ -64,7 +67,9 @@ std::string edited(std::string text, const std::string& from, const std::string&
 
 // experiment_text() with its sweep line replaced by `replacement` (e.g. a descriptors: list).
 std::string without_sweep(const fs::path& dir, const std::string& replacement) {
-  const std::string text = experiment_text(dir);
+  std::string text = experiment_text(dir);
+  const std::size_t fusion = text.find("fusion:");  // it fuses the sweep's top 2
+  text = edited(text, text.substr(fusion, text.find('\n', fusion) + 1 - fusion), "");
   const std::size_t sweep = text.find("sweep:");
   return edited(text, text.substr(sweep, text.find('\n', sweep) - sweep), replacement);
 }
@@ -114,8 +119,9 @@ TEST_CASE("a run writes every output, a rerun computes nothing, a changed parame
   CHECK(fs::exists(dir / "out" / "matrices" / "f3__rmin__match.txt"));
   CHECK(fs::exists(dir / "out" / "matrices" / "f3__rmin__match.bin"));
   CHECK(fs::exists(dir / "out" / "diagrams" / "f3__rmin__match" / "1.txt"));
-  REQUIRE(first.json["descriptors"].size() == 4);
+  REQUIRE(first.json["descriptors"].size() == 5);  // the sweep's four and the fusion of its top 2
   for (const auto& d : first.json["descriptors"]) {
+    if (d["kind"] == "fusion") continue;
     const double pr = d["metrics"]["pr_area"];
     CHECK(pr > 0.0);
     CHECK(pr <= 1.0);
@@ -511,4 +517,92 @@ TEST_CASE("a sweep whose test set would have no class of two models is refused b
   CHECK_THROWS_WITH(run(text, dir), Catch::Contains("exp.yaml:12:") &&
                                         Catch::Contains("the test set (3 models left after training) has no class with two models"));
   CHECK_FALSE(fs::exists(dir / "out" / "diagrams"));  // nothing was computed
+}
+
+namespace {
+
+std::string slurp_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// The fused matrix recomputed here from the members' matrices, independently of fusion.cpp:
+// rank = mean rank of each entry in its row (ties share it) over n - 1, symmetrised.
+std::vector<double> expected_rank_fusion(const std::vector<const sfx::DistanceMatrix*>& members) {
+  const std::size_t n = members.front()->count;
+  std::vector<double> sum(n * n, 0.0);
+  for (const auto* m : members) {
+    std::vector<double> r(n * n, 0.0);
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = 0; b < n; ++b) {
+        if (a == b) continue;
+        double below = 0, equal = 0;  // entries of row a (other than a itself) below / equal to d(a, b)
+        for (std::size_t c = 0; c < n; ++c)
+          if (c != a) below += (*m)(a, c) < (*m)(a, b), equal += (*m)(a, c) == (*m)(a, b);
+        r[a * n + b] = (below + (equal + 1) / 2) / static_cast<double>(n - 1);
+      }
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = 0; b < n; ++b)
+        if (a != b) sum[a * n + b] += 0.5 * (r[a * n + b] + r[b * n + a]) / static_cast<double>(members.size());
+  }
+  return sum;
+}
+
+}  // namespace
+
+TEST_CASE("fusion: a fused matrix is the mean of its members' symmetrised per-query ranks, evaluated like any descriptor",
+          "[pipeline][fusion]") {
+  const sfx::testing::TempDir dir_scratch("pipeline-fusion");
+  const fs::path dir = dir_scratch.path();
+  small_classes(dir);
+  const std::string text = edited(experiment_text(dir), "fusion: {top2: {members: {top: 2}, normalize: mean, weights: learned}}",
+                                  "fusion:\n  pair: {members: [f1/area/match, \"f3/*/match\"], normalize: rank}\n"
+                                  "  everything: {members: all, normalize: zscore, weights: learned}");
+  auto r = run(text, dir);
+  REQUIRE(r.result.exit_code == 0);
+  REQUIRE(r.result.fusions.size() == 2);
+  const auto& pair = r.result.fusions[0];
+  CHECK(pair.id == "pair");
+  CHECK(pair.members == std::vector<std::string>{"f1/area/match", "f3/area/match", "f3/rmin/match"});
+  CHECK(pair.weights == std::vector<double>(3, 1.0 / 3));
+  const auto& fused = descriptor(r.result, "pair");
+  std::vector<const sfx::DistanceMatrix*> members;
+  for (const auto& id : pair.members) {
+    members.push_back(&descriptor(r.result, id).matrix);
+    REQUIRE(descriptor(r.result, id).models == fused.models);  // every model has every member
+  }
+  const auto want = expected_rank_fusion(members);
+  REQUIRE(fused.matrix.values.size() == want.size());
+  for (std::size_t e = 0; e < want.size(); ++e) CHECK(fused.matrix.values[e] == Approx(want[e]).margin(1e-12));
+  // Evaluated like any descriptor: metrics.csv, queries.csv, the matrices, results.json's fusions.
+  CHECK(slurp_file((dir / "out" / "metrics.csv").string()).find("\npair,,,,12,") != std::string::npos);
+  CHECK(fs::exists(dir / "out" / "matrices" / "pair.bin"));
+  CHECK(fs::exists(dir / "out" / "fusion.csv"));
+  CHECK(!fs::exists(dir / "out" / "diagrams" / "pair"));
+  REQUIRE(r.json["fusions"].size() == 2);
+  CHECK(r.json["fusions"][1]["members"].size() == 4);
+  CHECK(r.json["fusions"][1]["test"]["queries"].get<int>() > 0);
+  double total = 0;
+  for (double w : r.result.fusions[1].weights) total += w;
+  CHECK(total == Approx(1.0));
+  // Changing only the fusion section recomputes no size function.
+  auto again = run(edited(text, "normalize: zscore", "normalize: mean"), dir);
+  CHECK(again.result.computed == 0);
+  CHECK(again.result.fusions[1].normalize == "mean");
+}
+
+TEST_CASE("sweep.distance takes a list: the ranking is over mapping x measuring x distance", "[pipeline][fusion]") {
+  const sfx::testing::TempDir dir_scratch("pipeline-sweep-distances");
+  const fs::path dir = dir_scratch.path();
+  small_classes(dir);
+  std::string text = edited(experiment_text(dir), "distances:\n  match: matching\n",
+                            "distances:\n  match: matching\n  w1: {plugin: wasserstein, params: {p: 1}}\n");
+  text = edited(text, "distance: match,", "distance: [match, w1],");
+  auto r = run(text, dir);
+  REQUIRE(r.result.exit_code == 0);
+  CHECK(r.result.sweep.ranking.size() == 8);
+  std::set<std::string> distances;
+  for (const auto& e : r.result.sweep.ranking) distances.insert(e.descriptor.substr(e.descriptor.rfind('/') + 1));
+  CHECK(distances == std::set<std::string>{"match", "w1"});
+  CHECK(r.result.computed == 12 * 4);  // size functions do not depend on the distance: computed once
 }

@@ -115,7 +115,7 @@ TEST_CASE("report: header, tables and failures are escaped HTML with the run's f
   CHECK(html.find("<td>extra/broken.off</td><td>load</td>") != std::string::npos);
   CHECK(html.find("face 12 refers to vertex 99 of 40") != std::string::npos);
   CHECK(html.find("<td>measuring</td><td>rmin (radius-min) on f2</td>") != std::string::npos);
-  // Sweep ranking in the order of the results, the first row marked, the combined row spelled out.
+  // Sweep ranking in the order of the results, the first row marked, the fusion's row spelled out.
   std::size_t last = 0;
   for (const auto& e : s.results.at("sweep").at("ranking")) {
     const std::string row = "</td><td>" + e.at("descriptor").get<std::string>() + "</td>";
@@ -126,8 +126,8 @@ TEST_CASE("report: header, tables and failures are escaped HTML with the run's f
   }
   const std::string selected = s.results.at("sweep").at("selected");
   CHECK(html.find("<tr class=\"selected\"><td class=\"num\">1</td><td>" + selected + "</td>") != std::string::npos);
-  CHECK(html.find("combined: 0.60 × " + s.run.sweep.combined_of[0] + " + 0.40 × " + s.run.sweep.combined_of[1]) !=
-        std::string::npos);
+  CHECK(html.find("<td>fusion combined: 2 members, mean normalised, weights score^2 (training pr_area +0.05 ± 0.01 "
+                  "per query over equal weights)</td>") != std::string::npos);
   // Metrics table: one row per descriptor with its PR area to 3 decimals.
   for (const auto& d : s.results.at("descriptors")) {
     const std::string id = d.at("id");
@@ -162,12 +162,13 @@ TEST_CASE("report: precision-recall, recall and rank charts carry the results' n
       CHECK(got.at(d.at("id")) == pairs(d.at("metrics").at("pr_curve")));
     for (const auto& v : values) CHECK(v.at("highlight").get<bool>() == (v.at("descriptor") == selected));
   }
-  SECTION("test-set PR curves: the ranking plus the combined descriptor, both highlighted") {
+  const ojson& fused = s.results.at("fusions").at(0);
+  SECTION("test-set PR curves: the ranking plus the fused descriptor, both highlighted") {
     const ojson& values = charts.at("chart-pr-test").at("spec").at("data").at("values");
     const auto got = series_points(values, "recall", "precision");
     REQUIRE(got.size() == sweep.at("ranking").size() + 1);
     for (const auto& e : sweep.at("ranking")) CHECK(got.at(e.at("descriptor")) == pairs(e.at("test").at("pr_curve")));
-    CHECK(got.at("combined") == pairs(sweep.at("combined").at("test").at("pr_curve")));
+    CHECK(got.at("combined") == pairs(fused.at("test").at("pr_curve")));
     for (const auto& v : values)
       CHECK(v.at("highlight").get<bool>() == (v.at("descriptor") == selected || v.at("descriptor") == "combined"));
   }
@@ -176,7 +177,7 @@ TEST_CASE("report: precision-recall, recall and rank charts carry the results' n
     std::map<std::string, std::vector<std::pair<double, double>>> got = series_points(values, "N", "recall");
     std::vector<std::pair<std::string, const ojson*>> want;
     for (const auto& e : sweep.at("ranking")) want.push_back({e.at("descriptor"), &e.at("test")});
-    want.push_back({"combined", &sweep.at("combined").at("test")});
+    want.push_back({"combined", &fused.at("test")});
     REQUIRE(got.size() == want.size());
     for (const auto& [label, scores] : want) {
       std::vector<std::pair<double, double>> expect;
@@ -192,7 +193,7 @@ TEST_CASE("report: precision-recall, recall and rank charts carry the results' n
       std::map<std::string, double> got;
       for (const auto& v : charts.at(chart).at("spec").at("data").at("values")) got[v.at("descriptor")] = v.at("value");
       for (const auto& e : sweep.at("ranking")) CHECK(got.at(e.at("descriptor")) == e.at("test").at(key).get<double>());
-      CHECK(got.at("combined") == sweep.at("combined").at("test").at(key).get<double>());
+      CHECK(got.at("combined") == fused.at("test").at(key).get<double>());
     }
   }
   SECTION("per-class PR curves of the selected descriptor") {

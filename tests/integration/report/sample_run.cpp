@@ -125,18 +125,27 @@ SampleRun make_sample_run(bool sweep, std::size_t per_class) {
                      [&](const SweepEntry& a, const SweepEntry& b) {
                        return metric_named(sw.criterion).better(a.training_score, b.training_score);
                      });
-    sw.combined_of = {sw.ranking[0].descriptor, sw.ranking[1].descriptor};
-    sw.combined_weights = {0.6, 0.4};
+    // A fusion of the first two, 0.6/0.4, as the fusion stage reports one.
+    FusionResult f;
+    f.id = "combined";
+    f.members = {sw.ranking[0].descriptor, sw.ranking[1].descriptor};
+    f.weights = {0.6, 0.4};
+    f.normalize = "mean";
+    f.weighting = "learned";
+    f.weights_chosen = "score^2 (training pr_area +0.05 ± 0.01 per query over equal weights)";
     const auto find = [&](const std::string& id) {
       return std::find_if(r.descriptors.begin(), r.descriptors.end(),
                           [&](const DescriptorResult& d) { return d.descriptor.id() == id; });
     };
-    const DistanceMatrix& m0 = find(sw.combined_of[0])->matrix;
-    const DistanceMatrix& m1 = find(sw.combined_of[1])->matrix;
-    sw.combined_matrix.count = m0.count;
-    for (std::size_t e = 0; e < m0.values.size(); ++e)
-      sw.combined_matrix.values.push_back(0.6 * m0.values[e] + 0.4 * m1.values[e]);
-    sw.combined_test = evaluate_on(sw.combined_matrix, labels, test_pos, ranks);
+    const DistanceMatrix& m0 = find(f.members[0])->matrix;
+    const DistanceMatrix& m1 = find(f.members[1])->matrix;
+    DistanceMatrix mixed;
+    mixed.count = m0.count;
+    for (std::size_t e = 0; e < m0.values.size(); ++e) mixed.values.push_back(0.6 * m0.values[e] + 0.4 * m1.values[e]);
+    f.tested = true;
+    f.training = evaluate_on(mixed, labels, train_pos, ranks);
+    f.test = evaluate_on(mixed, labels, test_pos, ranks);
+    r.fusions.push_back(f);
   }
   s.results = detail::results_json(ex, r, {});
   return s;

@@ -4,6 +4,7 @@
 #include <sfx/dataset.hpp>
 #include <sfx/experiment.hpp>
 #include <sfx/registry.hpp>
+#include <sfx/text.hpp>
 
 #include "support/temp_dir.hpp"
 
@@ -361,11 +362,52 @@ TEST_CASE("the cache section takes booleans and refuses unknown keys", "[config]
   CHECK_THAT(msg, Contains("/tmp/exp.yaml:17:9: unknown key 'graphs' in cache"));
 }
 
-TEST_CASE("sweep.distance must name exactly one instance (found while fuzzing the loader)", "[config]") {
+TEST_CASE("sweep.distance names one distance or a list of them (an empty list was found while fuzzing the loader)",
+          "[config]") {
   // An empty list used to escape as std::out_of_range from vector::at, with no file or line.
   const std::string sweep = "sweep: {mappings: all, measurings: all, distance: []}\n";
   CHECK_THAT(error_of(std::string(kGood) + sweep, false),
-             Contains("/tmp/exp.yaml:") && Contains("sweep.distance must name one distance instance, found 0"));
+             Contains("/tmp/exp.yaml:") && Contains("sweep.distance selects no distance instance"));
+  CHECK_THAT(error_of(std::string(kGood) + "sweep: {mappings: all, measurings: all, distance: [match, match]}\n", false),
+             Contains("sweep.distance lists 'match' twice"));
+  const std::string two = replace(kGood, "  match: match-test\n", "  match: match-test\n  other: match-test\n");
+  const auto ex = sfx::parse_experiment_text(two + "sweep: {mappings: [f1], measurings: all, distance: [match, other]}\n",
+                                             "/tmp/exp.yaml");
+  CHECK(ex.sweep.distances == std::vector<std::string>{"match", "other"});
+  int f1_descriptors = 0;
+  for (const auto& d : ex.descriptors) f1_descriptors += d.mapping == "f1";
+  CHECK(f1_descriptors == 2);  // f1/area/match and f1/area/other
+}
+
+TEST_CASE("fusion: every mistake is refused where it is written", "[config][fusion]") {
+  const std::string sweep = "sweep: {mappings: all, measurings: all, distance: match, training: {per_class: 2}}\n";
+  CHECK_THAT(error_of(std::string(kGood) + sweep + "fusion: {f: {normalize: ranks}}\n", false),
+             Contains("exp.yaml:18:") && Contains("fusion.f.normalize must be rank") && Contains("did you mean 'rank'"));
+  CHECK_THAT(error_of(std::string(kGood) + sweep + "fusion: {f: {weights: learnt}}\n", false),
+             Contains("fusion.f.weights must be equal or learned") && Contains("did you mean 'learned'"));
+  CHECK_THAT(error_of(std::string(kGood) + "fusion: {f: {weights: learned}}\n", false),
+             Contains("learned needs the sweep's training set"));
+  CHECK_THAT(error_of(std::string(kGood) + "fusion: {f: {members: {top: 3}}}\n", false),
+             Contains("needs a 'sweep:' section"));
+  CHECK_THAT(error_of(std::string(kGood) + "fusion: {f: {members: [f9/*]}}\n", false),
+             Contains("fusion.f.members: no descriptor matches 'f9/*'"));
+  CHECK_THAT(error_of(std::string(kGood) + "fusion: {f: {members: all, mix: 2}}\n", false),
+             Contains("unknown key 'mix' in fusion.f"));
+  CHECK_THAT(error_of(std::string(kGood) + "fusion: {a/b: {}}\n", false), Contains("must be a plain name"));
+  // sweep.combine is gone: the message says what replaces it.
+  CHECK_THAT(error_of(std::string(kGood) + "sweep: {mappings: all, distance: match, combine: {top_k: 3}}\n", false),
+             Contains("sweep.combine was replaced by the 'fusion:' section") && Contains("members: {top: 3}"));
+  const auto ex = sfx::parse_experiment_text(
+      std::string(kGood) + sweep + "fusion:\n  a: {members: [\"f3/*\"], normalize: zscore}\n  b: {members: {top: 2}, weights: learned}\n  c:\n",
+      "/tmp/exp.yaml");
+  REQUIRE(ex.fusions.size() == 3);
+  CHECK(ex.fusions[0].members == sfx::FusionConfig::Members::list);
+  CHECK(ex.fusions[0].normalize == sfx::FusionConfig::Normalize::zscore);
+  CHECK(ex.fusions[1].members == sfx::FusionConfig::Members::top);
+  CHECK(ex.fusions[1].top == 2);
+  CHECK(ex.fusions[1].weights == sfx::FusionConfig::Weights::learned);
+  CHECK(ex.fusions[2].members == sfx::FusionConfig::Members::size_functions);  // the defaults
+  CHECK(ex.fusions[2].normalize == sfx::FusionConfig::Normalize::rank);
 }
 
 TEST_CASE("a sweep over an empty list and a generated dataset of one model per class are refused where written",
@@ -404,4 +446,17 @@ TEST_CASE("a generated dataset's class file defaults to the classes.csv it write
       replace(kGood, "  classes: classes.csv", "  generate: {per_class: 2}"), "/tmp/exp.yaml");
   CHECK(ex.dataset.classes == "/tmp/data/classes.csv");
   CHECK_THAT(error_of(replace(kGood, "  classes: classes.csv\n", ""), false), Contains("dataset needs 'classes: <file>'"));
+}
+
+TEST_CASE("glob_match: '*' stands for any run of characters, everything else for itself", "[config][fusion]") {
+  CHECK(sfx::glob_match("f3/*/w1", "f3/radius-min/w1"));
+  CHECK(sfx::glob_match("*", ""));
+  CHECK(sfx::glob_match("*/*", "a/b/c"));
+  CHECK(sfx::glob_match("f3/*", "f3/"));
+  CHECK_FALSE(sfx::glob_match("f3/*/w1", "f3/radius-min/w2"));
+  CHECK_FALSE(sfx::glob_match("f3", "f3/a"));
+  CHECK_FALSE(sfx::glob_match("a*b*c", "aXbY"));
+  CHECK(sfx::glob_match("a*b*c", "aXbYc"));
+  CHECK(sfx::did_you_mean("aera", {"area", "rmin"}) == "; did you mean 'area'?");
+  CHECK(sfx::did_you_mean("zzzz", {"area", "rmin"}).empty());
 }

@@ -28,11 +28,14 @@ descriptors:
 sweep:
   mappings: all
   measurings: [area, rmin]
-  distance: match
+  distance: [match, w2]
   training: {per_class: 4, seed: 1}
   criterion: pr_area
   top_k: 5
-  combine: {top_k: 3}
+fusion:
+  everything: {members: all, normalize: rank, weights: equal}
+  top3: {members: {top: 3}, normalize: zscore, weights: learned}
+  picked: {members: ["f3/*/match", f1/rmin/w2], normalize: mean}
 evaluation: {recall_at: [10, 20, 30]}
 output: {dir: results/demo, report: true, matrices: false, diagrams: true}
 limits: {max_models: 100000, max_descriptors: 1000, max_matrix_entries: 400000000}
