@@ -156,45 +156,50 @@ std::vector<Entry> read_cla(const std::string& file, const std::string& root) {
   return out;
 }
 
-}  // namespace
+// Where a dataset key was written, for messages: the key's own line, else the dataset block's.
+std::string at(const DatasetConfig& config, const SourceLocation& specific) {
+  const SourceLocation& w = specific.line ? specific : config.where;
+  return w.line ? " at " + w.str() : std::string();
+}
 
-Dataset load_dataset(const DatasetConfig& config) {
-  // Configuration mistakes (exit status 2), checked root first: a wrong root also moves the class file.
-  auto at = [&](const SourceLocation& specific) {
-    const SourceLocation& w = specific.line ? specific : config.where;
-    return w.line ? " at " + w.str() : std::string();
-  };
+// Configuration mistakes (exit status 2), checked root first: a wrong root also moves the class file.
+void check_dataset_paths(const DatasetConfig& config) {
   if (!fs::is_directory(config.root))
     throw ConfigError(config.root + ": dataset folder " + (fs::exists(config.root) ? "is a file" : "not found") +
-                      " (dataset.root" + at(config.root_where) + "); give the folder that holds the meshes");
+                      " (dataset.root" + at(config, config.root_where) + "); give the folder that holds the meshes");
   if (!fs::is_regular_file(config.classes))
     throw ConfigError(config.classes + ": class file " + (fs::is_directory(config.classes) ? "is a folder" : "not found") +
-                      " (dataset.classes" + at(config.classes_where) + ")");
-  const bool cla = fs::path(config.classes).extension() == ".cla";
-  std::vector<Entry> entries = cla ? read_cla(config.classes, config.root) : read_csv(config.classes, config.root);
-  if (entries.empty()) throw ConfigError(config.classes + ": lists no models");
+                      " (dataset.classes" + at(config, config.classes_where) + ")");
+}
 
-  auto listed = [](const std::vector<std::string>& v, const std::string& s) {
-    return std::find(v.begin(), v.end(), s) != v.end();
-  };
+bool listed(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+// The first 20 named classes, for a message about a class filter that names none of them.
+std::string some_classes(const std::map<std::string, int>& known) {
+  std::string classes;
+  std::size_t shown = 0;
+  for (const auto& k : known) {
+    if (k.first.empty()) continue;
+    if (++shown > 20) {
+      classes += ", ...";
+      break;
+    }
+    classes += (classes.empty() ? "" : ", ") + k.first;
+  }
+  return classes;
+}
+
+// Every class a filter names must exist, and no class may be both filtered and a distractor.
+void check_class_filters(const DatasetConfig& config, const std::vector<Entry>& entries) {
   std::map<std::string, int> known;
   for (const auto& e : entries) known.emplace(e.klass, 0);
   for (const auto* filter : {&config.include_classes, &config.exclude_classes, &config.distractor_classes})
     for (const auto& c : *filter)
-      if (!known.count(c)) {
-        std::string classes;
-        std::size_t shown = 0;
-        for (const auto& k : known) {
-          if (k.first.empty()) continue;
-          if (++shown > 20) {
-            classes += ", ...";
-            break;
-          }
-          classes += (classes.empty() ? "" : ", ") + k.first;
-        }
+      if (!known.count(c))
         throw ConfigError(config.classes + ": class filter names '" + c + "', which no model of the class file has (" +
-                          "its classes: " + classes + ")");
-      }
+                          "its classes: " + some_classes(known) + ")");
 
   // A class both kept (or dropped) and turned into distractors is a contradiction: distractors won
   // silently, and the class's queries were gone.
@@ -204,12 +209,11 @@ Dataset load_dataset(const DatasetConfig& config) {
         throw ConfigError(config.classes + ": class '" + c + "' is in dataset.distractors.classes and also in dataset." +
                           (filter == &config.include_classes ? "include_classes" : "exclude_classes") +
                           "; a class is either queried, left out, or used as distractors: name it in one list");
+}
 
-  Dataset ds;
-  ds.root = config.root;
-  std::map<std::string, std::size_t> per_class;
-  // One mesh must not enter twice under two spellings (cup/1.off, ./cup/1.off, a link to it): it
-  // would find itself at distance 0 and inflate its class's scores.
+// One mesh must not enter twice under two spellings (cup/1.off, ./cup/1.off, a link to it): it
+// would find itself at distance 0 and inflate its class's scores.
+void check_no_duplicates(const DatasetConfig& config, const std::vector<Entry>& entries) {
   std::map<std::string, const Entry*> seen_names, seen_files;
   auto line_of = [&](const Entry& e) { return e.line ? config.classes + ":" + std::to_string(e.line) : config.classes; };
   auto describe = [](const Entry& e) { return "'" + e.name + "' (" + (e.klass.empty() ? "no class" : "class '" + e.klass + "'") + ")"; };
@@ -223,17 +227,36 @@ Dataset load_dataset(const DatasetConfig& config) {
     if (auto [it, fresh] = seen_files.emplace(file.string(), &e); !fresh)
       throw ConfigError(line_of(e) + ": model " + describe(e) + " is the same file as " + describe(*it->second) +
                       " at " + line_of(*it->second) + " (" + file.string() + "); keep one line per mesh");
-    bool distractor = e.klass.empty();
-    if (!distractor && listed(config.distractor_classes, e.klass)) {
-      if (config.distractors_per_class && per_class["\x01" + e.klass] >= config.distractors_per_class) continue;
-      ++per_class["\x01" + e.klass];
-      distractor = true;
-    } else if (!distractor) {
-      if (!config.include_classes.empty() && !listed(config.include_classes, e.klass)) continue;
-      if (listed(config.exclude_classes, e.klass)) continue;
-      if (config.max_per_class && per_class[e.klass] >= config.max_per_class) continue;
-      ++per_class[e.klass];
-    }
+  }
+}
+
+// Whether an entry passes the class filters and per-class caps (counted in `per_class`), and if
+// so whether it is a distractor (no class, or a class turned into distractors).
+bool select_entry(const DatasetConfig& config, const Entry& e, std::map<std::string, std::size_t>& per_class,
+                  bool& distractor) {
+  distractor = e.klass.empty();
+  if (distractor) return true;
+  if (listed(config.distractor_classes, e.klass)) {
+    if (config.distractors_per_class && per_class["\x01" + e.klass] >= config.distractors_per_class) return false;
+    ++per_class["\x01" + e.klass];
+    distractor = true;
+    return true;
+  }
+  if (!config.include_classes.empty() && !listed(config.include_classes, e.klass)) return false;
+  if (listed(config.exclude_classes, e.klass)) return false;
+  if (config.max_per_class && per_class[e.klass] >= config.max_per_class) return false;
+  ++per_class[e.klass];
+  return true;
+}
+
+// The selected models in class-file order; labels number the classes in order of first use.
+Dataset select_models(const DatasetConfig& config, const std::vector<Entry>& entries) {
+  Dataset ds;
+  ds.root = config.root;
+  std::map<std::string, std::size_t> per_class;
+  for (const auto& e : entries) {
+    bool distractor = false;
+    if (!select_entry(config, e, per_class, distractor)) continue;
     Model m{e.name, e.path, -1, distractor ? e.klass : std::string()};
     if (!distractor) {
       auto it = std::find(ds.class_names.begin(), ds.class_names.end(), e.klass);
@@ -245,6 +268,19 @@ Dataset load_dataset(const DatasetConfig& config) {
     }
     ds.models.push_back(std::move(m));
   }
+  return ds;
+}
+
+}  // namespace
+
+Dataset load_dataset(const DatasetConfig& config) {
+  check_dataset_paths(config);
+  const bool cla = fs::path(config.classes).extension() == ".cla";
+  std::vector<Entry> entries = cla ? read_cla(config.classes, config.root) : read_csv(config.classes, config.root);
+  if (entries.empty()) throw ConfigError(config.classes + ": lists no models");
+  check_class_filters(config, entries);
+  check_no_duplicates(config, entries);
+  Dataset ds = select_models(config, entries);
   if (ds.models.empty()) throw ConfigError(config.classes + ": no model is left after the class filters");
   return ds;
 }

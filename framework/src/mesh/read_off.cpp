@@ -56,23 +56,22 @@ void skip_optional_colour(TextScanner& in, const Name& element) {
             "(1, 3 or 4 values) may follow; the line is garbled or holds two elements");
 }
 
-}  // namespace
+// Which optional per-vertex values the header keyword announces.
+struct OffLayout {
+  bool st = false, colour = false, normals = false;
+  int values() const { return 3 + (normals ? 3 : 0) + (st ? 2 : 0); }  // numbers before any colour
+};
 
-PolygonSoup parse_off(std::string_view content, const std::string& source, const ReadLimits& limits) {
-  TextScanner in(content, source);
-  PolygonSoup soup;
-  soup.source = source;
-  if (!in.advance_to_content())
-    throw MeshError(source + ": the file is empty (expected an OFF header)");
-
+// The keyword line: [ST][C][N][4][n]OFF alone; the 4/n (homogeneous / n-dimensional) variants
+// are not meshes in 3D.
+OffLayout read_keyword(TextScanner& in) {
   const std::size_t header_line = in.line();
   const std::string_view keyword = in.token_on_line();
-  // [ST][C][N][4][n]OFF; the 4/n (homogeneous / n-dimensional) variants are not meshes in 3D.
   std::string_view k = keyword;
-  bool st = false, colour = false, normals = false;
-  if (k.substr(0, 2) == "ST") { st = true; k.remove_prefix(2); }
-  if (!k.empty() && k.front() == 'C') { colour = true; k.remove_prefix(1); }
-  if (!k.empty() && k.front() == 'N') { normals = true; k.remove_prefix(1); }
+  OffLayout layout;
+  if (k.substr(0, 2) == "ST") { layout.st = true; k.remove_prefix(2); }
+  if (!k.empty() && k.front() == 'C') { layout.colour = true; k.remove_prefix(1); }
+  if (!k.empty() && k.front() == 'N') { layout.normals = true; k.remove_prefix(1); }
   if (k != "OFF") {
     if (k == "4OFF" || k == "nOFF")
       in.fail_at(header_line, "the " + std::string(keyword) + " variant (homogeneous or n-dimensional "
@@ -86,7 +85,17 @@ PolygonSoup parse_off(std::string_view content, const std::string& source, const
     in.fail_at(header_line, "unexpected token " + quote(t) + " after " + std::string(keyword) +
                "; the counts belong on the next line");
   }
+  return layout;
+}
 
+struct OffCounts {
+  std::size_t line = 0;  // of the counts, quoted when the body does not match them
+  std::size_t vertices = 0, faces = 0;
+};
+
+// The counts line 'vertices faces [edges]', checked against the bytes that follow and the
+// limits before anything is reserved.
+OffCounts read_counts(TextScanner& in, const std::string& source, const ReadLimits& limits) {
   if (!in.advance_to_content())
     in.fail("the file ends after the header; expected the counts 'vertices faces edges'");
   const std::size_t counts_line = in.line();
@@ -113,15 +122,24 @@ PolygonSoup parse_off(std::string_view content, const std::string& source, const
   check_declared_count(n_vertices * 6 + n_faces * 4, 1, available, "bytes of vertices and faces", where);
   check_limit(n_vertices, limits, true, source, counts_line, "the header declares");
   check_limit(n_faces, limits, false, source, counts_line, "the header declares");
+  return {counts_line, n_vertices, n_faces};
+}
 
-  const int values = 3 + (normals ? 3 : 0) + (st ? 2 : 0);
-  soup.vertices.reserve(n_vertices);
-  soup.vertex_lines.reserve(n_vertices);
-  for (std::size_t i = 0; i < n_vertices; ++i) {
-    if (!in.advance_to_content())
-      in.fail("the file ends after " + std::to_string(i) + " of the " + std::to_string(n_vertices) +
-              " vertices declared on line " + std::to_string(counts_line) +
-              "; the file is truncated or the header count is wrong");
+// Moves to the next element; running out of lines means the header promised too many.
+void advance_to_element(TextScanner& in, std::size_t i, std::size_t declared, const char* what,
+                        std::size_t counts_line) {
+  if (!in.advance_to_content())
+    in.fail("the file ends after " + std::to_string(i) + " of the " + std::to_string(declared) + " " + what +
+            " declared on line " + std::to_string(counts_line) +
+            "; the file is truncated or the header count is wrong");
+}
+
+void read_vertices(TextScanner& in, const OffLayout& layout, const OffCounts& counts, PolygonSoup& soup) {
+  const int values = layout.values();
+  soup.vertices.reserve(counts.vertices);
+  soup.vertex_lines.reserve(counts.vertices);
+  for (std::size_t i = 0; i < counts.vertices; ++i) {
+    advance_to_element(in, i, counts.vertices, "vertices", counts.line);
     auto element = [i] { return "vertex " + std::to_string(i); };
     double v[8];
     for (int c = 0; c < values; ++c) {
@@ -133,16 +151,34 @@ PolygonSoup parse_off(std::string_view content, const std::string& source, const
     }
     soup.vertex_lines.push_back(in.line());
     soup.vertices.push_back({v[0], v[1], v[2]});
-    if (colour || in.line_has_more()) skip_optional_colour(in, element);
+    if (layout.colour || in.line_has_more()) skip_optional_colour(in, element);
   }
+}
 
-  soup.faces.reserve(n_faces);
-  soup.face_lines.reserve(n_faces);
-  for (std::size_t i = 0; i < n_faces; ++i) {
-    if (!in.advance_to_content())
-      in.fail("the file ends after " + std::to_string(i) + " of the " + std::to_string(n_faces) +
-              " faces declared on line " + std::to_string(counts_line) +
-              "; the file is truncated or the header count is wrong");
+// One vertex index of a face: a non-negative integer that fits 32 bits.
+template <class Name>
+VertexId read_index(TextScanner& in, const Name& element, std::uint64_t k, std::uint64_t c) {
+  const std::string_view it = in.token_on_line();
+  if (it.empty())
+    in.fail(element() + " declares " + std::to_string(k) + " vertices but only " + std::to_string(c) +
+            " indices follow on this line");
+  std::uint64_t idx = 0;
+  if (!parse_unsigned(it, idx)) {
+    std::int64_t negative = 0;
+    if (parse_signed(it, negative))
+      in.fail(element() + ": vertex index " + std::to_string(negative) +
+              " is negative; OFF indices are 0-based and refer to the vertex list");
+    in.fail(element() + ": vertex index " + quote(it) + " is not an integer");
+  }
+  if (idx > UINT32_MAX) in.fail(element() + ": vertex index " + std::to_string(idx) + " exceeds 2^32 - 1");
+  return static_cast<VertexId>(idx);
+}
+
+void read_faces(TextScanner& in, const OffCounts& counts, PolygonSoup& soup) {
+  soup.faces.reserve(counts.faces);
+  soup.face_lines.reserve(counts.faces);
+  for (std::size_t i = 0; i < counts.faces; ++i) {
+    advance_to_element(in, i, counts.faces, "faces", counts.line);
     auto element = [i] { return "face " + std::to_string(i); };
     const std::string_view t = in.token_on_line();
     std::uint64_t k = 0;
@@ -151,30 +187,29 @@ PolygonSoup parse_off(std::string_view content, const std::string& source, const
               (i == 0 ? " (is the vertex count in the header too small?)" : ""));
     std::vector<VertexId> face;
     face.reserve(k < 16 ? static_cast<std::size_t>(k) : 16);
-    for (std::uint64_t c = 0; c < k; ++c) {
-      const std::string_view it = in.token_on_line();
-      if (it.empty())
-        in.fail(element() + " declares " + std::to_string(k) + " vertices but only " + std::to_string(c) +
-                " indices follow on this line");
-      std::uint64_t idx = 0;
-      if (!parse_unsigned(it, idx)) {
-        std::int64_t negative = 0;
-        if (parse_signed(it, negative))
-          in.fail(element() + ": vertex index " + std::to_string(negative) +
-                  " is negative; OFF indices are 0-based and refer to the vertex list");
-        in.fail(element() + ": vertex index " + quote(it) + " is not an integer");
-      }
-      if (idx > UINT32_MAX) in.fail(element() + ": vertex index " + std::to_string(idx) + " exceeds 2^32 - 1");
-      face.push_back(static_cast<VertexId>(idx));
-    }
+    for (std::uint64_t c = 0; c < k; ++c) face.push_back(read_index(in, element, k, c));
     soup.face_lines.push_back(in.line());
     soup.faces.push_back(std::move(face));
     if (in.line_has_more()) skip_optional_colour(in, element);
   }
+}
 
+}  // namespace
+
+PolygonSoup parse_off(std::string_view content, const std::string& source, const ReadLimits& limits) {
+  TextScanner in(content, source);
+  PolygonSoup soup;
+  soup.source = source;
+  if (!in.advance_to_content())
+    throw MeshError(source + ": the file is empty (expected an OFF header)");
+  const OffLayout layout = read_keyword(in);
+  const OffCounts counts = read_counts(in, source, limits);
+  read_vertices(in, layout, counts, soup);
+  read_faces(in, counts, soup);
   if (in.advance_to_content())
-    in.fail("unexpected data " + quote(in.token_on_line()) + " after the last of the " + std::to_string(n_faces) +
-            " faces declared on line " + std::to_string(counts_line) + "; the header counts do not match the body");
+    in.fail("unexpected data " + quote(in.token_on_line()) + " after the last of the " +
+            std::to_string(counts.faces) + " faces declared on line " + std::to_string(counts.line) +
+            "; the header counts do not match the body");
   return soup;
 }
 

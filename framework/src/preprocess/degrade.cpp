@@ -71,68 +71,86 @@ Topology topology(const PolygonSoup& soup, const std::vector<char>& keep) {
   return {static_cast<std::size_t>(components), (2 * components - loops - chi) / 2};
 }
 
-void punch_holes(PolygonSoup& soup, const Params& params) {
-  const std::size_t n = soup.vertices.size();
-  const double diagonal = detail::bbox_diagonal(soup.vertices);
-  const auto count = static_cast<std::size_t>(params.get_int("count"));
-  const double r_min = params.get_real("min_radius") * diagonal, r_max = params.get_real("max_radius") * diagonal;
-  std::vector<std::vector<VertexId>> adjacent(n);
+// Each vertex's neighbours along face edges (with repeats: only reachability matters).
+std::vector<std::vector<VertexId>> vertex_neighbours(const PolygonSoup& soup) {
+  std::vector<std::vector<VertexId>> adjacent(soup.vertices.size());
   for (const auto& f : soup.faces)
     for (std::size_t i = 0; i < f.size(); ++i) {
       adjacent[f[i]].push_back(f[(i + 1) % f.size()]);
       adjacent[f[(i + 1) % f.size()]].push_back(f[i]);
     }
+  return adjacent;
+}
+
+// Marks the vertices within r of the centre reached through such vertices; `stack` is reused.
+void mark_disc(const PolygonSoup& soup, const std::vector<std::vector<VertexId>>& adjacent, VertexId centre,
+               double r, std::vector<char>& removed, std::vector<VertexId>& stack) {
+  const Vec3 c = soup.vertices[centre];
+  removed[centre] = 1;
+  stack.assign(1, centre);
+  while (!stack.empty()) {
+    const VertexId v = stack.back();
+    stack.pop_back();
+    for (VertexId w : adjacent[v])
+      if (!removed[w] && distance(soup.vertices[w], c) <= r) {
+        removed[w] = 1;
+        stack.push_back(w);
+      }
+  }
+}
+
+// `keep` without the faces touching removed vertices; then also without the faces of vertices
+// left with more than two boundary edges (separate fans: pinched), until none is.
+std::vector<char> without_touching_faces(const PolygonSoup& soup, const std::vector<char>& keep,
+                                         std::vector<char>& removed) {
+  const std::size_t n = soup.vertices.size();
+  std::vector<char> trial = keep;
+  for (;;) {
+    for (std::size_t f = 0; f < soup.faces.size(); ++f)
+      if (trial[f])
+        for (VertexId v : soup.faces[f])
+          if (removed[v]) trial[f] = 0;
+    std::unordered_map<std::uint64_t, int> uses;
+    for (std::size_t f = 0; f < soup.faces.size(); ++f)
+      if (trial[f])
+        for (std::size_t i = 0; i < soup.faces[f].size(); ++i)
+          ++uses[edge_key(soup.faces[f][i], soup.faces[f][(i + 1) % soup.faces[f].size()])];
+    std::vector<int> boundary_edges(n, 0);
+    for (const auto& [key, k] : uses)
+      if (k == 1) {
+        ++boundary_edges[key >> 32];
+        ++boundary_edges[key & 0xffffffffu];
+      }
+    bool changed = false;
+    for (std::size_t v = 0; v < n; ++v)
+      if (boundary_edges[v] > 2 && !removed[v]) {
+        removed[v] = 1;
+        changed = true;
+      }
+    if (!changed) return trial;
+  }
+}
+
+void punch_holes(PolygonSoup& soup, const Params& params) {
+  const std::size_t n = soup.vertices.size();
+  const double diagonal = detail::bbox_diagonal(soup.vertices);
+  const auto count = static_cast<std::size_t>(params.get_int("count"));
+  const double r_min = params.get_real("min_radius") * diagonal, r_max = params.get_real("max_radius") * diagonal;
+  const std::vector<std::vector<VertexId>> adjacent = vertex_neighbours(soup);
   Random random(seed_of(params));
   std::vector<char> keep(soup.faces.size(), 1);
   const Topology before = topology(soup, keep);
   std::vector<VertexId> stack;
   constexpr int kAttempts = 20;
+  // Radii grow evenly from min_radius to max_radius (one hole: max_radius).
   for (std::size_t h = 0; h < count; ++h) {
     const double r =
         count == 1 ? r_max : r_min + (r_max - r_min) * static_cast<double>(h) / static_cast<double>(count - 1);
+    // A centre whose disc would change the topology is retried elsewhere.
     for (int attempt = 0; attempt < kAttempts; ++attempt) {
-      // The vertices within r of the centre reached through such vertices.
       std::vector<char> removed(n, 0);
-      const auto centre = static_cast<VertexId>(random.below(n));
-      const Vec3 c = soup.vertices[centre];
-      removed[centre] = 1;
-      stack.assign(1, centre);
-      while (!stack.empty()) {
-        const VertexId v = stack.back();
-        stack.pop_back();
-        for (VertexId w : adjacent[v])
-          if (!removed[w] && distance(soup.vertices[w], c) <= r) {
-            removed[w] = 1;
-            stack.push_back(w);
-          }
-      }
-      // Remove the faces touching them; then also the faces of vertices left with more than two
-      // boundary edges (separate fans: pinched), until none is.
-      std::vector<char> trial = keep;
-      for (;;) {
-        for (std::size_t f = 0; f < soup.faces.size(); ++f)
-          if (trial[f])
-            for (VertexId v : soup.faces[f])
-              if (removed[v]) trial[f] = 0;
-        std::unordered_map<std::uint64_t, int> uses;
-        for (std::size_t f = 0; f < soup.faces.size(); ++f)
-          if (trial[f])
-            for (std::size_t i = 0; i < soup.faces[f].size(); ++i)
-              ++uses[edge_key(soup.faces[f][i], soup.faces[f][(i + 1) % soup.faces[f].size()])];
-        std::vector<int> boundary_edges(n, 0);
-        for (const auto& [key, k] : uses)
-          if (k == 1) {
-            ++boundary_edges[key >> 32];
-            ++boundary_edges[key & 0xffffffffu];
-          }
-        bool changed = false;
-        for (std::size_t v = 0; v < n; ++v)
-          if (boundary_edges[v] > 2 && !removed[v]) {
-            removed[v] = 1;
-            changed = true;
-          }
-        if (!changed) break;
-      }
+      mark_disc(soup, adjacent, static_cast<VertexId>(random.below(n)), r, removed, stack);
+      std::vector<char> trial = without_touching_faces(soup, keep, removed);
       if (trial != keep && topology(soup, trial) == before) {
         keep = std::move(trial);
         break;

@@ -100,25 +100,24 @@ bool reversed(const std::vector<VertexId>& before, const std::vector<VertexId>& 
   return after[(i + 1) % k] != before[1];
 }
 
-}  // namespace
-
-PolygonSoup orient_soup(PolygonSoup soup, const Params& params, StepReport& report) {
-  const std::string context = step_context(soup, "orient");
-  require_mesh_soup(soup, context);
-  const double diagonal = bbox_diagonal(soup.vertices);
-  // Below 1e-15 of the diagonal the grid cells would overflow 64-bit indices: exact merging.
-  const double relative = params.get_real("merge_tolerance");
-  const double tolerance = relative < 1e-15 ? 0.0 : relative * diagonal;
-
-  // 1. Merge near-coincident vertices.
+// 1. Replaces every vertex by its representative; returns how many vertices were merged away.
+std::size_t merge_vertices(PolygonSoup& soup, double tolerance) {
   const std::vector<VertexId> rep = merge_map(soup.vertices, tolerance);
   std::size_t merged = 0;
   for (std::size_t v = 0; v < rep.size(); ++v) merged += rep[v] != v;
   for (auto& f : soup.faces)
     for (VertexId& v : f) v = rep[v];
+  return merged;
+}
 
-  // 2. Degenerate and duplicate faces.
+struct FacesRemoved {
   std::size_t degenerate = 0, duplicates = 0;
+};
+
+// 2. Collapses repeated consecutive vertices, then drops faces that still repeat a vertex and
+// (with remove_duplicate_faces) faces over a vertex set already seen; face lines follow.
+FacesRemoved remove_bad_faces(PolygonSoup& soup, const Params& params) {
+  FacesRemoved removed;
   std::unordered_set<std::string> seen;
   std::vector<std::vector<VertexId>> faces;
   std::vector<std::size_t> lines;
@@ -133,12 +132,12 @@ PolygonSoup orient_soup(PolygonSoup soup, const Params& params, StepReport& repo
     key = face;
     std::sort(key.begin(), key.end());
     if (face.size() < 3 || std::adjacent_find(key.begin(), key.end()) != key.end()) {
-      ++degenerate;
+      ++removed.degenerate;
       continue;
     }
     if (params.get_bool("remove_duplicate_faces") &&
         !seen.emplace(reinterpret_cast<const char*>(key.data()), key.size() * sizeof(VertexId)).second) {
-      ++duplicates;
+      ++removed.duplicates;
       continue;
     }
     faces.push_back(std::move(face));
@@ -146,22 +145,27 @@ PolygonSoup orient_soup(PolygonSoup soup, const Params& params, StepReport& repo
   }
   soup.faces = std::move(faces);
   if (!soup.face_lines.empty()) soup.face_lines = std::move(lines);
-  const std::size_t unused = remove_unreferenced_vertices(soup);
-  if (soup.faces.empty())
-    throw MeshError(context + "no face is left after removing " + std::to_string(degenerate) +
-                    " degenerate faces (merge_tolerance " + format_param_value(params.get_real("merge_tolerance")) +
-                    " of the bounding-box diagonal; lower it)");
+  return removed;
+}
 
-  // 3. Consistent orientation.
-  const std::vector<std::vector<VertexId>> before = soup.faces;
+struct Orientation {
+  bool manifold = true;
+  std::size_t duplicated = 0;   // vertices CGAL added to separate non-manifold edges or vertices
+  std::vector<VertexId> origin;  // per vertex after orienting: the vertex it was copied from (or itself)
+};
+
+// 3. Orients each connected piece consistently (CGAL). Duplicated points are appended; each is
+// mapped back to its original (coordinates are unique after merging) and inherits its line.
+Orientation orient_pieces(PolygonSoup& soup) {
   const std::size_t n_before = soup.vertices.size();
   std::vector<Kernel::Point_3> points;
   points.reserve(soup.vertices.size());
   for (const Vec3& p : soup.vertices) points.emplace_back(p.x, p.y, p.z);
-  const bool manifold = CGAL::Polygon_mesh_processing::orient_polygon_soup(points, soup.faces);
-  // Duplicated points are appended; map each back to its original (coordinates are unique now).
-  std::vector<VertexId> origin(points.size());
-  std::iota(origin.begin(), origin.end(), VertexId(0));
+  Orientation o;
+  o.manifold = CGAL::Polygon_mesh_processing::orient_polygon_soup(points, soup.faces);
+  o.duplicated = points.size() - n_before;
+  o.origin.resize(points.size());
+  std::iota(o.origin.begin(), o.origin.end(), VertexId(0));
   if (points.size() > n_before) {
     std::unordered_map<Vec3, VertexId, PointHash> index;
     for (std::size_t v = 0; v < n_before; ++v) index.emplace(soup.vertices[v], static_cast<VertexId>(v));
@@ -169,60 +173,92 @@ PolygonSoup orient_soup(PolygonSoup soup, const Params& params, StepReport& repo
       const Vec3 p{points[v].x(), points[v].y(), points[v].z()};
       soup.vertices.push_back(p);
       const auto it = index.find(p);
-      origin[v] = it == index.end() ? static_cast<VertexId>(v) : it->second;
+      o.origin[v] = it == index.end() ? static_cast<VertexId>(v) : it->second;
     }
     if (!soup.vertex_lines.empty())
-      for (std::size_t v = n_before; v < points.size(); ++v) soup.vertex_lines.push_back(soup.vertex_lines[origin[v]]);
+      for (std::size_t v = n_before; v < points.size(); ++v)
+        soup.vertex_lines.push_back(soup.vertex_lines[o.origin[v]]);
     soup.normals.clear();
   }
+  return o;
+}
 
-  // 4. Outward: flip components whose signed volume about their centroid is negative.
-  std::size_t components_flipped = 0;
-  if (params.get_bool("outward")) {
-    UnionFind parts(soup.vertices.size());
-    for (const auto& f : soup.faces)
-      for (std::size_t i = 1; i < f.size(); ++i) parts.unite(f[0], f[i]);
-    std::map<std::size_t, std::vector<std::size_t>> members;  // root -> faces (ordered: deterministic)
-    for (std::size_t f = 0; f < soup.faces.size(); ++f) members[parts.find(soup.faces[f][0])].push_back(f);
-    for (const auto& [root, fs] : members) {
-      Vec3 c{0, 0, 0};
-      std::size_t n = 0;
-      for (std::size_t f : fs)
-        for (VertexId v : soup.faces[f]) {
-          c += soup.vertices[v];
-          ++n;
-        }
-      c = c / static_cast<double>(n);
-      double volume6 = 0;
-      for (std::size_t f : fs) {
-        const auto& face = soup.faces[f];
-        for (std::size_t i = 1; i + 1 < face.size(); ++i)  // fan: exact for planar polygons
-          volume6 += dot(soup.vertices[face[0]] - c, cross(soup.vertices[face[i]] - c, soup.vertices[face[i + 1]] - c));
+// 4. Flips the components whose signed volume about their centroid is negative; returns how many.
+std::size_t flip_inward_components(PolygonSoup& soup) {
+  std::size_t flipped = 0;
+  UnionFind parts(soup.vertices.size());
+  for (const auto& f : soup.faces)
+    for (std::size_t i = 1; i < f.size(); ++i) parts.unite(f[0], f[i]);
+  std::map<std::size_t, std::vector<std::size_t>> members;  // root -> faces (ordered: deterministic)
+  for (std::size_t f = 0; f < soup.faces.size(); ++f) members[parts.find(soup.faces[f][0])].push_back(f);
+  for (const auto& [root, fs] : members) {
+    Vec3 c{0, 0, 0};
+    std::size_t n = 0;
+    for (std::size_t f : fs)
+      for (VertexId v : soup.faces[f]) {
+        c += soup.vertices[v];
+        ++n;
       }
-      if (volume6 < 0) {
-        for (std::size_t f : fs) std::reverse(soup.faces[f].begin(), soup.faces[f].end());
-        ++components_flipped;
-      }
+    c = c / static_cast<double>(n);
+    double volume6 = 0;
+    for (std::size_t f : fs) {
+      const auto& face = soup.faces[f];
+      for (std::size_t i = 1; i + 1 < face.size(); ++i)  // fan: exact for planar polygons
+        volume6 += dot(soup.vertices[face[0]] - c, cross(soup.vertices[face[i]] - c, soup.vertices[face[i + 1]] - c));
+    }
+    if (volume6 < 0) {
+      for (std::size_t f : fs) std::reverse(soup.faces[f].begin(), soup.faces[f].end());
+      ++flipped;
     }
   }
+  return flipped;
+}
 
+// Faces whose final orientation (seen through the original vertices) differs from `before`.
+std::size_t count_reoriented(const std::vector<std::vector<VertexId>>& before,
+                             const std::vector<std::vector<VertexId>>& after, const std::vector<VertexId>& origin) {
   std::size_t reoriented = 0;
   std::vector<VertexId> mapped;
-  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
+  for (std::size_t f = 0; f < after.size(); ++f) {
     mapped.clear();
-    for (VertexId v : soup.faces[f]) mapped.push_back(origin[v]);
+    for (VertexId v : after[f]) mapped.push_back(origin[v]);
     reoriented += reversed(before[f], mapped);
   }
+  return reoriented;
+}
+
+}  // namespace
+
+PolygonSoup orient_soup(PolygonSoup soup, const Params& params, StepReport& report) {
+  const std::string context = step_context(soup, "orient");
+  require_mesh_soup(soup, context);
+  const double diagonal = bbox_diagonal(soup.vertices);
+  // Below 1e-15 of the diagonal the grid cells would overflow 64-bit indices: exact merging.
+  const double relative = params.get_real("merge_tolerance");
+  const double tolerance = relative < 1e-15 ? 0.0 : relative * diagonal;
+
+  const std::size_t merged = merge_vertices(soup, tolerance);
+  const FacesRemoved removed = remove_bad_faces(soup, params);
+  const std::size_t unused = remove_unreferenced_vertices(soup);
+  if (soup.faces.empty())
+    throw MeshError(context + "no face is left after removing " + std::to_string(removed.degenerate) +
+                    " degenerate faces (merge_tolerance " + format_param_value(params.get_real("merge_tolerance")) +
+                    " of the bounding-box diagonal; lower it)");
+
+  const std::vector<std::vector<VertexId>> before = soup.faces;
+  const Orientation orientation = orient_pieces(soup);
+  const std::size_t components_flipped = params.get_bool("outward") ? flip_inward_components(soup) : 0;
+  const std::size_t reoriented = count_reoriented(before, soup.faces, orientation.origin);
 
   report.changes["vertices_merged"] = static_cast<double>(merged);
-  report.changes["degenerate_faces_removed"] = static_cast<double>(degenerate);
-  report.changes["duplicate_faces_removed"] = static_cast<double>(duplicates);
+  report.changes["degenerate_faces_removed"] = static_cast<double>(removed.degenerate);
+  report.changes["duplicate_faces_removed"] = static_cast<double>(removed.duplicates);
   report.changes["unreferenced_vertices_removed"] = static_cast<double>(unused - merged);
-  report.changes["vertices_duplicated"] = static_cast<double>(points.size() - n_before);
+  report.changes["vertices_duplicated"] = static_cast<double>(orientation.duplicated);
   report.changes["faces_reoriented"] = static_cast<double>(reoriented);
   report.changes["components_flipped_outward"] = static_cast<double>(components_flipped);
-  if (!manifold)
-    report.notes.push_back(std::to_string(points.size() - n_before) +
+  if (!orientation.manifold)
+    report.notes.push_back(std::to_string(orientation.duplicated) +
                            " vertices duplicated to separate non-manifold edges or vertices (they become borders)");
   if (merged)
     report.notes.push_back(std::to_string(merged) + " vertices merged within " + format_param_value(tolerance) +
