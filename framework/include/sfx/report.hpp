@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include <sfx/pipeline.hpp>
+#include <sfx/results.hpp>
 
 namespace sfx {
 

@@ -187,6 +187,8 @@ class DescriptorStage {
     out_.reports.resize(n);
     out_.loaded.assign(n, 0);
     out_.content_hash.resize(n);
+    out_.pair_keys.resize(n);
+    out_.shape_keys.resize(n);
   }
 
   ItemResults run() {
@@ -242,6 +244,8 @@ class DescriptorStage {
       return;
     }
     make_keys(i, keys);
+    out_.pair_keys[i] = keys.pairs;
+    out_.shape_keys[i] = keys.shapes;
     std::vector<char> hit(plan_.pairs.size(), 0);
     bool refused = false;
     const bool all_cached = take_cached(i, keys, hit, refused);

@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <numeric>
+#include <optional>
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <sfx/cache.hpp>
 #include <sfx/distances.hpp>
 
 #include "stages.hpp"
@@ -75,29 +78,82 @@ DistanceMatrix feature_matrix(const std::vector<const std::vector<double>*>& fea
   return m;
 }
 
+// The strict upper triangle, as raw doubles: the matrices are symmetric with a zero diagonal.
+std::string encode_matrix(const DistanceMatrix& m) {
+  std::string out;
+  out.reserve(m.count * (m.count - (m.count ? 1 : 0)) / 2 * sizeof(double));
+  for (std::size_t a = 0; a < m.count; ++a)
+    out.append(reinterpret_cast<const char*>(&m.values[a * m.count + a + 1]), (m.count - a - 1) * sizeof(double));
+  return out;
+}
+
+std::optional<DistanceMatrix> decode_matrix(const std::string& bytes, std::size_t n) {
+  if (bytes.size() != n * (n - (n ? 1 : 0)) / 2 * sizeof(double)) return std::nullopt;
+  DistanceMatrix m;
+  m.count = n;
+  m.values.assign(n * n, 0.0);
+  std::size_t at = 0;
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b, at += sizeof(double)) {
+      double v;
+      std::memcpy(&v, bytes.data() + at, sizeof v);
+      m.values[a * n + b] = m.values[b * n + a] = v;
+    }
+  return m;
+}
+
+// The key of a descriptor's matrix: its distance (or shape descriptor) and, in order, the keys of
+// the size functions (or feature vectors) of its models.
+std::string matrix_key(const RunPlan& plan, const ItemResults& items, const Experiment& ex, std::size_t d,
+                       const DescriptorResult& res) {
+  std::vector<std::string> parts{"matrix/1"};
+  if (res.descriptor.is_size_function()) {
+    parts.push_back(plan.distance_keys[plan.distance_index(ex, res.descriptor.distance)]);
+    for (std::size_t i : res.models) parts.push_back(items.pair_keys[i][plan.pair_of_descriptor[d]]);
+  } else {
+    parts.push_back(plan.shape_keys[plan.shape_of_descriptor[d]]);
+    for (std::size_t i : res.models) parts.push_back(items.shape_keys[i][plan.shape_of_descriptor[d]]);
+  }
+  return cache_key(parts);
+}
+
 // The models and matrix of descriptor d.
 void fill_matrix(const Experiment& ex, const Dataset& ds, const RunPlan& plan, const ItemResults& items, std::size_t d,
-                 int threads, DescriptorResult& res) {
+                 DescriptorCache* cache, int threads, DescriptorResult& res) {
+  // The models first: they make the matrix's cache key.
   const std::size_t n = ds.models.size();
   const std::size_t p = plan.pair_of_descriptor[d];
-  if (res.descriptor.is_size_function()) {
-    for (std::size_t i = 0; i < n; ++i)
-      if (items.size_functions[i][p]) {
-        res.models.push_back(i);
-        res.size_functions.push_back(*items.size_functions[i][p]);
-      }
-    const Distance& dist = *plan.distances[plan.distance_index(ex, res.descriptor.distance)];
-    res.matrix = checked_matrix(res, dist, ex.distance(res.descriptor.distance)->plugin, threads);
-    return;
-  }
   const std::size_t k = plan.shape_of_descriptor[d];
   std::vector<const std::vector<double>*> features;
-  for (std::size_t i = 0; i < n; ++i)
-    if (items.features[i][k]) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (res.descriptor.is_size_function() && items.size_functions[i][p]) {
+      res.models.push_back(i);
+      res.size_functions.push_back(*items.size_functions[i][p]);
+    } else if (!res.descriptor.is_size_function() && items.features[i][k]) {
       res.models.push_back(i);
       features.push_back(&*items.features[i][k]);
     }
-  res.matrix = feature_matrix(features, *plan.shapes[k], res.descriptor.id(), ex.shapes[k].plugin, threads);
+  }
+  const std::string key = cache ? matrix_key(plan, items, ex, d, res) : std::string();
+  if (cache)
+    if (auto bytes = cache->get("matrix", key))
+      if (auto m = decode_matrix(*bytes, res.models.size())) {
+        res.matrix = std::move(*m);
+        return;
+      }
+  if (res.descriptor.is_size_function()) {
+    const Distance& dist = *plan.distances[plan.distance_index(ex, res.descriptor.distance)];
+    res.matrix = checked_matrix(res, dist, ex.distance(res.descriptor.distance)->plugin, threads);
+  } else {
+    res.matrix = feature_matrix(features, *plan.shapes[k], res.descriptor.id(), ex.shapes[k].plugin, threads);
+  }
+  if (cache) {
+    try {
+      cache->put("matrix", key, encode_matrix(res.matrix));
+    } catch (const DataError&) {
+      // a full disk costs the cache, not the run (the descriptor stage has said so already)
+    }
+  }
 }
 
 // Every descriptor failed on every model (e.g. explicit skeleton levels outside every f): the
@@ -116,7 +172,8 @@ void refuse_nothing_left(const EvaluatedDescriptors& out, const std::vector<Mode
 }  // namespace
 
 EvaluatedDescriptors evaluate_descriptors(const Experiment& ex, const Dataset& ds, const RunPlan& plan,
-                                          const ItemResults& items, int threads, const RunLog& log) {
+                                          const ItemResults& items, DescriptorCache* cache, int threads,
+                                          const RunLog& log) {
   const std::size_t n = ds.models.size();
   const auto loaded_end = items.loaded.begin() + static_cast<std::ptrdiff_t>(n);
   if (n > 0 && std::none_of(items.loaded.begin(), loaded_end, [](char ok) { return ok != 0; }))
@@ -128,7 +185,7 @@ EvaluatedDescriptors evaluate_descriptors(const Experiment& ex, const Dataset& d
   for (std::size_t d = 0; d < ex.descriptors.size(); ++d) {
     DescriptorResult res;
     res.descriptor = ex.descriptors[d];
-    fill_matrix(ex, ds, plan, items, d, threads, res);
+    fill_matrix(ex, ds, plan, items, d, cache, threads, res);
     const auto te = std::chrono::steady_clock::now();
     std::vector<std::size_t> local(res.models.size());
     std::iota(local.begin(), local.end(), 0);

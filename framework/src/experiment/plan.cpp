@@ -97,6 +97,7 @@ void make_keys(const Experiment& ex, RunPlan& plan) {
   for (const auto& m : ex.mappings) plan.mapping_keys.push_back(instance_key(m));
   for (const auto& m : ex.measurings) plan.measuring_keys.push_back(instance_key(m));
   for (const auto& m : ex.shapes) plan.shape_keys.push_back(instance_key(m));
+  for (const auto& m : ex.distances) plan.distance_keys.push_back(instance_key(m));
   plan.skeleton_key = ex.skeleton.canonical();
   plan.skeleton.levels = ex.skeleton.levels;
   plan.skeleton.explicit_levels = ex.skeleton.explicit_levels;

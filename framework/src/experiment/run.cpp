@@ -108,7 +108,7 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
   log_counts(r, log);
 
   t = Clock::now();
-  detail::EvaluatedDescriptors evaluated = detail::evaluate_descriptors(ex, ds, plan, items, options.threads, log);
+  detail::EvaluatedDescriptors evaluated = detail::evaluate_descriptors(ex, ds, plan, items, cache.get(), options.threads, log);
   r.descriptors = std::move(evaluated.descriptors);
   r.skipped = std::move(evaluated.skipped);
   r.stage_seconds["distances"] = seconds_since(t) - evaluated.evaluation_seconds;

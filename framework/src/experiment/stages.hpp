@@ -76,7 +76,7 @@ struct RunPlan {
   std::vector<std::size_t> pair_of_descriptor;  // per experiment descriptor (npos: not a size function)
   std::vector<std::size_t> shape_of_descriptor;  // per experiment descriptor: index into ex.shapes, or npos
   // Cache keys of the instances, with the code they run (plugin library and libsfx hashes).
-  std::vector<std::string> mapping_keys, measuring_keys, shape_keys;
+  std::vector<std::string> mapping_keys, measuring_keys, shape_keys, distance_keys;
   std::string skeleton_key;
   SkeletonSettings skeleton;
   // The dataset's models first (item i is model i), then each variant's copies.
@@ -103,6 +103,9 @@ struct ItemResults {
   std::vector<PreprocessReport> reports;                                 // [item]
   std::vector<char> loaded;                                              // [item]
   std::vector<std::string> content_hash;                                 // [item]: of the file
+  // The cache keys of what was computed from each item, which the matrices' keys are made of.
+  std::vector<std::vector<std::string>> pair_keys;                       // [item][pair]
+  std::vector<std::vector<std::string>> shape_keys;                      // [item][shape descriptor]
   std::vector<ModelFailure> failures;  // sorted by (model, stage, what)
   std::size_t cached = 0, computed = 0, graphs_cached = 0, graphs_built = 0, fields_cached = 0,
               fields_computed = 0;
@@ -122,8 +125,12 @@ struct EvaluatedDescriptors {
   double evaluation_seconds = 0;              // of the time, spent scoring (the rest: distances)
 };
 
+// Matrices come from `cache` (may be null) when it holds them for exactly these models' size
+// functions (or feature vectors) and this distance, so a change downstream (the sweep, a fusion)
+// reruns in seconds.
 EvaluatedDescriptors evaluate_descriptors(const Experiment& ex, const Dataset& ds, const RunPlan& plan,
-                                          const ItemResults& items, int threads, const RunLog& log);
+                                          const ItemResults& items, DescriptorCache* cache, int threads,
+                                          const RunLog& log);
 
 // ---- retrieval on part of a collection (evaluation.cpp)
 

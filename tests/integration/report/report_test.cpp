@@ -365,7 +365,7 @@ TEST_CASE("report: large collections are sampled in the heatmap", "[report]") {
   sfx::RunResult run;
   run.dataset.class_names = {"a", "b"};
   sfx::DescriptorResult d;
-  d.descriptor = {"m", "p", "dist"};
+  d.descriptor = {"m", "p", "dist", "", ""};
   const std::size_t n = 700;
   for (std::size_t i = 0; i < n; ++i) {
     run.dataset.models.push_back({"m" + std::to_string(i), "", static_cast<int>(i % 2), ""});

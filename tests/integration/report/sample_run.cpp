@@ -79,7 +79,7 @@ SampleRun make_sample_run(bool sweep, std::size_t per_class) {
   const double noise[3] = {1.0, 3.0, 8.0};
   for (std::size_t d = 0; d < 3; ++d) {
     DescriptorResult res;
-    res.descriptor = {ids[d][0], ids[d][1], ids[d][2]};
+    res.descriptor = {ids[d][0], ids[d][1], ids[d][2], "", ""};
     ex.descriptors.push_back(res.descriptor);
     res.models = ok;
     for (std::size_t i : ok) {
