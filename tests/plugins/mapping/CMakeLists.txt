@@ -11,3 +11,7 @@ sfx_add_test(test_mapping_dataset
   SOURCES test_mapping_dataset.cpp mapping_support.cpp
   LIBRARIES sfx_builtin_plugins
   LABELS dataset)
+# The Laplace spectrum (sfx/laplace_spectrum.hpp) and the three spectral mapping plugins.
+sfx_add_test(test_spectral
+  SOURCES test_spectral.cpp mapping_support.cpp
+  LIBRARIES sfx_builtin_plugins Eigen3::Eigen TBB::tbb)
