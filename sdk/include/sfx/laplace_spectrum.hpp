@@ -1,8 +1,8 @@
 // The low end of the Laplace-Beltrami spectrum of a triangle mesh, shared by the spectral mapping
 // plugins (auto-diffusion, heat-kernel-signature, laplace-eigenfunction): the cotangent stiffness
 // matrix L and the lumped (barycentric) mass matrix M, the smallest eigenpairs of L x = lambda M x
-// computed with Spectra's shift-and-invert Lanczos solver, and one shared copy per mesh through
-// MeshContext::shared().
+// computed by Spectra's Lanczos solver on a shift-inverted operator (one sparse Cholesky), and one
+// shared copy per mesh through MeshContext::shared().
 //
 // Header-only, and the one SDK header that pulls in Eigen and Spectra (libeigen3-dev,
 // libspectra-dev): only the plugins that need the spectrum include it, and they link
