@@ -154,6 +154,22 @@ TEST_CASE("the unit sphere's first 16 Laplace eigenvalues are l (l + 1) with mul
   }
 }
 
+TEST_CASE("copies of a repeated eigenvalue that one Lanczos run misses are found by deflation",
+          "[mapping][spectral][spectrum]") {
+  // With 9 eigenpairs on a 642-vertex sphere, Lanczos alone converged (measured) to 0, 2 x3, 6 x2,
+  // 12 x2 and 19.5: the inertia count below 19.5 finds 8 eigenvalues missing (three 6s, five 12s).
+  const LaplaceSpectrum s = laplace_spectrum(sfx::testing::icosphere(3, 1.0), 9);
+  const double expected[] = {0, 2, 2, 2, 6, 6, 6, 6, 6};
+  for (Eigen::Index i = 0; i < 9; ++i) CHECK(s.eigenvalues[i] == Approx(expected[i]).epsilon(0.01).margin(1e-8));
+  const Eigen::MatrixXd gram = s.eigenvectors.transpose() * s.mass.asDiagonal() * s.eigenvectors;
+  CHECK((gram - Eigen::MatrixXd::Identity(9, 9)).cwiseAbs().maxCoeff() < 1e-9);
+  // No deflation allowed: the incompleteness is an error, not a silent gap.
+  LaplaceSpectrumOptions no_deflation;
+  no_deflation.max_deflations = 0;
+  CHECK_THROWS_WITH(laplace_spectrum(sfx::testing::icosphere(3, 1.0), 9, no_deflation),
+                    Catch::Contains("eigensolver missed") && Catch::Contains("(repeated ones)") && Catch::Contains("642 vertices"));
+}
+
 TEST_CASE("the Lanczos and the dense path give the same spectrum; eigenvalues scale as 1 / length^2",
           "[mapping][spectral][spectrum]") {
   const TriangleMesh mesh = sfx::testing::deformed(sfx::testing::icosphere(2), 0.05);  // 162 vertices
