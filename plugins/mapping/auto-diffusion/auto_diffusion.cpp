@@ -46,7 +46,7 @@ class AutoDiffusion final : public MappingFunction {
 
 SFX_PLUGIN_LIBRARY(auto_diffusion, "1.0.0") {
   registrar.add(sfx::make_mapping_plugin<AutoDiffusion>({
-      "auto-diffusion", "1.0.0",
+      "auto-diffusion", library_version,
       "auto diffusion function of Gebal et al. 2009 (heat kept at a point after time t / lambda_1)",
       "ADF_t(v) = sum_{i=1}^{K-1} exp(-lambda_i t / lambda_1) phi_i(v)^2, where (lambda_i, phi_i) are "
       "the K = `eigenpairs` smallest eigenpairs of the Laplace-Beltrami operator (cotangent stiffness "

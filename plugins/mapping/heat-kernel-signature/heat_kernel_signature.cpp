@@ -45,7 +45,7 @@ class HeatKernelSignature final : public MappingFunction {
 
 SFX_PLUGIN_LIBRARY(heat_kernel_signature, "1.0.0") {
   registrar.add(sfx::make_mapping_plugin<HeatKernelSignature>({
-      "heat-kernel-signature", "1.0.0",
+      "heat-kernel-signature", library_version,
       "heat kernel signature of Sun et al. 2009 at a time normalized by the surface area",
       "HKS_t(v) = k_t(v, v) = sum_{i=0}^{K-1} exp(-lambda_i t A / (4 pi)) phi_i(v)^2 (Sun, Ovsjanikov, "
       "Guibas: A concise and provably informative multi-scale signature based on heat diffusion, SGP "

@@ -57,7 +57,7 @@ class LaplaceEigenfunction final : public MappingFunction {
 
 SFX_PLUGIN_LIBRARY(laplace_eigenfunction, "1.0.0") {
   registrar.add(sfx::make_mapping_plugin<LaplaceEigenfunction>({
-      "laplace-eigenfunction", "1.0.0",
+      "laplace-eigenfunction", library_version,
       "squared k-th Laplace-Beltrami eigenfunction, summed over the eigenspace of lambda_k",
       "f(v) = sum_{j in E_k} phi_j(v)^2, where (lambda_j, phi_j) are the smallest eigenpairs of the "
       "Laplace-Beltrami operator (cotangent stiffness L, lumped mass M: L phi = lambda M phi, phi_j "
