@@ -1,16 +1,19 @@
-// bench_distances: sfx's matching distance, size functions and distance matrices beside the
-// peers (Hera and GUDHI exact bottleneck distances, GUDHI persistent cohomology), as ratios, on
-// random diagrams and on the size graphs of real SHREC 2007 meshes (computed here with the
-// framework: load, mapping f1 and f3, G^f with 15 levels, measuring functions, size function).
+// bench_distances: sfx's matching and Wasserstein distances, size functions and distance matrices
+// beside the peers (Hera and GUDHI exact bottleneck distances, Hera's Wasserstein auction and an
+// exact Hungarian reference, GUDHI persistent cohomology), as ratios, on random diagrams and on
+// the size graphs of real SHREC 2007 meshes (computed here with the framework: load, mapping f1
+// and f3, G^f with 15 levels, measuring functions, size function).
 //
 //   bench_distances [--quick] [--dataset DIR] [--meshes N]
 //
 // Targets: matching >= 20x faster than GUDHI exact and >= 50x faster than Hera exact at 5-50
-// points with identical results; size functions >= 20x faster than GUDHI (simplex tree +
-// persistence, the same work); a 400 x 400 matrix of diagrams in < 0.2 s on 2 threads. Times are
-// the best of 3 batches (size functions: of 5, alternating sfx and GUDHI). Every comparison is
-// also a differential check: the results must be identical, and the exit status is 1 if any
-// differs (or, without --quick, a target is missed).
+// points with identical results; W1 and W2 >= 20x faster than Hera (relative error 0.01) at 5-50
+// points and on real diagrams, equal to the exact value to 1e-12; size functions >= 20x faster
+// than GUDHI (simplex tree + persistence, the same work); a 400 x 400 matrix of diagrams in
+// < 0.2 s on 2 threads. Times are the best of 3 batches (size functions: of 5, alternating sfx
+// and GUDHI). Every comparison is also a differential check: the results must be identical (for
+// Wasserstein: exact, Hera within its error), and the exit status is 1 if any differs (or,
+// without --quick, a target is missed).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,6 +23,7 @@
 #include <functional>
 #include <random>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -217,6 +221,95 @@ bool print_matching_row(const std::string& label, const MatchingRow& r, bool jud
   return identical;
 }
 
+// One row of a Wasserstein table: sfx, Hera (relative error kHeraDelta) and the exact reference
+// (dense Hungarian on the augmented matrix) on the same pairs. GUDHI 3.7 has no C++ Wasserstein
+// distance (Persistence_intervals_with_distances::distance throws for any finite power; its
+// Python gudhi.wasserstein solves this augmented matrix with POT, gudhi.hera is Hera), so the
+// exact reference stands in its column.
+constexpr double kHeraDelta = 0.01;
+
+struct WassersteinRow {
+  double sfx = 0, hera = 0, exact = 0;
+  double deviation = 0;             // max |sfx − exact| / exact
+  double hera_over = 0;             // max (Hera − exact) / exact: within kHeraDelta
+  double hera_under = 0;            // max (exact − Hera) / exact: rounding only
+  std::size_t infinite = 0;         // pairs with different numbers of cornerlines (all +inf)
+  bool infinities_agree = true;
+  std::string worst;
+};
+
+double relative(double value, double exact) { return exact > 0 ? (value - exact) / exact : (value == 0 ? 0 : 1e300); }
+
+WassersteinRow time_wasserstein(const std::vector<sfx::SizeFunction>& a, const std::vector<sfx::SizeFunction>& b,
+                                double p, double min_seconds, double peer_seconds) {
+  const std::size_t pairs = a.size();
+  std::vector<bench::Diagram> pa, pb;
+  for (std::size_t k = 0; k < pairs; ++k) {
+    pa.push_back(to_pairs(a[k]));
+    pb.push_back(to_pairs(b[k]));
+  }
+  WassersteinRow row;
+  for (std::size_t k = 0; k < pairs; ++k) {
+    const double ours = sfx::wasserstein_distance(a[k], b[k], p);
+    const double hera = bench::hera_wasserstein(pa[k], pb[k], p, kHeraDelta);
+    const double exact = bench::exact_wasserstein(pa[k], pb[k], p);
+    if (std::isinf(exact) || std::isinf(ours) || std::isinf(hera)) {
+      ++row.infinite;
+      row.infinities_agree = row.infinities_agree && std::isinf(exact) && std::isinf(ours) && std::isinf(hera);
+      continue;
+    }
+    const double dev = std::fabs(relative(ours, exact));
+    row.hera_over = std::max(row.hera_over, relative(hera, exact));
+    row.hera_under = std::max(row.hera_under, -relative(hera, exact));
+    if (dev > row.deviation) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "pair %zu (%zu and %zu points): sfx %.17g, exact %.17g, Hera %.17g", k,
+                    pa[k].size(), pb[k].size(), ours, exact, hera);
+      row.worst = buf;
+    }
+    row.deviation = std::max(row.deviation, dev);
+  }
+  volatile double sink = 0;
+  // sfx and Hera alternate: their ratio is the target, and the machine's load changes.
+  std::tie(row.sfx, row.hera) = seconds_per_call_alternating(
+      [&] {
+        for (std::size_t k = 0; k < pairs; ++k) sink = sink + sfx::wasserstein_distance(a[k], b[k], p);
+      },
+      [&] {
+        for (std::size_t k = 0; k < pairs; ++k) sink = sink + bench::hera_wasserstein(pa[k], pb[k], p, kHeraDelta);
+      },
+      pairs, min_seconds, 3);
+  row.exact = seconds_per_call([&] {
+    for (std::size_t k = 0; k < pairs; ++k) sink = sink + bench::exact_wasserstein(pa[k], pb[k], p);
+  }, pairs, peer_seconds);
+  return row;
+}
+
+void print_wasserstein_header() {
+  std::printf("%-25s %11s %11s %11s %9s %9s %12s %12s\n", "points", "sfx us", "Hera us", "exact us", "Hera/sfx",
+              "exact/sfx", "sfx vs exact", "Hera - exact");
+}
+
+// Returns whether the results are right (sfx exact to rounding, Hera within its error); `met` gets
+// whether the speed target holds too.
+bool print_wasserstein_row(const std::string& label, const WassersteinRow& r, bool judged, bool& met) {
+  const bool exact = r.deviation <= 1e-12 && r.infinities_agree;
+  const bool hera_ok = r.hera_over <= kHeraDelta * (1 + 1e-9) && r.hera_under <= 1e-12;
+  std::printf("%-25s %11.3f %11.3f %11.3f %8.1fx %8.1fx %12.1e %+12.1e %s%s\n", label.c_str(), r.sfx * 1e6,
+              r.hera * 1e6, r.exact * 1e6, r.hera / r.sfx, r.exact / r.sfx, r.deviation,
+              r.hera_under > r.hera_over ? -r.hera_under : r.hera_over, exact ? "" : "NOT EXACT ",
+              hera_ok ? "" : "HERA OUTSIDE ITS ERROR");
+  if (!exact) std::printf("%25s worst %s\n", "", r.worst.c_str());
+  if (r.infinite) std::printf("%25s %zu pairs +inf (different numbers of cornerlines)%s\n", "", r.infinite,
+                              r.infinities_agree ? ", for all three" : ": NOT FOR ALL THREE");
+  met = exact && hera_ok && r.hera / r.sfx >= 20;
+  add_summary("%s: sfx / Hera (delta %g) / exact us per pair | %.3f / %.1f / %.1f (%.0fx, %.0fx), rel. diff %.0e | %s | %s",
+              label.c_str(), kHeraDelta, r.sfx * 1e6, r.hera * 1e6, r.exact * 1e6, r.hera / r.sfx,
+              r.exact / r.sfx, r.deviation, judged ? ">= 20x Hera, exact" : "exact",
+              (judged ? met : exact && hera_ok) ? "met" : "MISSED");
+  return exact && hera_ok;
+}
+
 struct SizeFunctionRow {
   double sfx = 0, gudhi = 0;
   bool identical = true;
@@ -337,6 +430,42 @@ int main(int argc, char** argv) try {
   std::snprintf(label, sizeof label, "real, mean %.1f pts", double(real_points) / double(graphs.size()));
   all_ok = print_matching_row(label, real, true) && all_ok;
   std::printf("targets at 5-50 points: Hera/sfx >= 50x, GUDHI/sfx >= 20x, identical results\n\n");
+
+  // Wasserstein: the plugin's default ground norm (max-norm), W1 and W2, the same kinds of pairs.
+  std::printf("Wasserstein distance W1 and W2 (max-norm ground metric), time per pair: random size-function-like "
+              "diagrams + 1 cornerline, then the real pairs above\n"
+              "(Hera: auction, relative error %g; exact: dense Hungarian on the augmented matrix, standing in for "
+              "GUDHI, which has no C++ Wasserstein; columns 'sfx vs exact' = max |sfx - exact| / exact, "
+              "'Hera - exact' = max relative excess)\n",
+              kHeraDelta);
+  print_wasserstein_header();
+  {
+    std::mt19937_64 wrng(2025);
+    for (double p : {1.0, 2.0}) {
+      for (std::size_t points : {5, 10, 20, 50, 200}) {
+        const std::size_t pairs = points >= 200 ? (quick ? 2 : 6) : (quick ? 10 : 40);
+        std::vector<sfx::SizeFunction> a, b;
+        for (std::size_t k = 0; k < pairs; ++k) {
+          a.push_back(random_diagram(wrng, points));
+          b.push_back(random_diagram(wrng, points));
+        }
+        const WassersteinRow r = time_wasserstein(a, b, p, min_seconds, points >= 200 ? min_seconds / 4 : min_seconds);
+        char wlabel[64];
+        std::snprintf(wlabel, sizeof wlabel, "W%g %zu points", p, points);
+        bool met = false;
+        all_ok = print_wasserstein_row(wlabel, r, points <= 50, met) && all_ok;
+        if (points <= 50 && !quick) all_ok = all_ok && met;
+      }
+      char wlabel[64];
+      std::snprintf(wlabel, sizeof wlabel, "W%g real, mean %.1f pts", p, double(real_points) / double(graphs.size()));
+      const WassersteinRow r = time_wasserstein(ra, rb, p, min_seconds, min_seconds);
+      bool met = false;
+      all_ok = print_wasserstein_row(wlabel, r, true, met) && all_ok;
+      if (!quick) all_ok = all_ok && met;
+    }
+  }
+  std::printf("targets at 5-50 points and on real diagrams: Hera/sfx >= 20x; sfx = exact to 1e-12 (relative); "
+              "Hera within its relative error\n\n");
 
   std::printf("Size function, time per graph: sfx vs GUDHI (Simplex_tree + Z/2 persistent cohomology, dim 0)\n");
   std::printf("%-34s %8s %8s %11s %11s %9s %10s\n", "size graphs", "nodes", "arcs", "sfx us", "GUDHI us",

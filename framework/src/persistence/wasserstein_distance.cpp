@@ -1,11 +1,13 @@
-// p-Wasserstein distance: exact Hungarian algorithm on the augmented cost matrix for small
-// diagrams, Hera's auction for large ones.
+// p-Wasserstein distance: exact (successive shortest paths on a small transportation network)
+// for small diagrams, Hera's auction for large ones.
 #include <sfx/distances.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include <sfx/error.hpp>
 
@@ -16,10 +18,28 @@ namespace sfx {
 
 namespace {
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// One side of the problem: points expanded by multiplicity ("units"), in units of the scale.
+struct Units {
+  std::vector<double> x, y;
+  std::vector<double> reach;  // L_q distance to the diagonal
+  std::vector<double> diag;   // reach^p: the cost of sending the unit to the diagonal
+  std::size_t size() const { return x.size(); }
+};
+
 struct Scratch : detail::DiagramPair {
-  std::vector<double> ax, ay, adiag, bx, by, bdiag, cost, u, v, minv;
-  std::vector<int> match, way;
-  std::vector<char> used;
+  Units rows, cols;
+  // The useful pairs of each row unit (compressed rows): those cheaper than sending both units to
+  // the diagonal, with their cost c^p.
+  std::vector<std::uint32_t> edge_begin, edge_col, col_begin, col_row, col_fill, candidates;
+  std::vector<double> edge_cost, col_cost;
+  // Flow and shortest-path state (see exact_cost).
+  std::vector<int> target, source, pred, diag_pos;
+  std::vector<double> pair_cost, pi, dist;
+  std::vector<std::uint32_t> on_diag, frontier, settled;
+  std::vector<char> done;
+  std::vector<Cornerline> scaled_la, scaled_lb;
 };
 
 // L_q norm of (dx, dy), factored by the larger component so that large q cannot underflow
@@ -37,91 +57,290 @@ double ground(double dx, double dy, double q) {
 
 double power(double d, double p) { return p == 1 ? d : (p == 2 ? d * d : std::pow(d, p)); }
 
-// Units (points expanded by multiplicity) with their diagonal cost^p, at most `cap`.
-void expand(const detail::PointSet& s, double p, double diag_factor, double cap, std::vector<double>& x,
-            std::vector<double>& y, std::vector<double>& diag) {
-  x.clear();
-  y.clear();
-  diag.clear();
-  for (std::size_t i = 0; i < s.size(); ++i)
+void expand(const detail::PointSet& s, double scale, double p, double diag_factor, Units& out) {
+  out.x.clear();
+  out.y.clear();
+  out.reach.clear();
+  out.diag.clear();
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double x = s.x[i] / scale, y = s.y[i] / scale, reach = s.half[i] / scale * diag_factor;
     for (std::uint32_t k = 0; k < s.mult[i]; ++k) {
-      x.push_back(s.x[i]);
-      y.push_back(s.y[i]);
-      diag.push_back(std::min(power(s.half[i] * diag_factor, p), cap));
+      out.x.push_back(x);
+      out.y.push_back(y);
+      out.reach.push_back(reach);
+      out.diag.push_back(power(reach, p));
     }
+  }
 }
 
-// Minimum-cost perfect assignment on the square (n+m) × (n+m) matrix
-//   [ c(a_i, b_j)^p   diag(a_i)^p ]
-//   [ diag(b_j)^p     0           ]
-// (Hungarian algorithm with potentials, O(N^3)); returns the sum of the chosen costs. Costs are
-// capped at `cap`, which the caller chooses above the optimum, so no optimal matching changes and
-// every entry stays finite.
-double hungarian(Scratch& s, double p, double q, double cap) {
-  const std::size_t n = s.ax.size(), m = s.bx.size(), N = n + m;
-  s.cost.resize(N * N);
-  for (std::size_t i = 0; i < N; ++i) {
-    double* row = s.cost.data() + i * N;
-    for (std::size_t j = 0; j < N; ++j) {
-      if (i < n && j < m)
-        row[j] = std::min(power(ground(s.ax[i] - s.bx[j], s.ay[i] - s.by[j], q), p), cap);
-      else if (i < n)
-        row[j] = s.adiag[i];
-      else if (j < m)
-        row[j] = s.bdiag[j];
-      else
-        row[j] = 0;
+// Minimum over partial matchings M of Σ_M c^p + Σ_unmatched diag, exactly: a min-cost
+// transportation problem on n + m + 2 nodes. Each row unit a_i supplies 1 and each column unit
+// b_j demands 1; the diagonal is two nodes, D_A (demand n: where row units go, a_i -> D_A at
+// diag(a_i)) and D_B (supply m: where column units come from, D_B -> b_j at diag(b_j)), joined by
+// D_B -> D_A at cost 0 and unbounded capacity. This is the classical augmented (n + m)-square
+// assignment with its n·m block of free diagonal-to-diagonal pairs folded into one edge.
+// Only pairs with c^p < diag(a_i) + diag(b_j) are edges (any other one can be swapped for two
+// diagonals and a unit on D_B -> D_A at no extra cost); for size functions, whose points are
+// mostly near the diagonal, they are few.
+//
+// Successive shortest paths with potentials (Dijkstra on reduced costs cost + pi(x) - pi(y) >= 0,
+// stopped at the first end reached); every augmentation along a shortest path keeps the flow
+// optimal for the supplies and demands met so far, so the final flow is optimal.
+//  1. Each row unit, searching forward: to a free column, or to D_A, which cannot fill yet (the
+//     searches stay small: a row's diagonal ends them).
+//  2. D_B -> D_A carries as many units as D_A still needs (one augmentation: at reduced cost 0
+//     it is a shortest path, potentials untouched).
+//  3. Each column unit still unfed, searching backward to D_B (again small: the column's own
+//     diagonal D_B -> b_j ends them).
+// Costs enter the searches as they are (no differences of large diagonal costs), so the result
+// keeps the relative precision of the costs it sums, also when the diagrams nearly coincide.
+double exact_cost(Scratch& s, double p, double q) {
+  constexpr int kNone = -1, kDiag = -2;
+  const Units& R = s.rows;
+  const Units& C = s.cols;
+  const std::size_t n = R.size(), m = C.size();
+  const std::size_t node_da = n + m, node_db = n + m + 1, nodes = n + m + 2;
+
+  s.edge_begin.assign(n + 1, 0);
+  s.edge_col.clear();
+  s.edge_cost.clear();
+  s.col_begin.assign(m + 1, 0);
+  s.candidates.resize(m);
+  const double* cx = C.x.data();
+  const double* cy = C.y.data();
+  const double* creach = C.reach.data();
+  std::uint32_t* cand = s.candidates.data();
+  const bool max_norm = std::isinf(q);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double xi = R.x[i], yi = R.y[i], ri = R.reach[i], di = R.diag[i];
+    // c >= max(|dx|, |dy|) under every L_q, and c < reach_i + reach_j is necessary for
+    // c^p < reach_i^p + reach_j^p (p >= 1): a cheap test first, without branches (about one
+    // pair in ten passes it, unpredictably).
+    std::size_t count = 0;
+    for (std::size_t j = 0; j < m; ++j) {
+      cand[count] = static_cast<std::uint32_t>(j);
+      count += std::max(std::fabs(xi - cx[j]), std::fabs(yi - cy[j])) < ri + creach[j];
     }
-  }
-  const double inf = std::numeric_limits<double>::infinity();
-  // 1-based potentials; match[j] = row assigned to column j (0 = none).
-  s.u.assign(N + 1, 0);
-  s.v.assign(N + 1, 0);
-  s.match.assign(N + 1, 0);
-  s.way.assign(N + 1, 0);
-  for (std::size_t i = 1; i <= N; ++i) {
-    s.match[0] = static_cast<int>(i);
-    std::size_t j0 = 0;
-    s.minv.assign(N + 1, inf);
-    s.used.assign(N + 1, 0);
-    do {
-      s.used[j0] = 1;
-      const std::size_t i0 = static_cast<std::size_t>(s.match[j0]);
-      double delta = inf;
-      std::size_t j1 = 0;
-      const double* row = s.cost.data() + (i0 - 1) * N;
-      for (std::size_t j = 1; j <= N; ++j) {
-        if (s.used[j]) continue;
-        const double cur = row[j - 1] - s.u[i0] - s.v[j];
-        if (cur < s.minv[j]) {
-          s.minv[j] = cur;
-          s.way[j] = static_cast<int>(j0);
-        }
-        if (s.minv[j] < delta) {
-          delta = s.minv[j];
-          j1 = j;
-        }
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t j = cand[k];
+      const double dx = std::fabs(xi - cx[j]), dy = std::fabs(yi - cy[j]);
+      const double c = power(max_norm ? std::max(dx, dy) : ground(dx, dy, q), p);
+      if (c < di + C.diag[j]) {
+        s.edge_col.push_back(static_cast<std::uint32_t>(j));
+        s.edge_cost.push_back(c);
+        ++s.col_begin[j + 1];
       }
-      for (std::size_t j = 0; j <= N; ++j) {
-        if (s.used[j]) {
-          s.u[static_cast<std::size_t>(s.match[j])] += delta;
-          s.v[j] -= delta;
+    }
+    s.edge_begin[i + 1] = static_cast<std::uint32_t>(s.edge_col.size());
+  }
+  // The same edges by column (for the backward searches).
+  for (std::size_t j = 0; j < m; ++j) s.col_begin[j + 1] += s.col_begin[j];
+  s.col_row.resize(s.edge_col.size());
+  s.col_cost.resize(s.edge_col.size());
+  s.col_fill.assign(s.col_begin.begin(), s.col_begin.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t e = s.edge_begin[i]; e < s.edge_begin[i + 1]; ++e) {
+      const std::uint32_t k = s.col_fill[s.edge_col[e]]++;
+      s.col_row[k] = static_cast<std::uint32_t>(i);
+      s.col_cost[k] = s.edge_cost[e];
+    }
+
+  // target[i]: the column of row unit i, kDiag or kNone; source[j]: the row of column unit j,
+  // kDiag (fed by D_B) or kNone. on_diag lists the rows sent to D_A (diag_pos: their index).
+  s.target.assign(n, kNone);
+  s.pair_cost.assign(n, 0);
+  s.source.assign(m, kNone);
+  s.diag_pos.assign(n, kNone);
+  s.on_diag.clear();
+  s.pi.assign(nodes, 0);
+  s.dist.assign(nodes, kInf);
+  s.pred.assign(nodes, kNone);
+  s.done.assign(nodes, 0);
+  std::size_t flow_ba = 0;  // units on D_B -> D_A
+
+  auto relax = [&](std::size_t y, double d, std::size_t from) {
+    if (s.done[y] || !(d < s.dist[y])) return;
+    if (s.dist[y] == kInf) s.frontier.push_back(static_cast<std::uint32_t>(y));
+    s.dist[y] = d;
+    s.pred[y] = static_cast<int>(from);
+  };
+  // Settles the nearest node of the frontier (an end wins ties: it stops the search).
+  auto settle = [&](auto is_end) {
+    std::size_t pick = 0;
+    for (std::size_t k = 1; k < s.frontier.size(); ++k) {
+      const double dk = s.dist[s.frontier[k]], dp = s.dist[s.frontier[pick]];
+      if (dk < dp || (dk == dp && is_end(s.frontier[k]))) pick = k;
+    }
+    const std::size_t x = s.frontier[pick];
+    s.frontier[pick] = s.frontier.back();
+    s.frontier.pop_back();
+    s.done[x] = 1;
+    s.settled.push_back(static_cast<std::uint32_t>(x));
+    return x;
+  };
+  auto start = [&](std::size_t x) {
+    s.frontier.clear();
+    s.settled.clear();
+    s.dist[x] = 0;
+    s.frontier.push_back(static_cast<std::uint32_t>(x));
+  };
+  auto reset = [&] {
+    for (const std::uint32_t x : s.frontier) s.dist[x] = kInf;
+    for (const std::uint32_t x : s.settled) {
+      s.dist[x] = kInf;
+      s.done[x] = 0;
+    }
+  };
+  // One unit more on the residual edge x -> y (a forward edge, or the reverse of one: cancels
+  // its flow). Updates commute along a path: a node's new partner is set by its forward edge.
+  auto push = [&](std::size_t x, std::size_t y) {
+    if (x < n && y < n + m) {  // a_x -> b_j
+      const std::size_t j = y - n;
+      s.target[x] = static_cast<int>(j);
+      s.source[j] = static_cast<int>(x);
+      s.pair_cost[x] = power(ground(R.x[x] - C.x[j], R.y[x] - C.y[j], q), p);
+    } else if (x < n) {  // a_x -> D_A
+      s.target[x] = kDiag;
+      s.diag_pos[x] = static_cast<int>(s.on_diag.size());
+      s.on_diag.push_back(static_cast<std::uint32_t>(x));
+    } else if (x == node_da && y < n) {  // cancels a_y -> D_A
+      const auto k = static_cast<std::size_t>(s.diag_pos[y]);
+      s.on_diag[k] = s.on_diag.back();
+      s.diag_pos[s.on_diag[k]] = static_cast<int>(k);
+      s.on_diag.pop_back();
+      s.diag_pos[y] = kNone;
+    } else if (x == node_db && y < n + m) {  // D_B -> b_j
+      s.source[y - n] = kDiag;
+    } else if (x == node_db) {  // D_B -> D_A
+      ++flow_ba;
+    } else if (x == node_da) {  // cancels D_B -> D_A
+      --flow_ba;
+    }
+    // b_j -> a_i and b_j -> D_B cancel flow whose replacement the path sets.
+  };
+  auto no_path = [] {
+    return Error("wasserstein_distance: internal error, no augmenting path (please report this input)");
+  };
+
+  // 1. Row units, forward. D_A cannot fill (n row units at most reach it), so no search goes
+  //    past it, and D_B (no flow yet) is unreachable.
+  for (std::size_t root = 0; root < n; ++root) {
+    start(root);
+    auto is_end = [&](std::size_t x) { return x == node_da || (x >= n && x < n + m && s.source[x - n] == kNone); };
+    std::size_t end = nodes;
+    while (!s.frontier.empty()) {
+      const std::size_t x = settle(is_end);
+      if (is_end(x)) {
+        end = x;
+        break;
+      }
+      const double dx = s.dist[x] + s.pi[x];
+      if (x < n) {
+        for (std::uint32_t e = s.edge_begin[x]; e < s.edge_begin[x + 1]; ++e) {
+          const std::size_t j = s.edge_col[e];
+          if (s.target[x] != static_cast<int>(j)) relax(n + j, dx + s.edge_cost[e] - s.pi[n + j], x);
+        }
+        if (s.target[x] != kDiag) relax(node_da, dx + R.diag[x] - s.pi[node_da], x);
+      } else {  // b_j, fed by a row unit: back along that flow
+        const auto i = static_cast<std::size_t>(s.source[x - n]);
+        relax(i, dx - s.pair_cost[i] - s.pi[i], x);
+      }
+    }
+    if (end == nodes) throw no_path();
+    const double reach = s.dist[end];
+    for (const std::uint32_t x : s.settled) s.pi[x] += s.dist[x] - reach;
+    for (std::size_t y = end; y != root;) {
+      const auto x = static_cast<std::size_t>(s.pred[y]);
+      push(x, y);
+      y = x;
+    }
+    reset();
+  }
+
+  // 2. D_B -> D_A: the units D_A still needs (one per row unit on a column, at most m).
+  flow_ba = n - s.on_diag.size();
+
+  // 3. Unfed column units, backward: dist is the reduced length of a path from the node to the
+  //    root, whose end is D_B; pred points along the path towards the root.
+  for (std::size_t root = n; root < n + m; ++root) {
+    if (s.source[root - n] != kNone) continue;
+    start(root);
+    auto is_end = [&](std::size_t x) { return x == node_db; };
+    bool found = false;
+    while (!s.frontier.empty()) {
+      const std::size_t y = settle(is_end);
+      if (y == node_db) {
+        found = true;
+        break;
+      }
+      const double dy = s.dist[y] - s.pi[y];  // reduced cost of x -> y: cost + pi[x] - pi[y]
+      if (y >= n && y < n + m) {  // into b_l: from row units not on it, from D_B if not fed by it
+        const std::size_t l = y - n;
+        for (std::uint32_t k = s.col_begin[l]; k < s.col_begin[l + 1]; ++k) {
+          const std::size_t i = s.col_row[k];
+          if (s.target[i] != static_cast<int>(l)) relax(i, dy + s.col_cost[k] + s.pi[i], y);
+        }
+        if (s.source[l] != kDiag) relax(node_db, dy + C.diag[l] + s.pi[node_db], y);
+      } else if (y < n) {  // into a_i: the reverse of its flow
+        if (s.target[y] >= 0) {
+          const std::size_t l = static_cast<std::size_t>(s.target[y]);
+          relax(n + l, dy - s.pair_cost[y] + s.pi[n + l], y);
         } else {
-          s.minv[j] -= delta;
+          relax(node_da, dy - R.diag[y] + s.pi[node_da], y);
         }
+      } else {
+        // Into D_A. pi(D_A) == pi(D_B) throughout (both 0 after step 2; whenever a search
+        // settles D_A it settles D_B next at the same distance), so D_B -> D_A has reduced cost
+        // 0: D_B is next and ends the search, and D_A's other edges need no relaxing.
+        relax(node_db, s.dist[y], y);
       }
-      j0 = j1;
-    } while (s.match[j0] != 0);
-    do {
-      const std::size_t j1 = static_cast<std::size_t>(s.way[j0]);
-      s.match[j0] = s.match[j1];
-      j0 = j1;
-    } while (j0 != 0);
+    }
+    if (!found) throw no_path();
+    const double reach = s.dist[node_db];
+    for (const std::uint32_t x : s.settled) s.pi[x] += reach - s.dist[x];
+    for (std::size_t x = node_db; x != root;) {
+      const auto y = static_cast<std::size_t>(s.pred[x]);
+      push(x, y);
+      x = y;
+    }
+    reset();
   }
+
   double total = 0;
-  for (std::size_t j = 1; j <= N; ++j)
-    total += s.cost[(static_cast<std::size_t>(s.match[j]) - 1) * N + (j - 1)];
+  for (std::size_t i = 0; i < n; ++i) total += s.target[i] >= 0 ? s.pair_cost[i] : R.diag[i];
+  for (std::size_t j = 0; j < m; ++j)
+    if (s.source[j] == kDiag) total += C.diag[j];
   return total;
+}
+
+// Σ c^p + Σ |line − line'|^p of an optimal matching, in units of `scale`.
+double exact_in_units(Scratch& s, double scale, double p, double q, double diag_factor) {
+  // The side with more units gives the rows, so that W(a, b) and W(b, a) sum the same terms in
+  // the same order.
+  std::uint64_t units_a = 0, units_b = 0;
+  for (const auto k : s.a.mult) units_a += k;
+  for (const auto k : s.b.mult) units_b += k;
+  const bool swap = units_b > units_a;
+  expand(swap ? s.b : s.a, scale, p, diag_factor, s.rows);
+  expand(swap ? s.a : s.b, scale, p, diag_factor, s.cols);
+  double finite = 0;
+  if (s.rows.size() == 0 || s.cols.size() == 0) {
+    for (const Units* side : {&s.rows, &s.cols})
+      for (const double d : side->diag) finite += d;
+  } else {
+    finite = exact_cost(s, p, q);
+  }
+  s.scaled_la = s.la;  // no allocation once grown
+  s.scaled_lb = s.lb;
+  for (auto* lines : {&s.scaled_la, &s.scaled_lb})
+    for (Cornerline& l : *lines) l.x /= scale;
+  return finite + detail::line_matching_cost(s.scaled_la, s.scaled_lb, p);
+}
+
+double power_of_two_above(double x) {
+  int e = 0;
+  std::frexp(x, &e);  // x = f · 2^e, 0.5 <= f < 1
+  return std::ldexp(1.0, e);
 }
 
 std::string show(double v) { return std::to_string(v); }
@@ -145,15 +364,45 @@ double wasserstein_distance(const SizeFunction& a, const SizeFunction& b, double
   if (!(options.auction_relative_error > 0))
     throw Error("wasserstein_distance: auction_relative_error must be > 0");
 
-  // Scale: the matching distance S. Every matching has a cost at least S under any L_q (q >= 1:
-  // L_q costs are at least the max-norm ones), so in units of S the optimal sum of costs^p is at
-  // least 1 and cannot underflow (costs below 1e-3 S vanish at p = 100, which is exact to
-  // rounding); and the bottleneck-optimal matching bounds it by (units) * 2^(p/q).
   Scratch& s = scratch();
   detail::load_pair(a, b, "wasserstein_distance", s);  // validates both
-  const double scale = matching_distance(a, b);       // +inf for unequal numbers of cornerlines
+  // The L_q distance from (x, y) to the diagonal is ((y − x)/2)·2^(1/q).
+  const double diag_factor = std::isinf(q) ? 1.0 : std::pow(2.0, 1 / q);
+  std::uint64_t units = 0;
+  for (auto mlt : s.a.mult) units += mlt;
+  for (auto mlt : s.b.mult) units += mlt;
+
+  if (units <= options.exact_limit) {
+    // Scale: the power of two just above the largest diagonal or cornerline cost (a power of two
+    // divides exactly, so the result is that of the unscaled sum whenever that one is finite).
+    // It bounds the matching distance from above, so no term of an optimal matching exceeds
+    // 2^(p + p/q) in these units (no overflow; pairs dearer than both diagonals are never formed).
+    const double line_gap = detail::line_matching_cost(s.la, s.lb, -1);
+    if (std::isinf(line_gap)) return line_gap;  // unequal numbers of cornerlines
+    double largest = line_gap;
+    for (const auto* set : {&s.a, &s.b})
+      for (const double h : set->half) largest = std::max(largest, h * diag_factor);
+    if (!(largest > 0)) return 0;  // nothing off the diagonal, the same cornerlines
+    double scale = power_of_two_above(largest);
+    double total = exact_in_units(s, scale, p, q, diag_factor);
+    // A sum far below 1 may have lost terms to underflow (p large, the diagrams close compared
+    // with their persistence): redo it in units of (the power of two above) the matching
+    // distance S, in which every matching costs at least 2^-p (its largest term is at least S
+    // under any L_q, q >= 1).
+    if (!(total >= 1e-200)) {
+      const double bottleneck = matching_distance(a, b);
+      if (!(bottleneck > 0)) return 0;  // a perfect matching of zero costs under every L_q
+      scale = power_of_two_above(bottleneck);
+      total = exact_in_units(s, scale, p, q, diag_factor);
+    }
+    return scale * std::pow(total, 1 / p);
+  }
+
+  // Large diagrams: Hera's auction, in units of the matching distance S (every matching costs
+  // at least 1 in these units, and the bottleneck-optimal one at most (units) * 2^(p/q)).
+  const double scale = matching_distance(a, b);  // +inf for unequal numbers of cornerlines
   if (std::isinf(scale)) return scale;
-  if (!(scale > 0)) return 0;  // a perfect matching of zero costs under every L_q
+  if (!(scale > 0)) return 0;
   for (detail::PointSet* set : {&s.a, &s.b})
     for (std::size_t i = 0; i < set->size(); ++i) {
       set->x[i] /= scale;
@@ -163,38 +412,18 @@ double wasserstein_distance(const SizeFunction& a, const SizeFunction& b, double
   for (auto* lines : {&s.la, &s.lb})
     for (Cornerline& l : *lines) l.x /= scale;
   const double lines = detail::line_matching_cost(s.la, s.lb, p);
-
-  // The L_q distance from (x, y) to the diagonal is ((y − x)/2)·2^(1/q).
-  const double diag_factor = std::isinf(q) ? 1.0 : std::pow(2.0, 1 / q);
-  std::uint64_t units = 0;
-  for (auto mlt : s.a.mult) units += mlt;
-  for (auto mlt : s.b.mult) units += mlt;
-  // Above the optimum (see above): a capped cost is never in an optimal matching.
-  const double cap = 2.0 * static_cast<double>(units + 1) * std::pow(2.0, std::isinf(q) ? 0.0 : p / q);
-
-  double finite = 0;
-  if (s.a.size() == 0 || s.b.size() == 0) {
-    for (const auto* set : {&s.a, &s.b})
-      for (std::size_t i = 0; i < set->size(); ++i)
-        finite += static_cast<double>(set->mult[i]) * power(set->half[i] * diag_factor, p);
-  } else if (units <= options.exact_limit) {
-    expand(s.a, p, diag_factor, cap, s.ax, s.ay, s.adiag);
-    expand(s.b, p, diag_factor, cap, s.bx, s.by, s.bdiag);
-    finite = hungarian(s, p, q, cap);
-  } else {
-    // Hera computes its own costs^p; they stay finite while the largest possible cost does.
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const auto* set : {&s.a, &s.b})
-      for (std::size_t i = 0; i < set->size(); ++i) {
-        lo = std::min({lo, set->x[i], set->y[i]});
-        hi = std::max({hi, set->x[i], set->y[i]});
-      }
-    if (!std::isfinite(power(2 * (hi - lo), p)))
-      throw Error("wasserstein_distance: p = " + show(p) + " is too large for these " + std::to_string(units) +
-                  " cornerpoints: the auction's costs^p would overflow; use a smaller p, a larger exact_limit, or "
-                  "the matching distance");
-    finite = detail::auction_wasserstein_cost(s.a, s.b, p, q, options.auction_relative_error);
-  }
+  // Hera computes its own costs^p; they stay finite while the largest possible cost does.
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto* set : {&s.a, &s.b})
+    for (std::size_t i = 0; i < set->size(); ++i) {
+      lo = std::min({lo, set->x[i], set->y[i]});
+      hi = std::max({hi, set->x[i], set->y[i]});
+    }
+  if (!std::isfinite(power(2 * (hi - lo), p)))
+    throw Error("wasserstein_distance: p = " + show(p) + " is too large for these " + std::to_string(units) +
+                " cornerpoints: the auction's costs^p would overflow; use a smaller p, a larger exact_limit, or "
+                "the matching distance");
+  const double finite = detail::auction_wasserstein_cost(s.a, s.b, p, q, options.auction_relative_error);
   return scale * std::pow(finite + lines, 1 / p);
 }
 
