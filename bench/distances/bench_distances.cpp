@@ -278,7 +278,7 @@ WassersteinRow time_wasserstein(const std::vector<sfx::SizeFunction>& a, const s
       [&] {
         for (std::size_t k = 0; k < pairs; ++k) sink = sink + bench::hera_wasserstein(pa[k], pb[k], p, kHeraDelta);
       },
-      pairs, min_seconds, 3);
+      pairs, min_seconds, 5);
   row.exact = seconds_per_call([&] {
     for (std::size_t k = 0; k < pairs; ++k) sink = sink + bench::exact_wasserstein(pa[k], pb[k], p);
   }, pairs, peer_seconds);

@@ -47,9 +47,10 @@ struct WassersteinOptions {
   // matching distance. The cost of the diagonal is the L_q distance to the nearest point of it:
   // ((y − x)/2)·2^(1/q).
   double internal_p = std::numeric_limits<double>::infinity();
-  // Exact Hungarian algorithm when the two diagrams have at most this many cornerpoints
-  // together (counted with multiplicity); larger ones use Hera's auction (hera::wasserstein_cost)
-  // with relative error `auction_relative_error`.
+  // Exact (a min-cost flow on the augmented diagrams, see wasserstein_distance.cpp) when the two
+  // diagrams have at most this many cornerpoints together (counted with multiplicity); larger
+  // ones use Hera's auction (hera::wasserstein_cost) with relative error
+  // `auction_relative_error`.
   std::size_t exact_limit = 400;
   double auction_relative_error = 1e-9;
 };
@@ -61,7 +62,9 @@ constexpr double kMaxWassersteinP = 100;
 // The p-Wasserstein distance (1 <= p <= kMaxWassersteinP): ( min_σ Σ_i c(a_i, b_σ(i))^p )^(1/p)
 // over the same augmented formal series and ground costs; cornerlines are matched in sorted order
 // (optimal for a convex cost on a line) and a different number of them gives +inf. Costs are
-// computed in units of the matching distance, so large p and q neither underflow nor overflow.
+// computed in units of the largest diagonal or cornerline cost (of the matching distance when
+// that would underflow; the auction always uses it), so large p and q neither underflow nor
+// overflow.
 // Throws sfx::Error if p is outside [1, kMaxWassersteinP], or internal_p < 1.
 double wasserstein_distance(const SizeFunction& a, const SizeFunction& b, double p,
                             const WassersteinOptions& options = {});

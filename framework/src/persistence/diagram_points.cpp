@@ -77,7 +77,7 @@ double line_matching_cost(const std::vector<Cornerline>& a, const std::vector<Co
     if (power < 0)
       result = std::max(result, d);
     else if (d > 0)
-      result += static_cast<double>(run) * std::pow(d, power);
+      result += static_cast<double>(run) * (power == 1 ? d : (power == 2 ? d * d : std::pow(d, power)));
     left_a -= run;
     left_b -= run;
     if (left_a == 0 && ++i < a.size()) left_a = a[i].multiplicity;

@@ -56,6 +56,7 @@ double ground(double dx, double dy, double q) {
 }
 
 double power(double d, double p) { return p == 1 ? d : (p == 2 ? d * d : std::pow(d, p)); }
+double root(double d, double p) { return p == 1 ? d : (p == 2 ? std::sqrt(d) : std::pow(d, 1 / p)); }
 
 void expand(const detail::PointSet& s, double scale, double p, double diag_factor, Units& out) {
   out.x.clear();
@@ -395,7 +396,7 @@ double wasserstein_distance(const SizeFunction& a, const SizeFunction& b, double
       scale = power_of_two_above(bottleneck);
       total = exact_in_units(s, scale, p, q, diag_factor);
     }
-    return scale * std::pow(total, 1 / p);
+    return scale * root(total, p);
   }
 
   // Large diagrams: Hera's auction, in units of the matching distance S (every matching costs

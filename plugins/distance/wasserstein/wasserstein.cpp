@@ -39,8 +39,9 @@ SFX_PLUGIN_LIBRARY(wasserstein, "1.0.0") {
       "cornerpoints and cornerlines, each augmented with the diagonal. c between cornerpoints is the L_q norm "
       "(q = internal_p; max-norm by default, as for the matching distance); a cornerpoint goes to the diagonal "
       "at its L_q distance to it, ((y − x)/2)·2^(1/q). Cornerlines match only cornerlines, in sorted order, at "
-      "|x − x'|; a different number of cornerlines gives +inf. Exact (Hungarian algorithm) when the two size "
-      "functions have at most 400 cornerpoints together, otherwise Hera's auction with relative error 1e-9. "
+      "|x − x'|; a different number of cornerlines gives +inf. Exact (a min-cost flow on the augmented "
+      "diagrams) when the two size functions have at most 400 cornerpoints together, otherwise Hera's auction "
+      "with relative error 1e-9. "
       "W_p >= W_p' for p <= p', and W_p >= the matching distance (its p = inf limit).",
       {sfx::ParamSpec::real("p", 1.0, 1.0, sfx::kMaxWassersteinP,
                             "the exponent p of the sum of costs (larger p approach the matching distance)"),

@@ -229,7 +229,7 @@ TEST_CASE("Wasserstein distance: large p and q neither underflow nor overflow", 
   }
 }
 
-TEST_CASE("Wasserstein (Hungarian) equals brute force on tiny diagrams", "[persistence][wasserstein]") {
+TEST_CASE("Wasserstein (exact path) equals brute force on tiny diagrams", "[persistence][wasserstein]") {
   std::mt19937_64 rng(21);
   for (int trial = 0; trial < 1500; ++trial) {
     SizeFunction a = sfx::testing::random_diagram(rng, rng() % 4, 1, trial % 2 == 0, trial % 3 == 0, true, 0);

@@ -198,3 +198,25 @@ TEST_CASE("Wasserstein distance: diagrams far closer than their persistence at l
   CHECK(sfx::wasserstein_distance(a, a, 100) == 0);
   CHECK(sfx::wasserstein_distance(a, a, 1) == 0);
 }
+
+TEST_CASE("Wasserstein distance stays exact when the diagrams nearly coincide",
+          "[persistence][wasserstein][exact]") {
+  // The optimum is far below the diagonal costs: an algorithm that compares pairs through
+  // differences of those costs (gains c^p − diag − diag) loses the small terms to rounding.
+  std::mt19937_64 rng(63);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (int trial = 0; trial < 120; ++trial) {
+    const double shift = std::pow(10.0, -2.0 - trial % 7);  // 1e-2 .. 1e-8
+    const sfx::SizeFunction a = size_function_like(rng, 5 + static_cast<std::size_t>(rng() % 30), 1);
+    sfx::SizeFunction b = a;
+    for (auto& pt : b.cornerpoints) {
+      pt.x += shift * unit(rng);
+      pt.y = std::max(pt.x, pt.y + shift * unit(rng));
+    }
+    for (auto& l : b.cornerlines) l.x += shift * unit(rng);
+    const double p = trial % 3 == 0 ? 1.0 : (trial % 3 == 1 ? 2.0 : 3.0);
+    const double expected = reference_wasserstein(a, b, p, inf);
+    INFO("trial " << trial << " shift " << shift << " p " << p);
+    REQUIRE(sfx::wasserstein_distance(a, b, p) == Approx(expected).epsilon(1e-11));
+  }
+}
