@@ -1,5 +1,6 @@
-// p-Wasserstein distance: exact (successive shortest paths on a small transportation network)
-// for small diagrams, Hera's auction for large ones.
+// p-Wasserstein distance: exact for small diagrams (shortest augmenting paths on the sparse
+// useful pairs, with a min-cost flow for diagrams that nearly coincide), Hera's auction for
+// large ones.
 #include <sfx/distances.hpp>
 
 #include <algorithm>
@@ -19,6 +20,10 @@ namespace sfx {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// gain_cost's sum is trusted when at least this fraction of the largest diagonal cost (its
+// weights' magnitude): its rounding, ~1e-16 of that magnitude per operation, is then a relative
+// error far below 1e-12.
+constexpr double kTrustedFraction = 1.0 / 64;
 
 // One side of the problem: points expanded by multiplicity ("units"), in units of the scale.
 struct Units {
@@ -36,8 +41,8 @@ struct Scratch : detail::DiagramPair {
   std::vector<double> edge_cost, col_cost;
   // Flow and shortest-path state (see exact_cost).
   std::vector<int> target, source, pred, diag_pos;
-  std::vector<double> pair_cost, pi, dist;
-  std::vector<std::uint32_t> on_diag, frontier, settled;
+  std::vector<double> pair_cost, pi, dist, u, v;
+  std::vector<std::uint32_t> on_diag, frontier, settled, visited;
   std::vector<char> done;
   std::vector<Cornerline> scaled_la, scaled_lb;
 };
@@ -74,38 +79,14 @@ void expand(const detail::PointSet& s, double scale, double p, double diag_facto
   }
 }
 
-// Minimum over partial matchings M of Σ_M c^p + Σ_unmatched diag, exactly: a min-cost
-// transportation problem on n + m + 2 nodes. Each row unit a_i supplies 1 and each column unit
-// b_j demands 1; the diagonal is two nodes, D_A (demand n: where row units go, a_i -> D_A at
-// diag(a_i)) and D_B (supply m: where column units come from, D_B -> b_j at diag(b_j)), joined by
-// D_B -> D_A at cost 0 and unbounded capacity. This is the classical augmented (n + m)-square
-// assignment with its n·m block of free diagonal-to-diagonal pairs folded into one edge.
-// Only pairs with c^p < diag(a_i) + diag(b_j) are edges (any other one can be swapped for two
-// diagonals and a unit on D_B -> D_A at no extra cost); for size functions, whose points are
-// mostly near the diagonal, they are few.
-//
-// Successive shortest paths with potentials (Dijkstra on reduced costs cost + pi(x) - pi(y) >= 0,
-// stopped at the first end reached); every augmentation along a shortest path keeps the flow
-// optimal for the supplies and demands met so far, so the final flow is optimal.
-//  1. Each row unit, searching forward: to a free column, or to D_A, which cannot fill yet (the
-//     searches stay small: a row's diagonal ends them).
-//  2. D_B -> D_A carries as many units as D_A still needs (one augmentation: at reduced cost 0
-//     it is a shortest path, potentials untouched).
-//  3. Each column unit still unfed, searching backward to D_B (again small: the column's own
-//     diagonal D_B -> b_j ends them).
-// Costs enter the searches as they are (no differences of large diagonal costs), so the result
-// keeps the relative precision of the costs it sums, also when the diagrams nearly coincide.
-double exact_cost(Scratch& s, double p, double q) {
-  constexpr int kNone = -1, kDiag = -2;
+// The useful pairs (c^p < diag(a_i) + diag(b_j)) of each row unit, with their costs.
+void build_edges(Scratch& s, double p, double q) {
   const Units& R = s.rows;
   const Units& C = s.cols;
   const std::size_t n = R.size(), m = C.size();
-  const std::size_t node_da = n + m, node_db = n + m + 1, nodes = n + m + 2;
-
   s.edge_begin.assign(n + 1, 0);
   s.edge_col.clear();
   s.edge_cost.clear();
-  s.col_begin.assign(m + 1, 0);
   s.candidates.resize(m);
   const double* cx = C.x.data();
   const double* cy = C.y.data();
@@ -129,12 +110,43 @@ double exact_cost(Scratch& s, double p, double q) {
       if (c < di + C.diag[j]) {
         s.edge_col.push_back(static_cast<std::uint32_t>(j));
         s.edge_cost.push_back(c);
-        ++s.col_begin[j + 1];
       }
     }
     s.edge_begin[i + 1] = static_cast<std::uint32_t>(s.edge_col.size());
   }
-  // The same edges by column (for the backward searches).
+}
+
+// Minimum over partial matchings M of Σ_M c^p + Σ_unmatched diag, exactly: a min-cost
+// transportation problem on n + m + 2 nodes. Each row unit a_i supplies 1 and each column unit
+// b_j demands 1; the diagonal is two nodes, D_A (demand n: where row units go, a_i -> D_A at
+// diag(a_i)) and D_B (supply m: where column units come from, D_B -> b_j at diag(b_j)), joined by
+// D_B -> D_A at cost 0 and unbounded capacity. This is the classical augmented (n + m)-square
+// assignment with its n·m block of free diagonal-to-diagonal pairs folded into one edge.
+// Only pairs with c^p < diag(a_i) + diag(b_j) are edges (any other one can be swapped for two
+// diagonals and a unit on D_B -> D_A at no extra cost); for size functions, whose points are
+// mostly near the diagonal, they are few.
+//
+// Successive shortest paths with potentials (Dijkstra on reduced costs cost + pi(x) - pi(y) >= 0,
+// stopped at the first end reached); every augmentation along a shortest path keeps the flow
+// optimal for the supplies and demands met so far, so the final flow is optimal.
+//  1. Each row unit, searching forward: to a free column, or to D_A, which cannot fill yet (the
+//     searches stay small: a row's diagonal ends them).
+//  2. D_B -> D_A carries as many units as D_A still needs (one augmentation: at reduced cost 0
+//     it is a shortest path, potentials untouched).
+//  3. Each column unit still unfed, searching backward to D_B (again small: the column's own
+//     diagonal D_B -> b_j ends them).
+// Costs enter the searches as they are (no differences of large diagonal costs), so the result
+// keeps the relative precision of the costs it sums, also when the diagrams nearly coincide.
+double flow_cost(Scratch& s, double p, double q) {
+  constexpr int kNone = -1, kDiag = -2;
+  const Units& R = s.rows;
+  const Units& C = s.cols;
+  const std::size_t n = R.size(), m = C.size();
+  const std::size_t node_da = n + m, node_db = n + m + 1, nodes = n + m + 2;
+
+  // The edges by column (for the backward searches).
+  s.col_begin.assign(m + 1, 0);
+  for (const std::uint32_t j : s.edge_col) ++s.col_begin[j + 1];
   for (std::size_t j = 0; j < m; ++j) s.col_begin[j + 1] += s.col_begin[j];
   s.col_row.resize(s.edge_col.size());
   s.col_cost.resize(s.edge_col.size());
@@ -312,6 +324,133 @@ double exact_cost(Scratch& s, double p, double q) {
   for (std::size_t j = 0; j < m; ++j)
     if (s.source[j] == kDiag) total += C.diag[j];
   return total;
+}
+
+// The same minimum, fast: Σ diag + min Σ_M w with w = c^p − diag(a) − diag(b) < 0 on the edges.
+// Each row unit is assigned to a column or to its own diagonal (a private column of weight 0,
+// reachable only from that row: a leaf of the search, tried when the row is reached), one row
+// at a time by a shortest augmenting path (Dijkstra on reduced weights w − u − v >= 0, as in the
+// Jonker–Volgenant / Crouse rectangular assignment algorithm). The sum is recomputed from the
+// matching with nonnegative terms only. The weights are differences of diagonal costs, so the
+// matching is only as good as their absolute rounding, about 1e-16 of the largest diagonal
+// cost: exact_cost checks that the sum is far above that.
+double gain_cost(Scratch& s, double p, double q) {
+  constexpr int kFree = -1, kDiag = -2;
+  const Units& R = s.rows;
+  const Units& C = s.cols;
+  const std::size_t n = R.size(), m = C.size();
+  s.u.assign(n, 0);
+  s.v.assign(m, 0);
+  s.dist.assign(m, kInf);
+  s.pred.assign(m, kFree);
+  s.done.assign(m, 0);
+  s.target.assign(n, kFree);
+  s.source.assign(m, kFree);
+  for (std::size_t root = 0; root < n; ++root) {
+    if (s.edge_begin[root] == s.edge_begin[root + 1]) {
+      s.target[root] = kDiag;  // no useful edge: u stays 0, tight on its diagonal
+      continue;
+    }
+    s.visited.clear();
+    s.settled.clear();
+    s.frontier.clear();
+    double level = 0;  // distance of the row being scanned
+    double best_diag = kInf;
+    int best_diag_row = kFree, sink_col = kFree;
+    std::size_t i = root;
+    for (;;) {
+      s.visited.push_back(static_cast<std::uint32_t>(i));
+      const double base = level - s.u[i];
+      if (base < best_diag) {  // the row's own diagonal: weight 0, potential 0
+        best_diag = base;
+        best_diag_row = static_cast<int>(i);
+      }
+      const double di = R.diag[i];
+      for (std::uint32_t e = s.edge_begin[i]; e < s.edge_begin[i + 1]; ++e) {
+        const std::uint32_t j = s.edge_col[e];
+        if (s.done[j]) continue;
+        const double r = base + (s.edge_cost[e] - di - C.diag[j]) - s.v[j];
+        if (r < s.dist[j]) {
+          if (s.dist[j] == kInf) s.frontier.push_back(j);
+          s.dist[j] = r;
+          s.pred[j] = static_cast<int>(i);
+        }
+      }
+      // The nearest unsettled column; a free one wins ties (it ends the search).
+      std::size_t pick = 0;
+      double lowest = kInf;
+      for (std::size_t k = 0; k < s.frontier.size(); ++k) {
+        const std::uint32_t j = s.frontier[k];
+        const double d = s.dist[j];
+        if (d < lowest || (d == lowest && s.source[j] == kFree)) {
+          lowest = d;
+          pick = k;
+        }
+      }
+      if (best_diag <= lowest) {  // a diagonal is free: it ends the search
+        level = best_diag;
+        break;
+      }
+      const std::uint32_t j = s.frontier[pick];
+      s.frontier[pick] = s.frontier.back();
+      s.frontier.pop_back();
+      s.done[j] = 1;
+      s.settled.push_back(j);
+      level = lowest;
+      if (s.source[j] == kFree) {
+        sink_col = static_cast<int>(j);
+        break;
+      }
+      i = static_cast<std::size_t>(s.source[j]);
+    }
+    // Potentials: keep matched edges tight and all reduced weights nonnegative.
+    s.u[root] += level;
+    for (std::size_t k = 1; k < s.visited.size(); ++k) {
+      const std::uint32_t r = s.visited[k];
+      s.u[r] += level - s.dist[static_cast<std::size_t>(s.target[r])];
+    }
+    for (const std::uint32_t j : s.settled) s.v[j] -= level - s.dist[j];
+    // Augment along the path back to the root.
+    int col = kDiag;
+    std::size_t row = static_cast<std::size_t>(best_diag_row);
+    if (sink_col != kFree) {
+      col = sink_col;
+      row = static_cast<std::size_t>(s.pred[static_cast<std::size_t>(col)]);
+    }
+    for (;;) {
+      if (col >= 0) s.source[static_cast<std::size_t>(col)] = static_cast<int>(row);
+      std::swap(s.target[row], col);
+      if (row == root) break;
+      row = static_cast<std::size_t>(s.pred[static_cast<std::size_t>(col)]);
+    }
+    for (const std::uint32_t j : s.frontier) s.dist[j] = kInf;
+    for (const std::uint32_t j : s.settled) {
+      s.dist[j] = kInf;
+      s.done[j] = 0;
+    }
+  }
+  double total = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int j = s.target[i];
+    total += j >= 0 ? power(ground(R.x[i] - C.x[static_cast<std::size_t>(j)], R.y[i] - C.y[static_cast<std::size_t>(j)], q), p)
+                    : R.diag[i];
+  }
+  for (std::size_t j = 0; j < m; ++j)
+    if (s.source[j] == kFree) total += C.diag[j];
+  return total;
+}
+
+// The exact minimum: gain_cost when its sum is far above the rounding of its weights (a
+// relative error below ~1e-14 then), otherwise (diagrams much closer to each other than to the
+// diagonal) flow_cost, whose searches compare costs, not differences of diagonal costs.
+double exact_cost(Scratch& s, double p, double q) {
+  build_edges(s, p, q);
+  double largest = 0;
+  for (const Units* side : {&s.rows, &s.cols})
+    for (const double d : side->diag) largest = std::max(largest, d);
+  const double fast = gain_cost(s, p, q);
+  if (fast >= kTrustedFraction * largest) return fast;
+  return flow_cost(s, p, q);
 }
 
 // Σ c^p + Σ |line − line'|^p of an optimal matching, in units of `scale`.
