@@ -23,7 +23,6 @@
 #include <functional>
 #include <random>
 #include <string>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -270,15 +269,23 @@ WassersteinRow time_wasserstein(const std::vector<sfx::SizeFunction>& a, const s
     row.deviation = std::max(row.deviation, dev);
   }
   volatile double sink = 0;
-  // sfx and Hera alternate: their ratio is the target, and the machine's load changes.
-  std::tie(row.sfx, row.hera) = seconds_per_call_alternating(
-      [&] {
-        for (std::size_t k = 0; k < pairs; ++k) sink = sink + sfx::wasserstein_distance(a[k], b[k], p);
-      },
-      [&] {
-        for (std::size_t k = 0; k < pairs; ++k) sink = sink + bench::hera_wasserstein(pa[k], pb[k], p, kHeraDelta);
-      },
-      pairs, min_seconds, 5);
+  // sfx and Hera alternate (their ratio is the target, and the machine's load changes), chunk
+  // by chunk of at most 40 pairs, best of 5 runs each: on a shared machine a preemption then
+  // spoils one chunk's run, not the whole set's.
+  const std::size_t chunk = 40, chunks = (pairs + chunk - 1) / chunk;
+  for (std::size_t c = 0; c < chunks; ++c) {
+    const std::size_t lo = c * chunk, hi = std::min(pairs, lo + chunk);
+    const auto [ours, peer] = seconds_per_call_alternating(
+        [&] {
+          for (std::size_t k = lo; k < hi; ++k) sink = sink + sfx::wasserstein_distance(a[k], b[k], p);
+        },
+        [&] {
+          for (std::size_t k = lo; k < hi; ++k) sink = sink + bench::hera_wasserstein(pa[k], pb[k], p, kHeraDelta);
+        },
+        hi - lo, min_seconds / double(chunks), 5);
+    row.sfx += ours * double(hi - lo) / double(pairs);
+    row.hera += peer * double(hi - lo) / double(pairs);
+  }
   row.exact = seconds_per_call([&] {
     for (std::size_t k = 0; k < pairs; ++k) sink = sink + bench::exact_wasserstein(pa[k], pb[k], p);
   }, pairs, peer_seconds);
