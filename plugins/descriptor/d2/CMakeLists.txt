@@ -1,0 +1,1 @@
+sfx_add_plugin(d2 SOURCES d2.cpp)

@@ -1,0 +1,1 @@
+sfx_add_plugin(spherical-harmonics SOURCES spherical_harmonics.cpp)
