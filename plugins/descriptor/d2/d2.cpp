@@ -169,7 +169,7 @@ class D2 final : public ShapeDescriptor {
 
 SFX_PLUGIN_LIBRARY(d2, "1.0.0") {
   registrar.add(sfx::make_descriptor_plugin<D2>({
-      "d2", "1.0.0",
+      "d2", library_version,
       "D2 shape distribution: histogram of distances between random surface points (Osada et al. 2002)",
       "The D2 shape distribution of R. Osada, T. Funkhouser, B. Chazelle, D. Dobkin, \"Shape distributions\", "
       "ACM Transactions on Graphics 21(4), 2002. `pairs` pairs of points are drawn uniformly by area on the "

@@ -303,7 +303,7 @@ class SphericalHarmonics final : public ShapeDescriptor {
 
 SFX_PLUGIN_LIBRARY(spherical_harmonics, "1.0.0") {
   registrar.add(sfx::make_descriptor_plugin<SphericalHarmonics>({
-      "spherical-harmonics", "1.0.0",
+      "spherical-harmonics", library_version,
       "rotation-invariant spherical harmonic descriptor (Kazhdan, Funkhouser, Rusinkiewicz 2003)",
       "The rotation-invariant spherical harmonic representation of M. Kazhdan, T. Funkhouser, S. Rusinkiewicz, "
       "\"Rotation invariant spherical harmonic representation of 3D shape descriptors\", Symposium on Geometry "
