@@ -197,7 +197,8 @@ EvaluatedDescriptors evaluate_descriptors(const Experiment& ex, const Dataset& d
       // One descriptor whose plugin failed on (nearly) every model costs that descriptor only.
       res.evaluated = false;
       const std::string reason = "only " + std::to_string(res.models.size()) + " of the " + std::to_string(n) +
-                                 " models have it (its failures are listed above), too few to "
+                                 " models have its " + (res.descriptor.is_size_function() ? "size function" : "feature vector") +
+                                 " (its failures are listed above), too few to "
                                  "score any query";
       out.skipped.push_back({res.descriptor.id(), res.models.size(), reason, e.what()});
       log.warn("sfx: warning: descriptor " + res.descriptor.id() + " is left out of the results: " + reason);
