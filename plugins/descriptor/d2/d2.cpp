@@ -183,8 +183,9 @@ SFX_PLUGIN_LIBRARY(d2, "1.0.0") {
       "sum |A_i - B_i| * range / bins with A, B the cumulative histograms. Invariances: rotation, reflection "
       "and translation (distances between surface points), uniform scale (distances over their mean); "
       "independent of the tessellation up to sampling error (about sqrt(h_i / pairs) per bin).",
-      {ParamSpec::integer("pairs", 200000, 1000, 100000000,
-                          "number of random point pairs (cost linear; sampling error ~ 1/sqrt(pairs))"),
+      {ParamSpec::integer("pairs", 200000, 1000, 10000000,
+                          "number of random point pairs (time and memory, 8 bytes a pair, are linear in it; "
+                          "the sampling error goes as 1/sqrt(pairs))"),
        ParamSpec::integer("bins", 64, 2, 4096, "number of histogram bins on [0, range]"),
        ParamSpec::real("range", 4.0, 0.5, 64.0,
                        "upper end of the histogram, in units of the mean distance (farther pairs go in the last bin)"),

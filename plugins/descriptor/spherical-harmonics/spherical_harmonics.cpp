@@ -326,5 +326,6 @@ SFX_PLUGIN_LIBRARY(spherical_harmonics, "1.0.0") {
        ParamSpec::integer("shells", 32, 1, 128, "number of concentric spheres (the paper: 32)"),
        ParamSpec::integer("bands", 16, 1, 64, "number of frequencies l = 0..bands-1 per sphere (the paper: 16)"),
        ParamSpec::real("width", 2.0, 0.5, 8.0,
-                       "half-width b of the smooth surface indicator, in voxels (wider: smoother, blurrier)")}}));
+                       "half-width b of the smooth surface indicator, in voxels (wider: smoother and more robust, "
+                       "but each triangle visits ~(2 width + 1)^3 voxels)")}}));
 }

@@ -66,7 +66,8 @@ TEST_CASE("descriptor plugins are registered with valid descriptors", "[plugins]
     const sfx::PluginDescriptor& d = sfx::testing::builtin_plugin(name);
     CHECK(d.kind() == sfx::PluginKind::descriptor);
     CHECK_NOTHROW(sfx::validate_descriptor(d, "builtin"));
-    for (const char* word : {"Invariances", "rotation", "translation", "scale"}) CHECK(d.doc.find(word) != std::string::npos);
+    for (const char* word : {"Invariances", "rotation", "translation", "scale"})
+      CHECK(d.doc.find(word) != std::string::npos);
   }
   CHECK(sfx::testing::builtin_plugin("d2").doc.find("Osada") != std::string::npos);
   CHECK(sfx::testing::builtin_plugin("spherical-harmonics").doc.find("Kazhdan") != std::string::npos);
@@ -85,8 +86,8 @@ TEST_CASE("descriptor plugins are registered with valid descriptors", "[plugins]
 TEST_CASE("the schemas refuse bad parameters", "[plugins][descriptor]") {
   using Raw = std::map<std::string, std::string>;
   for (const Raw& raw : {Raw{{"bins", "0"}}, Raw{{"bins", "1"}}, Raw{{"pairs", "0"}}, Raw{{"pairs", "-5"}},
-                         Raw{{"range", "0"}}, Raw{{"seed", "-1"}}, Raw{{"distance", "cosine"}},
-                         Raw{{"bins", "8.5"}}, Raw{{"unknown", "1"}}}) {
+                         Raw{{"pairs", "20000000"}}, Raw{{"range", "0"}}, Raw{{"seed", "-1"}},
+                         Raw{{"distance", "cosine"}}, Raw{{"bins", "8.5"}}, Raw{{"unknown", "1"}}}) {
     INFO(raw.begin()->first << " = " << raw.begin()->second);
     CHECK_THROWS_AS(sfx::testing::descriptor_params("d2", raw), sfx::ConfigError);
   }
@@ -165,7 +166,8 @@ TEST_CASE("descriptors are invariant under similarities and tell shapes apart", 
       const std::vector<double> original = describe(*descriptor, *shapes[s]);
       for (std::uint64_t seed : {1, 2, 3}) {
         const sfx::testing::Similarity t = sfx::testing::random_similarity(seed + 10 * s);
-        const double self = descriptor->distance(original, describe(*descriptor, reordered(sfx::testing::transformed(*shapes[s], t))));
+        const sfx::TriangleMesh copy = reordered(sfx::testing::transformed(*shapes[s], t));
+        const double self = descriptor->distance(original, describe(*descriptor, copy));
         INFO("shape " << s << " seed " << seed << ": " << self << " vs " << reference);
         CHECK(self < c.tolerance * reference);
       }
