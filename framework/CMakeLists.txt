@@ -32,7 +32,7 @@ target_link_libraries(sfx
           yaml-cpp TBB::tbb SQLite::SQLite3 ZLIB::ZLIB xxHash::xxhash ${CMAKE_DL_LIBS})
 target_compile_definitions(sfx PRIVATE SFX_PLUGIN_INSTALL_DIR="${SFX_PLUGIN_INSTALL_DIR}")
 
-foreach(concern core mesh geometry geodesic graph persistence retrieval cache report synth preprocess experiment)
+foreach(concern core mesh geometry geodesic graph persistence retrieval cache report synth preprocess experiment run)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${concern}/CMakeLists.txt")
     add_subdirectory(src/${concern})
   endif()

@@ -119,3 +119,11 @@ endforeach()
 if(NOT SFX_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# Layers (docs/architecture.md): the concerns of libsfx include each other without a cycle, and
+# every framework header sits in the folder of the concern that implements it.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME "the concerns of libsfx include each other without a cycle (scripts/check_layers.py)"
+           COMMAND ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}/scripts/check_layers.py" "${PROJECT_SOURCE_DIR}")
+endif()

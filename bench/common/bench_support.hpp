@@ -18,11 +18,11 @@
 #include <vector>
 
 #include <sfx/error.hpp>
-#include <sfx/mesh_context.hpp>
-#include <sfx/mesh_io.hpp>
-#include <sfx/persistence.hpp>
-#include <sfx/registry.hpp>
-#include <sfx/skeleton.hpp>
+#include <sfx/geometry/mesh_context.hpp>
+#include <sfx/mesh/mesh_io.hpp>
+#include <sfx/persistence/persistence.hpp>
+#include <sfx/core/registry.hpp>
+#include <sfx/graph/skeleton.hpp>
 
 namespace bench {
 

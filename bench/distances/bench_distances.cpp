@@ -26,8 +26,8 @@
 #include <utility>
 #include <vector>
 
-#include <sfx/distances.hpp>
-#include <sfx/persistence.hpp>
+#include <sfx/persistence/distances.hpp>
+#include <sfx/persistence/persistence.hpp>
 
 #include "bench_support.hpp"
 #include "peers.hpp"

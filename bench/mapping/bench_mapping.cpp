@@ -21,10 +21,10 @@
 #include <vector>
 
 #include <sfx/error.hpp>
-#include <sfx/features.hpp>
-#include <sfx/geodesic.hpp>
-#include <sfx/mesh_io.hpp>
-#include <sfx/registry.hpp>
+#include <sfx/geodesic/features.hpp>
+#include <sfx/geodesic/geodesic.hpp>
+#include <sfx/mesh/mesh_io.hpp>
+#include <sfx/core/registry.hpp>
 
 namespace {
 

@@ -21,8 +21,8 @@
 #include <utility>
 #include <vector>
 
-#include <sfx/distances.hpp>
-#include <sfx/mesh_io.hpp>
+#include <sfx/persistence/distances.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 #include "bench_support.hpp"
 

@@ -23,9 +23,9 @@
 #include <string>
 #include <vector>
 
-#include <sfx/diagram_io.hpp>
-#include <sfx/distances.hpp>
-#include <sfx/retrieval.hpp>
+#include <sfx/persistence/diagram_io.hpp>
+#include <sfx/persistence/distances.hpp>
+#include <sfx/retrieval/retrieval.hpp>
 
 #include "bench_support.hpp"
 

@@ -6,8 +6,8 @@
 
 #include <boost/program_options.hpp>
 
-#include <sfx/diagram_io.hpp>
-#include <sfx/persistence.hpp>
+#include <sfx/persistence/diagram_io.hpp>
+#include <sfx/persistence/persistence.hpp>
 
 #include "commands.hpp"
 

@@ -1,9 +1,9 @@
 // The command table, and the help and command-line parsing generated from it.
 #include <sstream>
 
-#include <sfx/degrade.hpp>
-#include <sfx/preprocess.hpp>
-#include <sfx/text.hpp>
+#include <sfx/preprocess/degrade.hpp>
+#include <sfx/preprocess/preprocess.hpp>
+#include <sfx/core/text.hpp>
 
 #include "commands.hpp"
 

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include <sfx/error.hpp>
-#include <sfx/experiment.hpp>
-#include <sfx/registry.hpp>
+#include <sfx/experiment/experiment.hpp>
+#include <sfx/core/registry.hpp>
 
 #include <filesystem>
 

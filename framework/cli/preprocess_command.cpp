@@ -4,9 +4,9 @@
 
 #include <boost/program_options.hpp>
 
-#include <sfx/experiment.hpp>
-#include <sfx/mesh_io.hpp>
-#include <sfx/preprocess.hpp>
+#include <sfx/experiment/experiment.hpp>
+#include <sfx/mesh/mesh_io.hpp>
+#include <sfx/preprocess/preprocess.hpp>
 
 #include "commands.hpp"
 

@@ -4,12 +4,12 @@
 
 #include <boost/program_options.hpp>
 
-#include <sfx/experiment.hpp>
-#include <sfx/metrics.hpp>
-#include <sfx/pipeline.hpp>
-#include <sfx/preprocess.hpp>
-#include <sfx/registry.hpp>
-#include <sfx/text.hpp>
+#include <sfx/experiment/experiment.hpp>
+#include <sfx/retrieval/metrics.hpp>
+#include <sfx/run/pipeline.hpp>
+#include <sfx/preprocess/preprocess.hpp>
+#include <sfx/core/registry.hpp>
+#include <sfx/core/text.hpp>
 
 #include "commands.hpp"
 

@@ -4,10 +4,10 @@
 
 #include <boost/program_options.hpp>
 
-#include <sfx/experiment.hpp>
-#include <sfx/mesh_io.hpp>
-#include <sfx/registry.hpp>
-#include <sfx/skeleton.hpp>
+#include <sfx/experiment/experiment.hpp>
+#include <sfx/mesh/mesh_io.hpp>
+#include <sfx/core/registry.hpp>
+#include <sfx/graph/skeleton.hpp>
 
 #include "commands.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <boost/program_options.hpp>
 
-#include <sfx/synth.hpp>
+#include <sfx/synth/synth.hpp>
 
 #include "commands.hpp"
 

@@ -14,7 +14,7 @@
 
 #include <zlib.h>
 
-#include <sfx/diagram_io.hpp>
+#include <sfx/persistence/diagram_io.hpp>
 #include <sfx/error.hpp>
 
 namespace {

@@ -8,8 +8,8 @@
 #include <string>
 
 #include <sfx/error.hpp>
-#include <sfx/experiment.hpp>
-#include <sfx/registry.hpp>
+#include <sfx/experiment/experiment.hpp>
+#include <sfx/core/registry.hpp>
 
 namespace {
 

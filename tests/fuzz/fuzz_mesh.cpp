@@ -10,7 +10,7 @@
 #include <string>
 
 #include <sfx/error.hpp>
-#include <sfx/mesh_io.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 namespace {
 

@@ -14,7 +14,7 @@
 #include <boost/filesystem.hpp>
 
 #include <sfx/error.hpp>
-#include <sfx/mesh_io.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 extern "C" int sfx_fuzz_mesh_entry(const std::uint8_t* data, std::size_t size);
 extern "C" int sfx_fuzz_diagram_entry(const std::uint8_t* data, std::size_t size);

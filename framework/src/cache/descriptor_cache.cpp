@@ -1,4 +1,4 @@
-#include <sfx/cache.hpp>
+#include <sfx/cache/cache.hpp>
 
 #include <sqlite3.h>
 

@@ -1,4 +1,4 @@
-#include <sfx/graph_codec.hpp>
+#include <sfx/cache/graph_codec.hpp>
 
 #include <algorithm>
 #include <cmath>

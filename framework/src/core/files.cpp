@@ -1,4 +1,4 @@
-#include <sfx/files.hpp>
+#include <sfx/core/files.hpp>
 
 #include <unistd.h>
 

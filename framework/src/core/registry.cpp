@@ -1,4 +1,4 @@
-#include <sfx/registry.hpp>
+#include <sfx/core/registry.hpp>
 
 #include <dlfcn.h>
 
@@ -13,7 +13,7 @@
 #include <boost/dll/shared_library.hpp>
 #include <boost/filesystem.hpp>
 
-#include <sfx/text.hpp>
+#include <sfx/core/text.hpp>
 
 namespace sfx {
 

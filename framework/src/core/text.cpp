@@ -1,4 +1,4 @@
-#include <sfx/text.hpp>
+#include <sfx/core/text.hpp>
 
 #include <algorithm>
 

@@ -1,5 +1,5 @@
 // Experiment file parsing and validation (schema v1).
-#include <sfx/experiment.hpp>
+#include <sfx/experiment/experiment.hpp>
 
 #include <algorithm>
 #include <charconv>
@@ -12,9 +12,9 @@
 #include <boost/filesystem.hpp>
 #include <yaml-cpp/yaml.h>
 
-#include <sfx/metrics.hpp>
-#include <sfx/registry.hpp>
-#include <sfx/text.hpp>
+#include <sfx/retrieval/metrics.hpp>
+#include <sfx/core/registry.hpp>
+#include <sfx/core/text.hpp>
 
 #include "steps.hpp"
 #include "yaml_bool.hpp"

@@ -1,4 +1,4 @@
-#include <sfx/dataset.hpp>
+#include <sfx/experiment/dataset.hpp>
 
 #include <algorithm>
 #include <fstream>

@@ -1,7 +1,7 @@
 // Resolution of a parsed experiment: plugin names against the registry, every parameter against
 // its plugin's schema, preprocess and degrade steps against their catalogues, and (once the
 // dataset is known) the checks that need the models. Every error names file:line:column.
-#include <sfx/experiment.hpp>
+#include <sfx/experiment/experiment.hpp>
 
 #include <algorithm>
 #include <charconv>
@@ -11,11 +11,11 @@
 
 #include <boost/filesystem.hpp>
 
-#include <sfx/dataset.hpp>
-#include <sfx/registry.hpp>
-#include <sfx/text.hpp>
+#include <sfx/experiment/dataset.hpp>
+#include <sfx/core/registry.hpp>
+#include <sfx/core/text.hpp>
 
-#include "stages.hpp"
+#include "sampling.hpp"
 #include "steps.hpp"
 #include "yaml_bool.hpp"
 

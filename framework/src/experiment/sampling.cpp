@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <random>
 
-#include "stages.hpp"
+#include "sampling.hpp"
+
+#include <sfx/error.hpp>
 
 namespace sfx::detail {
 

@@ -1,7 +1,7 @@
 #include "steps.hpp"
 
 #include <sfx/error.hpp>
-#include <sfx/text.hpp>
+#include <sfx/core/text.hpp>
 
 namespace sfx::detail {
 

@@ -4,9 +4,9 @@
 
 #include <vector>
 
-#include <sfx/degrade.hpp>
-#include <sfx/experiment.hpp>
-#include <sfx/preprocess.hpp>
+#include <sfx/preprocess/degrade.hpp>
+#include <sfx/experiment/experiment.hpp>
+#include <sfx/preprocess/preprocess.hpp>
 
 namespace sfx::detail {
 

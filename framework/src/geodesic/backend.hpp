@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include <sfx/geodesic.hpp>
+#include <sfx/geodesic/geodesic.hpp>
 #include <sfx/mesh.hpp>
 
 namespace sfx {

@@ -7,7 +7,7 @@
 #include <utility>
 
 #include <sfx/error.hpp>
-#include <sfx/mesh_geometry.hpp>
+#include <sfx/geometry/mesh_geometry.hpp>
 
 #include "geodesic/backend.hpp"
 

@@ -1,5 +1,5 @@
 // Protrusion tips (cap-likeness at scale r) and the curvature-geodesic distance f4.
-#include <sfx/features.hpp>
+#include <sfx/geodesic/features.hpp>
 
 #include <algorithm>
 #include <array>
@@ -13,7 +13,7 @@
 #include <tuple>
 
 #include <sfx/error.hpp>
-#include <sfx/mesh_geometry.hpp>
+#include <sfx/geometry/mesh_geometry.hpp>
 
 namespace sfx {
 namespace {

@@ -1,6 +1,6 @@
 // MeshGeodesicSolver (input checks, dispatch to one engine), farthest-point sampling and the
 // normalized integral geodesic distance f3.
-#include <sfx/geodesic.hpp>
+#include <sfx/geodesic/geodesic.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,9 @@
 #include <numeric>
 
 #include <sfx/error.hpp>
-#include <sfx/mesh_geometry.hpp>
+#include <sfx/geometry/mesh_geometry.hpp>
 #include <sfx/plugin.hpp>
-#include <sfx/text.hpp>
+#include <sfx/core/text.hpp>
 
 #include "core/union_find.hpp"
 #include "geodesic/backend.hpp"

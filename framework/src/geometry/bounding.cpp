@@ -1,6 +1,6 @@
 // Minimal enclosing sphere (CGAL Bounding_volumes) and the box face ordering. The CGAL oriented
 // bounding box lives in bounding_obb.cpp: it is the heavy part, and two units build in parallel.
-#include <sfx/bounding.hpp>
+#include <sfx/geometry/bounding.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // Minimal-volume oriented bounding box (CGAL Optimal_bounding_box, which pulls in Eigen and the
 // convex hull; kept apart from bounding.cpp so the two compile in parallel).
-#include <sfx/bounding.hpp>
+#include <sfx/geometry/bounding.hpp>
 
 #include <algorithm>
 #include <array>

@@ -1,8 +1,8 @@
-#include <sfx/mesh_context.hpp>
+#include <sfx/geometry/mesh_context.hpp>
 
 #include <boost/core/demangle.hpp>
 
-#include <sfx/bounding.hpp>
+#include <sfx/geometry/bounding.hpp>
 #include <sfx/error.hpp>
 
 namespace sfx {

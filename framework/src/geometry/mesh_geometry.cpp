@@ -1,5 +1,5 @@
 // Per-mesh areas, barycenter and vertex adjacency (plain loops; no CGAL needed).
-#include <sfx/mesh_geometry.hpp>
+#include <sfx/geometry/mesh_geometry.hpp>
 
 #include <algorithm>
 #include <string>

@@ -1,5 +1,5 @@
 // G^f: level placement, validation, topological refinement (§4.1) and multiresolution.
-#include <sfx/skeleton.hpp>
+#include <sfx/graph/skeleton.hpp>
 
 #include <algorithm>
 #include <cmath>

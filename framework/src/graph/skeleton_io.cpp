@@ -1,5 +1,5 @@
 // Skeletal graphs for people: OBJ centerlines and PLY region colourings.
-#include <sfx/skeleton.hpp>
+#include <sfx/graph/skeleton.hpp>
 
 #include <array>
 #include <cerrno>

@@ -1,5 +1,5 @@
 // File access (plain or gzip), format dispatch, the load pipeline and content hashing.
-#include <sfx/mesh_io.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 #include <algorithm>
 #include <cctype>

@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include <sfx/mesh_io.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 namespace sfx::detail {
 

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <unordered_map>
 
-#include <sfx/mesh_io.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 #include "readers.hpp"
 

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include <sfx/mesh_io.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 #include "core/union_find.hpp"
 #include "readers.hpp"

@@ -1,5 +1,5 @@
 // Writers: ASCII OFF, OBJ and PLY with round-trip precision, and PLY with face colours.
-#include <sfx/mesh_io.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 #include <algorithm>
 #include <cctype>

@@ -5,10 +5,10 @@
 
 #include <boost/filesystem.hpp>
 
-#include <sfx/diagram_io.hpp>
+#include <sfx/persistence/diagram_io.hpp>
 #include <sfx/error.hpp>
 
-#include <sfx/files.hpp>
+#include <sfx/core/files.hpp>
 
 namespace sfx {
 

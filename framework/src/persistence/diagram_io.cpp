@@ -1,4 +1,4 @@
-#include <sfx/diagram_io.hpp>
+#include <sfx/persistence/diagram_io.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include <sfx/error.hpp>
-#include <sfx/persistence.hpp>
+#include <sfx/persistence/persistence.hpp>
 
 #include "core/byte_order.hpp"
 #include "core/crc32.hpp"

@@ -1,4 +1,4 @@
-#include <sfx/distances.hpp>
+#include <sfx/persistence/distances.hpp>
 
 #include <algorithm>
 #include <string>

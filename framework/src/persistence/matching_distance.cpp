@@ -13,7 +13,7 @@
 //   upper = max (y−x)/2 (everything to the diagonal),
 // and a pair (a, b) is a candidate only if ‖a − b‖∞ < max of their diagonal costs (otherwise
 // sending both to the diagonal is never worse).
-#include <sfx/distances.hpp>
+#include <sfx/persistence/distances.hpp>
 
 #include <algorithm>
 #include <cmath>

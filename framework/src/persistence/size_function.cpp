@@ -1,4 +1,4 @@
-#include <sfx/persistence.hpp>
+#include <sfx/persistence/persistence.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // p-Wasserstein distance: exact for small diagrams (shortest augmenting paths on the sparse
 // useful pairs, with a min-cost flow for diagrams that nearly coincide), Hera's auction for
 // large ones.
-#include <sfx/distances.hpp>
+#include <sfx/persistence/distances.hpp>
 
 #include <algorithm>
 #include <cmath>

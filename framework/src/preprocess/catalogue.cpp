@@ -2,8 +2,8 @@
 // from the step implementations (CGAL, OpenMesh) so that the experiment loader's fuzzer links
 // the real schemas without any geometry.
 #include <cmath>
-#include <sfx/degrade.hpp>
-#include <sfx/preprocess.hpp>
+#include <sfx/preprocess/degrade.hpp>
+#include <sfx/preprocess/preprocess.hpp>
 
 namespace sfx {
 namespace {

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <map>
 #include <numeric>
-#include <sfx/degrade.hpp>
+#include <sfx/preprocess/degrade.hpp>
 #include <sfx/error.hpp>
-#include <sfx/preprocess.hpp>
+#include <sfx/preprocess/preprocess.hpp>
 #include <unordered_map>
 
 #include "core/union_find.hpp"

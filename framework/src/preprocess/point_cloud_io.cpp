@@ -11,7 +11,7 @@
 #include <fstream>
 #include <iterator>
 #include <sfx/error.hpp>
-#include <sfx/preprocess.hpp>
+#include <sfx/preprocess/preprocess.hpp>
 #include <sstream>
 
 #include "mesh/readers.hpp"

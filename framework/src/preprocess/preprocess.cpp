@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <limits>
 #include <sfx/error.hpp>
-#include <sfx/preprocess.hpp>
+#include <sfx/preprocess/preprocess.hpp>
 
 #include "preprocess/steps.hpp"
 

@@ -3,9 +3,9 @@
 #pragma once
 
 #include <cstddef>
-#include <sfx/mesh_io.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 #include <sfx/params.hpp>
-#include <sfx/preprocess.hpp>
+#include <sfx/preprocess/preprocess.hpp>
 #include <string>
 #include <vector>
 

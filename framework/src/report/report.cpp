@@ -1,7 +1,7 @@
 // render_report(): the results document and the run as one self-contained HTML page. Tables are
 // written here as HTML; charts are Vega-Lite specs (report/charts.cpp) drawn in the page by the
 // inlined Vega libraries (report/assets.hpp), so the page needs no file and no network.
-#include <sfx/report.hpp>
+#include <sfx/report/report.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
-#include <sfx/metrics.hpp>
+#include <sfx/retrieval/metrics.hpp>
 
 #include <algorithm>
 
 #include <sfx/error.hpp>
-#include <sfx/text.hpp>
+#include <sfx/core/text.hpp>
 
 namespace sfx {
 

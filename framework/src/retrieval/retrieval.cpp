@@ -3,7 +3,7 @@
 #include <limits>
 #include <numeric>
 #include <sfx/error.hpp>
-#include <sfx/retrieval.hpp>
+#include <sfx/retrieval/retrieval.hpp>
 #include <sstream>
 #include <string>
 

@@ -1,5 +1,5 @@
 // Synthetic dataset: meshing with face-count and topology control, placement, files.
-#include <sfx/synth.hpp>
+#include <sfx/synth/synth.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <limits>
 
 #include <sfx/error.hpp>
-#include <sfx/mesh_io.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 #include "synth/implicit.hpp"
 #include "synth/random.hpp"

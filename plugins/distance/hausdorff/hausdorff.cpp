@@ -1,6 +1,6 @@
 // The Hausdorff distance between the formal series of two size functions: a thin adapter
 // over sfx::hausdorff_distance.
-#include <sfx/distances.hpp>
+#include <sfx/persistence/distances.hpp>
 #include <sfx/plugin.hpp>
 
 namespace {

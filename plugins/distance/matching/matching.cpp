@@ -1,6 +1,6 @@
 // The matching distance between size functions (paper §5): a thin adapter over
 // sfx::matching_distance.
-#include <sfx/distances.hpp>
+#include <sfx/persistence/distances.hpp>
 #include <sfx/plugin.hpp>
 
 namespace {

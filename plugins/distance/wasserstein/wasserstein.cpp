@@ -4,7 +4,7 @@
 #include <limits>
 #include <string>
 
-#include <sfx/distances.hpp>
+#include <sfx/persistence/distances.hpp>
 #include <sfx/error.hpp>
 #include <sfx/plugin.hpp>
 

@@ -1,6 +1,6 @@
 // Mapping function `barycenter-distance` (paper §4.2, f1): Euclidean distance from the surface's
 // area-weighted barycenter.
-#include <sfx/mesh_geometry.hpp>
+#include <sfx/geometry/mesh_geometry.hpp>
 #include <sfx/plugin.hpp>
 
 namespace {

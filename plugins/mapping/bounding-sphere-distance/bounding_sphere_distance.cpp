@@ -1,6 +1,6 @@
 // Mapping function `bounding-sphere-distance` (paper §4.2, f2): Euclidean distance from the centre
 // of the minimal enclosing sphere.
-#include <sfx/bounding.hpp>
+#include <sfx/geometry/bounding.hpp>
 #include <sfx/plugin.hpp>
 
 namespace {

@@ -1,8 +1,8 @@
 // Mapping function `curvature-geodesic` (paper §4.2, f4): minus the geodesic distance from the
 // nearest protrusion tip. The algorithm is sfx::curvature_geodesic_distance (the framework's
-// sfx/features.hpp); the geodesic solver it shares with integral-geodesic comes through the SDK
+// sfx/geodesic/features.hpp); the geodesic solver it shares with integral-geodesic comes through the SDK
 // (sfx/geodesic_solver.hpp).
-#include <sfx/features.hpp>
+#include <sfx/geodesic/features.hpp>
 #include <sfx/geodesic_solver.hpp>
 #include <sfx/plugin.hpp>
 

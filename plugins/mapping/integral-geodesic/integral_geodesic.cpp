@@ -1,8 +1,8 @@
 // Mapping function `integral-geodesic` (paper §4.2, f3): Hilaga et al.'s normalized integral
 // geodesic distance. The algorithm is sfx::integral_geodesic_distance (the framework's
-// sfx/geodesic.hpp); the geodesic solver it shares with curvature-geodesic comes through the SDK
+// sfx/geodesic/geodesic.hpp); the geodesic solver it shares with curvature-geodesic comes through the SDK
 // (sfx/geodesic_solver.hpp).
-#include <sfx/geodesic.hpp>
+#include <sfx/geodesic/geodesic.hpp>
 #include <sfx/geodesic_solver.hpp>
 #include <sfx/plugin.hpp>
 

@@ -16,12 +16,12 @@
 #include <boost/filesystem.hpp>
 #include <nlohmann/json.hpp>
 
-#include <sfx/diagram_io.hpp>
-#include <sfx/distances.hpp>
-#include <sfx/experiment.hpp>
-#include <sfx/mesh_io.hpp>
-#include <sfx/pipeline.hpp>
-#include <sfx/registry.hpp>
+#include <sfx/persistence/diagram_io.hpp>
+#include <sfx/persistence/distances.hpp>
+#include <sfx/experiment/experiment.hpp>
+#include <sfx/mesh/mesh_io.hpp>
+#include <sfx/run/pipeline.hpp>
+#include <sfx/core/registry.hpp>
 
 #include "support/shapes.hpp"
 #include "support/temp_dir.hpp"

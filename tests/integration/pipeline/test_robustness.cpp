@@ -10,11 +10,11 @@
 #include <boost/filesystem.hpp>
 #include <nlohmann/json.hpp>
 
-#include <sfx/degrade.hpp>
-#include <sfx/experiment.hpp>
-#include <sfx/mesh_io.hpp>
-#include <sfx/pipeline.hpp>
-#include <sfx/registry.hpp>
+#include <sfx/preprocess/degrade.hpp>
+#include <sfx/experiment/experiment.hpp>
+#include <sfx/mesh/mesh_io.hpp>
+#include <sfx/run/pipeline.hpp>
+#include <sfx/core/registry.hpp>
 
 #include "support/temp_dir.hpp"
 

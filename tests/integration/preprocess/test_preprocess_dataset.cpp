@@ -6,9 +6,9 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
-#include <sfx/degrade.hpp>
-#include <sfx/distances.hpp>
-#include <sfx/preprocess.hpp>
+#include <sfx/preprocess/degrade.hpp>
+#include <sfx/persistence/distances.hpp>
+#include <sfx/preprocess/preprocess.hpp>
 
 #include "support/shapes.hpp"
 #include "unit/preprocess/preprocess_checks.hpp"

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include <sfx/error.hpp>
-#include <sfx/report.hpp>
+#include <sfx/report/report.hpp>
 
 #include "report/html.hpp"
 #include "sample_run.hpp"

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include <sfx/report.hpp>
+#include <sfx/report/report.hpp>
 
 #include "sample_run.hpp"
 

@@ -4,12 +4,12 @@
 #include <cmath>
 #include <numeric>
 
-#include <sfx/distances.hpp>
-#include <sfx/retrieval.hpp>
+#include <sfx/persistence/distances.hpp>
+#include <sfx/retrieval/retrieval.hpp>
 
-#include <sfx/metrics.hpp>
+#include <sfx/retrieval/metrics.hpp>
 
-#include "experiment/outputs.hpp"
+#include "run/outputs.hpp"
 
 namespace sfx::testing {
 

@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include <sfx/experiment.hpp>
-#include <sfx/pipeline.hpp>
+#include <sfx/experiment/experiment.hpp>
+#include <sfx/run/pipeline.hpp>
 
 namespace sfx::testing {
 

@@ -10,7 +10,7 @@
 #include <time.h>
 
 #include <sfx/error.hpp>
-#include <sfx/mesh_io.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 #include "descriptor_support.hpp"
 

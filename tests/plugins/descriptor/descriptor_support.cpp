@@ -1,7 +1,7 @@
 #include "descriptor_support.hpp"
 
-#include <sfx/experiment.hpp>
-#include <sfx/mesh_context.hpp>
+#include <sfx/experiment/experiment.hpp>
+#include <sfx/geometry/mesh_context.hpp>
 
 namespace sfx::testing {
 void register_builtin_plugins(sfx::Registrar&);

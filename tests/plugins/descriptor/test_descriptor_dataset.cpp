@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include <sfx/mesh_io.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 #include "descriptor_support.hpp"
 

@@ -10,7 +10,7 @@
 #include <tbb/parallel_for.h>
 
 #include <sfx/error.hpp>
-#include <sfx/registry.hpp>
+#include <sfx/core/registry.hpp>
 #include <support/shapes.hpp>
 
 #include "descriptor_support.hpp"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <sfx/bounding.hpp>
+#include <sfx/geometry/bounding.hpp>
 
 namespace sfx::testing {
 

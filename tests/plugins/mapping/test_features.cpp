@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include <sfx/error.hpp>
-#include <sfx/features.hpp>
+#include <sfx/geodesic/features.hpp>
 
 #include "mapping_support.hpp"
 #include "support/shapes.hpp"

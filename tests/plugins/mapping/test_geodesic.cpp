@@ -8,8 +8,8 @@
 #include <string>
 
 #include <sfx/error.hpp>
-#include <sfx/geodesic.hpp>
-#include <sfx/mesh_geometry.hpp>
+#include <sfx/geodesic/geodesic.hpp>
+#include <sfx/geometry/mesh_geometry.hpp>
 
 #include "mapping_support.hpp"
 #include "support/shapes.hpp"

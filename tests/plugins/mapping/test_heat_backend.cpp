@@ -17,7 +17,7 @@
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
 #include <CGAL/Surface_mesh.h>
 
-#include <sfx/geodesic.hpp>
+#include <sfx/geodesic/geodesic.hpp>
 
 #include "mapping_support.hpp"
 #include "support/shapes.hpp"
@@ -30,7 +30,7 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 using Heat = CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Mesh, CGAL::Heat_method_3::Intrinsic_Delaunay>;
 
-// CGAL's heat method, then the clamp documented in sfx/geodesic.hpp: keep the edge-path
+// CGAL's heat method, then the clamp documented in sfx/geodesic/geodesic.hpp: keep the edge-path
 // (Dijkstra) distance where the heat value is above it or NaN, else raise to the Euclidean
 // distance if below it (but never above the edge-path bound).
 std::vector<double> cgal_reference(const TriangleMesh& tm, const std::vector<VertexId>& sources) {

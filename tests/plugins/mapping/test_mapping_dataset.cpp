@@ -9,9 +9,9 @@
 
 #include <map>
 
-#include <sfx/geodesic.hpp>
-#include <sfx/skeleton.hpp>
-#include <sfx/mesh_io.hpp>
+#include <sfx/geodesic/geodesic.hpp>
+#include <sfx/graph/skeleton.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 #include "mapping_support.hpp"
 

@@ -10,9 +10,9 @@
 #include <string>
 
 #include <sfx/error.hpp>
-#include <sfx/geodesic.hpp>
+#include <sfx/geodesic/geodesic.hpp>
 #include <sfx/geodesic_solver.hpp>
-#include <sfx/mesh_context.hpp>
+#include <sfx/geometry/mesh_context.hpp>
 #include <sfx/plugin.hpp>
 
 #include "mapping_support.hpp"

@@ -16,13 +16,13 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include <sfx/distances.hpp>
+#include <sfx/persistence/distances.hpp>
 #include <sfx/error.hpp>
 #include <sfx/laplace_spectrum.hpp>
-#include <sfx/mesh_context.hpp>
-#include <sfx/persistence.hpp>
+#include <sfx/geometry/mesh_context.hpp>
+#include <sfx/persistence/persistence.hpp>
 #include <sfx/plugin.hpp>
-#include <sfx/skeleton.hpp>
+#include <sfx/graph/skeleton.hpp>
 
 #include "mapping_support.hpp"
 #include "support/shapes.hpp"

@@ -8,8 +8,8 @@
 #include <map>
 
 #include <sfx/region_measures.hpp>
-#include <sfx/mesh_io.hpp>
-#include <sfx/skeleton.hpp>
+#include <sfx/mesh/mesh_io.hpp>
+#include <sfx/graph/skeleton.hpp>
 
 #include "measuring_support.hpp"
 #include "support/shapes.hpp"

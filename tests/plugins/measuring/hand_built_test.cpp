@@ -8,7 +8,7 @@
 
 #include <sfx/error.hpp>
 #include <sfx/region_measures.hpp>
-#include <sfx/registry.hpp>
+#include <sfx/core/registry.hpp>
 
 #include "measuring_support.hpp"
 

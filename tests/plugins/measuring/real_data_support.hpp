@@ -7,10 +7,10 @@
 #include <cmath>
 #include <string>
 
-#include <sfx/mesh_context.hpp>
-#include <sfx/mesh_io.hpp>
+#include <sfx/geometry/mesh_context.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 #include <sfx/region_measures.hpp>
-#include <sfx/skeleton.hpp>
+#include <sfx/graph/skeleton.hpp>
 
 #include "measuring_support.hpp"
 #include "support/shapes.hpp"

@@ -2,7 +2,7 @@
 // values as the statically linked ones.
 #include <catch2/catch.hpp>
 
-#include <sfx/registry.hpp>
+#include <sfx/core/registry.hpp>
 
 #include "measuring_support.hpp"
 

@@ -2,7 +2,7 @@ sfx_add_test(test_cache
   SOURCES test_cache_key.cpp test_descriptor_cache.cpp test_cache_schema.cpp test_cache_crash.cpp cache_test_util.cpp
   LIBRARIES SQLite::SQLite3)
 
-# Skeletal-graph codec (sfx/graph_codec.hpp). The helpers use zlib to forge containers and the
+# Skeletal-graph codec (sfx/cache/graph_codec.hpp). The helpers use zlib to forge containers and the
 # built-in measuring plugins to compare φ.
 add_library(sfx_graph_codec_test_util STATIC graph_codec_test_util.cpp)
 target_link_libraries(sfx_graph_codec_test_util PUBLIC sfx_test_support sfx_builtin_plugins ZLIB::ZLIB)

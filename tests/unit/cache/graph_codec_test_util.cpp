@@ -9,7 +9,7 @@
 
 #include <sfx/params.hpp>
 #include <sfx/plugin.hpp>
-#include <sfx/registry.hpp>
+#include <sfx/core/registry.hpp>
 
 namespace sfx::testing {
 void register_builtin_plugins(sfx::Registrar& registrar);

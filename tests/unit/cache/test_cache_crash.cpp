@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include <sfx/cache.hpp>
+#include <sfx/cache/cache.hpp>
 #include <sfx/error.hpp>
 
 #include "cache_test_util.hpp"

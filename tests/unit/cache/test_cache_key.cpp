@@ -7,7 +7,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include <sfx/cache.hpp>
+#include <sfx/cache/cache.hpp>
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include <sfx/cache.hpp>
+#include <sfx/cache/cache.hpp>
 #include <sfx/error.hpp>
 
 #include "cache_test_util.hpp"

@@ -9,9 +9,9 @@
 
 #include <zlib.h>
 
-#include <sfx/diagram_io.hpp>
-#include <sfx/graph_codec.hpp>
-#include <sfx/skeleton.hpp>
+#include <sfx/persistence/diagram_io.hpp>
+#include <sfx/cache/graph_codec.hpp>
+#include <sfx/graph/skeleton.hpp>
 
 #include "graph_codec_test_util.hpp"
 #include "support/shapes.hpp"

@@ -13,9 +13,9 @@
 #include <zlib.h>
 
 #include <sfx/error.hpp>
-#include <sfx/graph_codec.hpp>
-#include <sfx/mesh_context.hpp>
-#include <sfx/skeleton.hpp>
+#include <sfx/cache/graph_codec.hpp>
+#include <sfx/geometry/mesh_context.hpp>
+#include <sfx/graph/skeleton.hpp>
 
 #include "allocation_probe.hpp"
 #include "graph_codec_test_util.hpp"

@@ -12,11 +12,11 @@
 #include <sstream>
 
 #include <sfx/error.hpp>
-#include <sfx/graph_codec.hpp>
-#include <sfx/mesh_context.hpp>
-#include <sfx/mesh_geometry.hpp>
-#include <sfx/mesh_io.hpp>
-#include <sfx/skeleton.hpp>
+#include <sfx/cache/graph_codec.hpp>
+#include <sfx/geometry/mesh_context.hpp>
+#include <sfx/geometry/mesh_geometry.hpp>
+#include <sfx/mesh/mesh_io.hpp>
+#include <sfx/graph/skeleton.hpp>
 
 #include "graph_codec_test_util.hpp"
 

@@ -1,10 +1,10 @@
 // Experiment-file validation: every error names file:line:column and what was expected.
 #include <catch2/catch.hpp>
 
-#include <sfx/dataset.hpp>
-#include <sfx/experiment.hpp>
-#include <sfx/registry.hpp>
-#include <sfx/text.hpp>
+#include <sfx/experiment/dataset.hpp>
+#include <sfx/experiment/experiment.hpp>
+#include <sfx/core/registry.hpp>
+#include <sfx/core/text.hpp>
 
 #include "support/temp_dir.hpp"
 

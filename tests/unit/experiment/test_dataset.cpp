@@ -5,7 +5,7 @@
 
 #include <boost/filesystem.hpp>
 
-#include <sfx/dataset.hpp>
+#include <sfx/experiment/dataset.hpp>
 
 #include "support/temp_dir.hpp"
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <random>
 
-#include <sfx/bounding.hpp>
+#include <sfx/geometry/bounding.hpp>
 #include <sfx/error.hpp>
-#include <sfx/synth.hpp>
+#include <sfx/synth/synth.hpp>
 
 using sfx::Vec3;
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include <sfx/error.hpp>
-#include <sfx/mesh_context.hpp>
+#include <sfx/geometry/mesh_context.hpp>
 
 using sfx::LazyMeshContext;
 

@@ -5,7 +5,7 @@
 #include <numeric>
 
 #include <sfx/error.hpp>
-#include <sfx/mesh_geometry.hpp>
+#include <sfx/geometry/mesh_geometry.hpp>
 
 using sfx::Vec3;
 

@@ -6,7 +6,7 @@
 #include <set>
 
 #include <sfx/error.hpp>
-#include <sfx/skeleton.hpp>
+#include <sfx/graph/skeleton.hpp>
 
 #include "graph_checks.hpp"
 #include "support/shapes.hpp"

@@ -9,9 +9,9 @@
 #include <sstream>
 
 #include <sfx/error.hpp>
-#include <sfx/features.hpp>
-#include <sfx/mesh_io.hpp>
-#include <sfx/skeleton.hpp>
+#include <sfx/geodesic/features.hpp>
+#include <sfx/mesh/mesh_io.hpp>
+#include <sfx/graph/skeleton.hpp>
 
 #include "support/shapes.hpp"
 

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include <sfx/error.hpp>
-#include <sfx/skeleton.hpp>
+#include <sfx/graph/skeleton.hpp>
 
 #include "support/shapes.hpp"
 

@@ -2,9 +2,9 @@
 // stats.csv, validates, and normalizes into the unit sphere.
 #include <catch2/catch.hpp>
 
-#include <sfx/bounding.hpp>
-#include <sfx/mesh_geometry.hpp>
-#include <sfx/mesh_io.hpp>
+#include <sfx/geometry/bounding.hpp>
+#include <sfx/geometry/mesh_geometry.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 #include "mesh_test_support.hpp"
 

@@ -2,8 +2,8 @@
 // the genus from the Euler characteristic of the loaded mesh.
 #include <catch2/catch.hpp>
 
-#include <sfx/mesh_geometry.hpp>
-#include <sfx/mesh_io.hpp>
+#include <sfx/geometry/mesh_geometry.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 #include "mesh_test_support.hpp"
 

@@ -5,8 +5,8 @@
 #include <cstring>
 
 #include <sfx/error.hpp>
-#include <sfx/mesh_geometry.hpp>
-#include <sfx/mesh_io.hpp>
+#include <sfx/geometry/mesh_geometry.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 #include "mesh_test_support.hpp"
 

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include <sfx/bounding.hpp>
+#include <sfx/geometry/bounding.hpp>
 #include <sfx/error.hpp>
-#include <sfx/mesh_io.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 #include "mesh_test_support.hpp"
 

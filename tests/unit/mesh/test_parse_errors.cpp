@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include <sfx/error.hpp>
-#include <sfx/mesh_io.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 #include "mesh_test_support.hpp"
 

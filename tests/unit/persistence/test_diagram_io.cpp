@@ -22,10 +22,10 @@
 #include <hera/bottleneck/diagram_reader.h>
 #include <gudhi/reader_utils.h>
 
-#include <sfx/diagram_io.hpp>
-#include <sfx/distances.hpp>
+#include <sfx/persistence/diagram_io.hpp>
+#include <sfx/persistence/distances.hpp>
 #include <sfx/error.hpp>
-#include <sfx/persistence.hpp>
+#include <sfx/persistence/persistence.hpp>
 
 #include "support/temp_dir.hpp"
 #include "unit/persistence/random_graphs.hpp"

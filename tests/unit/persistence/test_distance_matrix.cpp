@@ -5,7 +5,7 @@
 #include <atomic>
 #include <random>
 
-#include <sfx/distances.hpp>
+#include <sfx/persistence/distances.hpp>
 #include <sfx/error.hpp>
 
 #include "unit/persistence/random_diagrams.hpp"

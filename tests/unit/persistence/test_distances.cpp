@@ -7,7 +7,7 @@
 #include <numeric>
 #include <random>
 
-#include <sfx/distances.hpp>
+#include <sfx/persistence/distances.hpp>
 #include <sfx/error.hpp>
 
 #include "unit/persistence/random_diagrams.hpp"

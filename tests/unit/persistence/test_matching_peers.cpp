@@ -11,7 +11,7 @@
 #include <gudhi/Bottleneck.h>
 #include <hera/bottleneck/bottleneck.h>
 
-#include <sfx/distances.hpp>
+#include <sfx/persistence/distances.hpp>
 
 #include "unit/persistence/random_diagrams.hpp"
 

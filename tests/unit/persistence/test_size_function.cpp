@@ -14,7 +14,7 @@
 #include <gudhi/Simplex_tree.h>
 
 #include <sfx/error.hpp>
-#include <sfx/persistence.hpp>
+#include <sfx/persistence/persistence.hpp>
 
 #include "unit/persistence/random_graphs.hpp"
 

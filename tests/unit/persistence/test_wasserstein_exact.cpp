@@ -11,7 +11,7 @@
 
 #include <hera/wasserstein/wasserstein.h>
 
-#include <sfx/distances.hpp>
+#include <sfx/persistence/distances.hpp>
 
 #include "unit/persistence/random_diagrams.hpp"
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <limits>
-#include <sfx/persistence.hpp>
-#include <sfx/skeleton.hpp>
+#include <sfx/persistence/persistence.hpp>
+#include <sfx/graph/skeleton.hpp>
 
 #include "support/shapes.hpp"
 

@@ -3,8 +3,8 @@
 // between vertex sets.
 #pragma once
 
-#include <sfx/mesh_io.hpp>
-#include <sfx/preprocess.hpp>
+#include <sfx/mesh/mesh_io.hpp>
+#include <sfx/preprocess/preprocess.hpp>
 #include <sfx/size_function.hpp>
 #include <string>
 #include <vector>

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <set>
 #include <sfx/error.hpp>
-#include <sfx/preprocess.hpp>
+#include <sfx/preprocess/preprocess.hpp>
 #include <tuple>
 
 #include "preprocess_checks.hpp"

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
-#include <sfx/degrade.hpp>
+#include <sfx/preprocess/degrade.hpp>
 #include <sfx/error.hpp>
-#include <sfx/preprocess.hpp>
+#include <sfx/preprocess/preprocess.hpp>
 
 #include "preprocess_checks.hpp"
 #include "support/shapes.hpp"

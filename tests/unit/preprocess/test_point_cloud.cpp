@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <sfx/degrade.hpp>
+#include <sfx/preprocess/degrade.hpp>
 #include <sfx/error.hpp>
-#include <sfx/preprocess.hpp>
+#include <sfx/preprocess/preprocess.hpp>
 #include <sstream>
 
 #include "preprocess_checks.hpp"

@@ -5,10 +5,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
-#include <sfx/degrade.hpp>
-#include <sfx/distances.hpp>
+#include <sfx/preprocess/degrade.hpp>
+#include <sfx/persistence/distances.hpp>
 #include <sfx/error.hpp>
-#include <sfx/preprocess.hpp>
+#include <sfx/preprocess/preprocess.hpp>
 
 #include "preprocess_checks.hpp"
 #include "support/shapes.hpp"

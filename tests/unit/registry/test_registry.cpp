@@ -7,7 +7,7 @@
 #include <boost/filesystem.hpp>
 
 #include <sfx/plugin.hpp>
-#include <sfx/registry.hpp>
+#include <sfx/core/registry.hpp>
 
 #include "support/builtin_plugins.hpp"
 

@@ -9,7 +9,7 @@
 #include <numeric>
 #include <random>
 #include <sfx/error.hpp>
-#include <sfx/retrieval.hpp>
+#include <sfx/retrieval/retrieval.hpp>
 #include <vector>
 
 using Catch::Contains;

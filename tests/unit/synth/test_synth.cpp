@@ -9,8 +9,8 @@
 #include <thread>
 
 #include <sfx/error.hpp>
-#include <sfx/mesh_io.hpp>
-#include <sfx/synth.hpp>
+#include <sfx/mesh/mesh_io.hpp>
+#include <sfx/synth/synth.hpp>
 
 #include "support/temp_dir.hpp"
 #include "synth_test_support.hpp"

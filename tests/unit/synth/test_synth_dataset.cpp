@@ -7,10 +7,10 @@
 #include <map>
 #include <sstream>
 
-#include <sfx/dataset.hpp>
+#include <sfx/experiment/dataset.hpp>
 #include <sfx/error.hpp>
-#include <sfx/mesh_io.hpp>
-#include <sfx/synth.hpp>
+#include <sfx/mesh/mesh_io.hpp>
+#include <sfx/synth/synth.hpp>
 
 #include "synth_test_support.hpp"
 

@@ -15,7 +15,7 @@
 //   noise             moves every vertex along its normal by a seeded uniform amount
 #pragma once
 
-#include <sfx/mesh_io.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 #include <sfx/params.hpp>
 #include <string>
 #include <vector>

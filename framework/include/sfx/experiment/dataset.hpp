@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include <sfx/experiment.hpp>
+#include <sfx/experiment/experiment.hpp>
 
 namespace sfx {
 

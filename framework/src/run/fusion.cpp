@@ -13,8 +13,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include <sfx/metrics.hpp>
-#include <sfx/text.hpp>
+#include <sfx/retrieval/metrics.hpp>
+#include <sfx/core/text.hpp>
 
 #include "stages.hpp"
 

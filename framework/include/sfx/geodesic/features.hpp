@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include <sfx/geodesic.hpp>
+#include <sfx/geodesic/geodesic.hpp>
 #include <sfx/mesh.hpp>
 #include <sfx/scalar_field.hpp>
 

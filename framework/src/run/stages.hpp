@@ -21,9 +21,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include <sfx/pipeline.hpp>
+#include <sfx/run/pipeline.hpp>
 #include <sfx/plugin.hpp>
-#include <sfx/skeleton.hpp>
+
+#include "experiment/sampling.hpp"
+#include <sfx/graph/skeleton.hpp>
 
 namespace sfx {
 class DescriptorCache;
@@ -144,20 +146,6 @@ std::vector<int> labels_of(const DescriptorResult& res, const Dataset& ds);
 
 // Positions of `models` (dataset indices, each one of res.models) in res.models.
 std::vector<std::size_t> positions_in(const DescriptorResult& res, const std::vector<std::size_t>& models);
-
-// ---- samples (sampling.cpp)
-
-// Keeps `k` of a class's members drawn with `seed` from the class's own generator (all if it has
-// no more); sorts them by name first.
-void draw_per_class(std::vector<std::size_t>& members, const Dataset& ds, const std::string& class_name,
-                    std::uint64_t seed, std::size_t k);
-
-// The sweep's training models among `candidates` (sorted; empty when no training set is given).
-std::vector<std::size_t> pick_training(const SweepConfig& sweep, const Dataset& ds,
-                                       const std::vector<std::size_t>& candidates);
-
-// The models that get robustness variants.
-std::vector<std::size_t> pick_variant_models(const RobustnessConfig& rob, const Dataset& ds);
 
 // ---- sweep (sweep.cpp) and fusion (fusion.cpp)
 

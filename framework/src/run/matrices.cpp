@@ -10,8 +10,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include <sfx/cache.hpp>
-#include <sfx/distances.hpp>
+#include <sfx/cache/cache.hpp>
+#include <sfx/persistence/distances.hpp>
 
 #include "stages.hpp"
 

@@ -18,7 +18,7 @@
 #pragma once
 
 #include <map>
-#include <sfx/mesh_io.hpp>  // PolygonSoup, TriangleMesh, MeshLoadOptions
+#include <sfx/mesh/mesh_io.hpp>  // PolygonSoup, TriangleMesh, MeshLoadOptions
 #include <sfx/params.hpp>   // ParamSpec, Params
 #include <string>
 #include <vector>

@@ -6,9 +6,9 @@
 
 #include <boost/filesystem.hpp>
 
-#include <sfx/files.hpp>
-#include <sfx/synth.hpp>
-#include <sfx/text.hpp>
+#include <sfx/core/files.hpp>
+#include <sfx/synth/synth.hpp>
+#include <sfx/core/text.hpp>
 #include <sfx/version.hpp>
 
 #include "stages.hpp"

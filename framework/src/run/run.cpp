@@ -1,6 +1,6 @@
 // `sfx run`: the driver over the stages of stages.hpp. Each stage is a pure function of its
 // inputs and parameters; this file only orders them, times them and gathers their results.
-#include <sfx/pipeline.hpp>
+#include <sfx/run/pipeline.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -9,7 +9,7 @@
 #include <boost/filesystem.hpp>
 #include <tbb/info.h>
 
-#include <sfx/cache.hpp>
+#include <sfx/cache/cache.hpp>
 
 #include "outputs.hpp"
 #include "stages.hpp"

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include <sfx/dataset.hpp>
-#include <sfx/distances.hpp>
-#include <sfx/experiment.hpp>
-#include <sfx/preprocess.hpp>
-#include <sfx/retrieval.hpp>
+#include <sfx/experiment/dataset.hpp>
+#include <sfx/persistence/distances.hpp>
+#include <sfx/experiment/experiment.hpp>
+#include <sfx/preprocess/preprocess.hpp>
+#include <sfx/retrieval/retrieval.hpp>
 #include <sfx/size_function.hpp>
 
 namespace sfx {

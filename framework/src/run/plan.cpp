@@ -8,11 +8,11 @@
 #include <algorithm>
 #include <map>
 
-#include <sfx/cache.hpp>
-#include <sfx/registry.hpp>
+#include <sfx/cache/cache.hpp>
+#include <sfx/core/registry.hpp>
 
 #include "stages.hpp"
-#include "steps.hpp"
+#include "experiment/steps.hpp"
 
 namespace sfx::detail {
 

@@ -15,10 +15,10 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include <sfx/diagram_io.hpp>
-#include <sfx/metrics.hpp>
-#include <sfx/registry.hpp>
-#include <sfx/report.hpp>
+#include <sfx/persistence/diagram_io.hpp>
+#include <sfx/retrieval/metrics.hpp>
+#include <sfx/core/registry.hpp>
+#include <sfx/report/report.hpp>
 
 namespace sfx::detail {
 

@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include <sfx/files.hpp>
-#include <sfx/pipeline.hpp>
+#include <sfx/core/files.hpp>
+#include <sfx/run/pipeline.hpp>
 
 namespace sfx::detail {
 

@@ -5,7 +5,7 @@
 #include <iterator>
 
 #include "stages.hpp"
-#include <sfx/metrics.hpp>
+#include <sfx/retrieval/metrics.hpp>
 
 namespace sfx::detail {
 

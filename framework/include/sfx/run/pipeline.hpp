@@ -11,8 +11,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include <sfx/experiment.hpp>
-#include <sfx/results.hpp>
+#include <sfx/experiment/experiment.hpp>
+#include <sfx/experiment/results.hpp>
 
 namespace sfx {
 

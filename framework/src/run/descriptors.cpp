@@ -14,18 +14,18 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include <sfx/cache.hpp>
-#include <sfx/degrade.hpp>
-#include <sfx/diagram_io.hpp>
-#include <sfx/graph_codec.hpp>
-#include <sfx/mesh_context.hpp>
-#include <sfx/mesh_io.hpp>
-#include <sfx/persistence.hpp>
-#include <sfx/preprocess.hpp>
+#include <sfx/cache/cache.hpp>
+#include <sfx/preprocess/degrade.hpp>
+#include <sfx/persistence/diagram_io.hpp>
+#include <sfx/cache/graph_codec.hpp>
+#include <sfx/geometry/mesh_context.hpp>
+#include <sfx/mesh/mesh_io.hpp>
+#include <sfx/persistence/persistence.hpp>
+#include <sfx/preprocess/preprocess.hpp>
 
 #include "progress.hpp"
 #include "stages.hpp"
-#include "steps.hpp"
+#include "experiment/steps.hpp"
 
 namespace sfx::detail {
 

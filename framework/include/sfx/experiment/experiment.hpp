@@ -9,7 +9,7 @@
 
 #include <sfx/params.hpp>
 #include <sfx/plugin.hpp>
-#include <sfx/retrieval.hpp>
+#include <sfx/retrieval/retrieval.hpp>
 
 namespace sfx {
 
@@ -122,7 +122,7 @@ struct FusionConfig {
 
 struct EvaluationConfig {
   std::vector<std::size_t> recall_at;  // empty = 10, 20, ... up to the collection size
-  TieRule ties = TieRule::expected;    // equal distances (sfx/retrieval.hpp)
+  TieRule ties = TieRule::expected;    // equal distances (sfx/retrieval/retrieval.hpp)
 };
 
 struct OutputConfig {
@@ -130,7 +130,7 @@ struct OutputConfig {
   bool report = true;
   bool matrices = true;
   bool diagrams = true;
-  // diagrams/<descriptor>/<model>.sfxd in this binary form (sfx/diagram_io.hpp): "exact"
+  // diagrams/<descriptor>/<model>.sfxd in this binary form (sfx/persistence/diagram_io.hpp): "exact"
   // (version 1), "compact" (version 2, binary32, within compact_single_error_bound) or "" (none).
   std::string binary_diagrams;
 };

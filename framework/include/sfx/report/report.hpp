@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include <sfx/results.hpp>
+#include <sfx/experiment/results.hpp>
 
 namespace sfx {
 

@@ -1,12 +1,12 @@
 // The retrieval measures sfx reports, in one table: the evaluation computes them
-// (sfx/retrieval.hpp), and the sweep criterion, the CSV and JSON outputs and the report read them
+// (sfx/retrieval/retrieval.hpp), and the sweep criterion, the CSV and JSON outputs and the report read them
 // from here, so a measure is added in one place.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include <sfx/retrieval.hpp>
+#include <sfx/retrieval/retrieval.hpp>
 
 namespace sfx {
 

@@ -3,9 +3,9 @@
 
 #include <boost/filesystem.hpp>
 
-#include <sfx/diagram_io.hpp>
-#include <sfx/metrics.hpp>
-#include <sfx/registry.hpp>
+#include <sfx/persistence/diagram_io.hpp>
+#include <sfx/retrieval/metrics.hpp>
+#include <sfx/core/registry.hpp>
 #include <sfx/version.hpp>
 
 #include "outputs.hpp"
