@@ -17,12 +17,12 @@
 #include <string>
 #include <vector>
 
+#include <sfx/core/registry.hpp>
 #include <sfx/error.hpp>
 #include <sfx/geometry/mesh_context.hpp>
+#include <sfx/graph/skeleton.hpp>
 #include <sfx/mesh/mesh_io.hpp>
 #include <sfx/persistence/persistence.hpp>
-#include <sfx/core/registry.hpp>
-#include <sfx/graph/skeleton.hpp>
 
 namespace bench {
 
@@ -58,8 +58,7 @@ struct DatasetEntry {
 // The dataset's stats.csv (file,class,vertices,faces,...), in file order.
 inline std::vector<DatasetEntry> read_stats(const std::string& dir) {
   std::ifstream in(dir + "/stats.csv");
-  if (!in)
-    throw sfx::DataError(dir + "/stats.csv: cannot open; pass --dataset DIR (the SHREC 2007 watertight folder)");
+  if (!in) throw sfx::DataError(dir + "/stats.csv: cannot open; pass --dataset DIR (the SHREC 2007 watertight folder)");
   std::string line;
   std::getline(in, line);
   std::vector<DatasetEntry> out;

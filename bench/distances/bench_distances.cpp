@@ -17,8 +17,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstdarg>
+#include <cstdio>
 #include <cstring>
 #include <functional>
 #include <random>
@@ -123,13 +123,12 @@ bool same_multiset(bench::Diagram peer, const sfx::SizeFunction& sf) {
 
 const char* verdict(bool ok) { return ok ? "ok" : "MISS"; }
 
-
 // One row of a matching-distance table: sfx, Hera and GUDHI on the same pairs, with the largest
 // difference between sfx and either peer (a differential check).
 struct MatchingRow {
   double sfx = 0, hera = 0, gudhi = 0, deviation = 0;
   double deviation_hera = 0, deviation_gudhi = 0;  // max |sfx - peer| per peer
-  std::string worst;                                // the pair with the largest deviation, if any
+  std::string worst;                               // the pair with the largest deviation, if any
   // Pairs where GUDHI 3.7's "exact" bottleneck (Debian 12) returns MORE than sfx and Hera agree
   // on: its Graph_matching::multi_augment() gives up early on an augmenting path and so misses
   // the optimal matching (fixed upstream in GUDHI PR #1367, "Fix bottleneck distance asymmetry").
@@ -168,21 +167,27 @@ MatchingRow time_matching(const std::vector<sfx::SizeFunction>& a, const std::ve
     row.deviation = std::max(row.deviation, dev);
   }
   volatile double sink = 0;
-  row.sfx = seconds_per_call([&] {
-    for (std::size_t k = 0; k < pairs; ++k) sink = sink + sfx::matching_distance(a[k], b[k]);
-  }, pairs, min_seconds);
-  row.hera = seconds_per_call([&] {
-    for (std::size_t k = 0; k < pairs; ++k) sink = sink + bench::hera_bottleneck_exact(pa[k], pb[k]);
-  }, pairs, peer_seconds);
-  row.gudhi = seconds_per_call([&] {
-    for (std::size_t k = 0; k < pairs; ++k) sink = sink + bench::gudhi_bottleneck_exact(pa[k], pb[k]);
-  }, pairs, peer_seconds);
+  row.sfx = seconds_per_call(
+      [&] {
+        for (std::size_t k = 0; k < pairs; ++k) sink = sink + sfx::matching_distance(a[k], b[k]);
+      },
+      pairs, min_seconds);
+  row.hera = seconds_per_call(
+      [&] {
+        for (std::size_t k = 0; k < pairs; ++k) sink = sink + bench::hera_bottleneck_exact(pa[k], pb[k]);
+      },
+      pairs, peer_seconds);
+  row.gudhi = seconds_per_call(
+      [&] {
+        for (std::size_t k = 0; k < pairs; ++k) sink = sink + bench::gudhi_bottleneck_exact(pa[k], pb[k]);
+      },
+      pairs, peer_seconds);
   return row;
 }
 
 void print_matching_header() {
-  std::printf("%-22s %11s %11s %11s %9s %9s %12s\n", "points", "sfx us", "Hera us", "GUDHI us", "Hera/sfx",
-              "GUDHI/sfx", "max |diff|");
+  std::printf("%-22s %11s %11s %11s %9s %9s %12s\n", "points", "sfx us", "Hera us", "GUDHI us", "Hera/sfx", "GUDHI/sfx",
+              "max |diff|");
 }
 
 // Summary lines for bench/run_all.sh, printed after the tables.
@@ -209,14 +214,16 @@ bool print_matching_row(const std::string& label, const MatchingRow& r, bool jud
     std::printf("%22s max |sfx - Hera| %.1e, max |sfx - GUDHI| %.1e; worst %s\n", "", r.deviation_hera,
                 r.deviation_gudhi, r.worst.c_str());
   if (r.gudhi_overestimates)
-    std::printf("%22s GUDHI exact returned more than sfx = Hera on %zu pairs (by up to %.1e): its known missed-"
-                "augmenting-path bug (GUDHI PR #1367), not counted as a difference\n",
-                "", r.gudhi_overestimates, r.gudhi_overestimate_max);
+    std::printf(
+        "%22s GUDHI exact returned more than sfx = Hera on %zu pairs (by up to %.1e): its known missed-"
+        "augmenting-path bug (GUDHI PR #1367), not counted as a difference\n",
+        "", r.gudhi_overestimates, r.gudhi_overestimate_max);
   const bool met = identical && r.hera / r.sfx >= 50 && r.gudhi / r.sfx >= 20;
-  add_summary("matching %s: sfx / Hera / GUDHI us per pair | %.3f / %.1f / %.1f (%.0fx, %.0fx), max diff %.0e | %s | %s",
-              label.c_str(), r.sfx * 1e6, r.hera * 1e6, r.gudhi * 1e6, r.hera / r.sfx, r.gudhi / r.sfx, r.deviation,
-              judged ? ">= 50x Hera, >= 20x GUDHI, identical" : "identical",
-              judged ? (met ? "met" : "MISSED") : (identical ? "met" : "MISSED"));
+  add_summary(
+      "matching %s: sfx / Hera / GUDHI us per pair | %.3f / %.1f / %.1f (%.0fx, %.0fx), max diff %.0e | %s | %s",
+      label.c_str(), r.sfx * 1e6, r.hera * 1e6, r.gudhi * 1e6, r.hera / r.sfx, r.gudhi / r.sfx, r.deviation,
+      judged ? ">= 50x Hera, >= 20x GUDHI, identical" : "identical",
+      judged ? (met ? "met" : "MISSED") : (identical ? "met" : "MISSED"));
   return identical;
 }
 
@@ -229,10 +236,10 @@ constexpr double kHeraDelta = 0.01;
 
 struct WassersteinRow {
   double sfx = 0, hera = 0, exact = 0;
-  double deviation = 0;             // max |sfx − exact| / exact
-  double hera_over = 0;             // max (Hera − exact) / exact: within kHeraDelta
-  double hera_under = 0;            // max (exact − Hera) / exact: rounding only
-  std::size_t infinite = 0;         // pairs with different numbers of cornerlines (all +inf)
+  double deviation = 0;      // max |sfx − exact| / exact
+  double hera_over = 0;      // max (Hera − exact) / exact: within kHeraDelta
+  double hera_under = 0;     // max (exact − Hera) / exact: rounding only
+  std::size_t infinite = 0;  // pairs with different numbers of cornerlines (all +inf)
   bool infinities_agree = true;
   std::string worst;
 };
@@ -286,9 +293,11 @@ WassersteinRow time_wasserstein(const std::vector<sfx::SizeFunction>& a, const s
     row.sfx += ours * double(hi - lo) / double(pairs);
     row.hera += peer * double(hi - lo) / double(pairs);
   }
-  row.exact = seconds_per_call([&] {
-    for (std::size_t k = 0; k < pairs; ++k) sink = sink + bench::exact_wasserstein(pa[k], pb[k], p);
-  }, pairs, peer_seconds);
+  row.exact = seconds_per_call(
+      [&] {
+        for (std::size_t k = 0; k < pairs; ++k) sink = sink + bench::exact_wasserstein(pa[k], pb[k], p);
+      },
+      pairs, peer_seconds);
   return row;
 }
 
@@ -307,13 +316,14 @@ bool print_wasserstein_row(const std::string& label, const WassersteinRow& r, bo
               r.hera_under > r.hera_over ? -r.hera_under : r.hera_over, exact ? "" : "NOT EXACT ",
               hera_ok ? "" : "HERA OUTSIDE ITS ERROR");
   if (!exact) std::printf("%25s worst %s\n", "", r.worst.c_str());
-  if (r.infinite) std::printf("%25s %zu pairs +inf (different numbers of cornerlines)%s\n", "", r.infinite,
-                              r.infinities_agree ? ", for all three" : ": NOT FOR ALL THREE");
+  if (r.infinite)
+    std::printf("%25s %zu pairs +inf (different numbers of cornerlines)%s\n", "", r.infinite,
+                r.infinities_agree ? ", for all three" : ": NOT FOR ALL THREE");
   met = exact && hera_ok && r.hera / r.sfx >= 20;
-  add_summary("%s: sfx / Hera (delta %g) / exact us per pair | %.3f / %.1f / %.1f (%.0fx, %.0fx), rel. diff %.0e | %s | %s",
-              label.c_str(), kHeraDelta, r.sfx * 1e6, r.hera * 1e6, r.exact * 1e6, r.hera / r.sfx,
-              r.exact / r.sfx, r.deviation, judged ? ">= 20x Hera, exact" : "exact",
-              (judged ? met : exact && hera_ok) ? "met" : "MISSED");
+  add_summary(
+      "%s: sfx / Hera (delta %g) / exact us per pair | %.3f / %.1f / %.1f (%.0fx, %.0fx), rel. diff %.0e | %s | %s",
+      label.c_str(), kHeraDelta, r.sfx * 1e6, r.hera * 1e6, r.exact * 1e6, r.hera / r.sfx, r.exact / r.sfx, r.deviation,
+      judged ? ">= 20x Hera, exact" : "exact", (judged ? met : exact && hera_ok) ? "met" : "MISSED");
   return exact && hera_ok;
 }
 
@@ -350,10 +360,8 @@ struct MatrixRow {
 MatrixRow time_matrix(const std::vector<sfx::SizeFunction>& fns, bool quick) {
   sfx::DistanceMatrix m1, m2;
   MatrixRow row;
-  row.two = seconds_per_call([&] { m2 = sfx::distance_matrix(fns, sfx::matching_distance, 2); }, 1,
-                             quick ? 0.0 : 0.5);
-  row.one = seconds_per_call([&] { m1 = sfx::distance_matrix(fns, sfx::matching_distance, 1); }, 1,
-                             quick ? 0.0 : 0.5);
+  row.two = seconds_per_call([&] { m2 = sfx::distance_matrix(fns, sfx::matching_distance, 2); }, 1, quick ? 0.0 : 0.5);
+  row.one = seconds_per_call([&] { m1 = sfx::distance_matrix(fns, sfx::matching_distance, 1); }, 1, quick ? 0.0 : 0.5);
   row.identical = m1.values == m2.values;
   return row;
 }
@@ -429,9 +437,10 @@ int main(int argc, char** argv) try {
         ra.push_back(d[x]);
         rb.push_back(d[y]);
       }
-  std::printf("%-22s (%zu pairs of %zu meshes x {f1, f3} x {area, radius-avg, boundary-up-length}; %.1f s to "
-              "compute)\n",
-              "real SHREC diagrams", ra.size(), files.size(), t_graphs);
+  std::printf(
+      "%-22s (%zu pairs of %zu meshes x {f1, f3} x {area, radius-avg, boundary-up-length}; %.1f s to "
+      "compute)\n",
+      "real SHREC diagrams", ra.size(), files.size(), t_graphs);
   const MatchingRow real = time_matching(ra, rb, min_seconds, min_seconds);
   char label[64];
   std::snprintf(label, sizeof label, "real, mean %.1f pts", double(real_points) / double(graphs.size()));
@@ -439,12 +448,13 @@ int main(int argc, char** argv) try {
   std::printf("targets at 5-50 points: Hera/sfx >= 50x, GUDHI/sfx >= 20x, identical results\n\n");
 
   // Wasserstein: the plugin's default ground norm (max-norm), W1 and W2, the same kinds of pairs.
-  std::printf("Wasserstein distance W1 and W2 (max-norm ground metric), time per pair: random size-function-like "
-              "diagrams + 1 cornerline, then the real pairs above\n"
-              "(Hera: auction, relative error %g; exact: dense Hungarian on the augmented matrix, standing in for "
-              "GUDHI, which has no C++ Wasserstein; columns 'sfx vs exact' = max |sfx - exact| / exact, "
-              "'Hera - exact' = max relative excess)\n",
-              kHeraDelta);
+  std::printf(
+      "Wasserstein distance W1 and W2 (max-norm ground metric), time per pair: random size-function-like "
+      "diagrams + 1 cornerline, then the real pairs above\n"
+      "(Hera: auction, relative error %g; exact: dense Hungarian on the augmented matrix, standing in for "
+      "GUDHI, which has no C++ Wasserstein; columns 'sfx vs exact' = max |sfx - exact| / exact, "
+      "'Hera - exact' = max relative excess)\n",
+      kHeraDelta);
   print_wasserstein_header();
   {
     std::mt19937_64 wrng(2025);
@@ -471,12 +481,13 @@ int main(int argc, char** argv) try {
       if (!quick) all_ok = all_ok && met;
     }
   }
-  std::printf("targets at 5-50 points and on real diagrams: Hera/sfx >= 20x; sfx = exact to 1e-12 (relative); "
-              "Hera within its relative error\n\n");
+  std::printf(
+      "targets at 5-50 points and on real diagrams: Hera/sfx >= 20x; sfx = exact to 1e-12 (relative); "
+      "Hera within its relative error\n\n");
 
   std::printf("Size function, time per graph: sfx vs GUDHI (Simplex_tree + Z/2 persistent cohomology, dim 0)\n");
-  std::printf("%-34s %8s %8s %11s %11s %9s %10s\n", "size graphs", "nodes", "arcs", "sfx us", "GUDHI us",
-              "GUDHI/sfx", "identical");
+  std::printf("%-34s %8s %8s %11s %11s %9s %10s\n", "size graphs", "nodes", "arcs", "sfx us", "GUDHI us", "GUDHI/sfx",
+              "identical");
   {
     const std::size_t count = quick ? 20 : 100;
     std::vector<bench::SizeGraph> random;
@@ -495,8 +506,8 @@ int main(int argc, char** argv) try {
                 r.sfx * 1e6, r.gudhi * 1e6, r.gudhi / r.sfx, r.identical && r.gudhi / r.sfx >= 20 ? "met" : "MISSED");
     const SizeFunctionRow s = time_size_functions(graphs, min_seconds);
     std::printf("%-34s %8.1f %8.1f %11.2f %11.2f %8.1fx %10s\n", "real SHREC G^f (mean size)",
-                double(nodes) / double(graphs.size()), double(arcs) / double(graphs.size()), s.sfx * 1e6,
-                s.gudhi * 1e6, s.gudhi / s.sfx, s.identical ? "yes" : "NO");
+                double(nodes) / double(graphs.size()), double(arcs) / double(graphs.size()), s.sfx * 1e6, s.gudhi * 1e6,
+                s.gudhi / s.sfx, s.identical ? "yes" : "NO");
     all_ok = all_ok && s.identical && (quick || s.gudhi / s.sfx >= 20);
     add_summary("size function, real G^f (%.0f nodes): sfx / GUDHI us | %.2f / %.1f (%.1fx) | >= 20x, identical | %s",
                 double(nodes) / double(graphs.size()), s.sfx * 1e6, s.gudhi * 1e6, s.gudhi / s.sfx,

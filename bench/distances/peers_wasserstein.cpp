@@ -15,7 +15,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 bool has_finite_off_diagonal(const Diagram& d) {
-  return std::any_of(d.begin(), d.end(), [](const auto& pt) { return std::isfinite(pt.second) && pt.first != pt.second; });
+  return std::any_of(d.begin(), d.end(),
+                     [](const auto& pt) { return std::isfinite(pt.second) && pt.first != pt.second; });
 }
 
 // Cornerlines (x, +inf) matched in sorted order: optimal for a convex cost on a line, and the

@@ -9,10 +9,10 @@
 // means and does not count the waiting when other jobs share the machine), best of --reps runs.
 // --quality also compares f3 with K samples against f3 with 256 samples (max |difference|).
 #include <algorithm>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -20,11 +20,11 @@
 #include <string>
 #include <vector>
 
+#include <sfx/core/registry.hpp>
 #include <sfx/error.hpp>
 #include <sfx/geodesic/features.hpp>
 #include <sfx/geodesic/geodesic.hpp>
 #include <sfx/mesh/mesh_io.hpp>
-#include <sfx/core/registry.hpp>
 
 namespace {
 
@@ -94,20 +94,28 @@ int main(int argc, char** argv) try {
       if (i + 1 >= argc) throw sfx::ConfigError("bench_mapping: " + a + " needs a value");
       return argv[++i];
     };
-    if (a == "--quick") quick = true;
-    else if (a == "--quality") quality = true;
-    else if (a == "--meshes") mesh_count = std::stoul(value());
-    else if (a == "--reps") reps = std::max(1, std::stoi(value()));
-    else if (a == "--dataset") dataset = value();
-    else if (a == "--samples") f3_over.set("samples", std::int64_t{std::stoll(value())});
-    else if (a == "--scale") f4_over.set("scale", std::stod(value()));
-    else if (a == "--threshold") f4_over.set("threshold", std::stod(value()));
+    if (a == "--quick")
+      quick = true;
+    else if (a == "--quality")
+      quality = true;
+    else if (a == "--meshes")
+      mesh_count = std::stoul(value());
+    else if (a == "--reps")
+      reps = std::max(1, std::stoi(value()));
+    else if (a == "--dataset")
+      dataset = value();
+    else if (a == "--samples")
+      f3_over.set("samples", std::int64_t{std::stoll(value())});
+    else if (a == "--scale")
+      f4_over.set("scale", std::stod(value()));
+    else if (a == "--threshold")
+      f4_over.set("threshold", std::stod(value()));
     else if (a == "--geodesic") {  // f3 and f4 alike
       const std::string method = value();
       f3_over.set("geodesic", method);
       f4_over.set("geodesic", method);
-    }
-    else throw sfx::ConfigError("bench_mapping: unknown option '" + a + "'");
+    } else
+      throw sfx::ConfigError("bench_mapping: unknown option '" + a + "'");
   }
   if (quick) {
     mesh_count = 2;
@@ -122,7 +130,9 @@ int main(int argc, char** argv) try {
   for (const std::string& name : names) {
     const sfx::RegisteredPlugin& p = registry.get(sfx::PluginKind::mapping, name);
     sfx::Params params = sfx::default_params(p.descriptor.params);
-    const sfx::Params& over = name == "integral-geodesic" ? f3_over : name == "curvature-geodesic" ? f4_over : sfx::Params{};
+    const sfx::Params& over = name == "integral-geodesic"    ? f3_over
+                              : name == "curvature-geodesic" ? f4_over
+                                                             : sfx::Params{};
     for (const auto& [k, v] : over.values()) params.set(k, v);
     std::cout << name << ": " << (params.canonical().empty() ? "(no parameters)" : params.canonical()) << "\n";
     maps.push_back(sfx::make_mapping(p, params));
@@ -158,7 +168,8 @@ int main(int argc, char** argv) try {
     const double t_load = best_seconds(reps, [&] { mesh = sfx::load_mesh(path); });
     double t[4];
     sfx::ScalarField f;
-    for (int m = 0; m < 4; ++m) t[m] = best_seconds(m < 2 ? reps : std::min(reps, 2), [&] { f = maps[m]->evaluate(mesh); });
+    for (int m = 0; m < 4; ++m)
+      t[m] = best_seconds(m < 2 ? reps : std::min(reps, 2), [&] { f = maps[m]->evaluate(mesh); });
     std::size_t tips = 0;
     for (double x : f.values) tips += x == 0.0;  // f4 is exactly 0 at its feature points
     const std::string label = e.file.substr(e.file.find('/') + 1);
@@ -175,15 +186,16 @@ int main(int argc, char** argv) try {
   }
   std::printf("\nmedian ratio to load+validate: f1 %.2f  f2 %.2f  f3 %.1f  f4 %.1f\n", median(r1), median(r2),
               median(r3), median(r4));
-  std::printf("target f1, f2 <= 2x load+validate: %s (worst f1 %.2f, f2 %.2f)\n",
-              *std::max_element(r1.begin(), r1.end()) <= 2 && *std::max_element(r2.begin(), r2.end()) <= 2 ? "met"
-                                                                                                          : "MISSED",
-              *std::max_element(r1.begin(), r1.end()), *std::max_element(r2.begin(), r2.end()));
+  std::printf(
+      "target f1, f2 <= 2x load+validate: %s (worst f1 %.2f, f2 %.2f)\n",
+      *std::max_element(r1.begin(), r1.end()) <= 2 && *std::max_element(r2.begin(), r2.end()) <= 2 ? "met" : "MISSED",
+      *std::max_element(r1.begin(), r1.end()), *std::max_element(r2.begin(), r2.end()));
   std::printf("target f3 <= 0.3 s on a 20k-face mesh (%s, %zu faces): %.3f s, %s\n", all[twenty_k].file.c_str(),
               all[twenty_k].faces, f3_at_20k, f3_at_20k <= 0.3 ? "met" : "MISSED");
 
-  std::printf("summary: mapping f3 / f4 CPU ms per model, median of %zu meshes | %.1f / %.1f (%.1fx / %.1fx load) |  | \n",
-              pick.size(), median(ms3), median(ms4), median(r3), median(r4));
+  std::printf(
+      "summary: mapping f3 / f4 CPU ms per model, median of %zu meshes | %.1f / %.1f (%.1fx / %.1fx load) |  | \n",
+      pick.size(), median(ms3), median(ms4), median(r3), median(r4));
   std::printf("summary: mapping f3 on a 20k-face mesh (%s) | %.3f s | <= 0.3 s | %s\n", all[twenty_k].file.c_str(),
               f3_at_20k, f3_at_20k <= 0.3 ? "met" : "MISSED");
 

@@ -11,18 +11,18 @@
 // Times are wall-clock seconds of one run (single thread), throughput in faces per second.
 // Matrix: real diagrams (f1 / radius-avg of meshes spread over the dataset) replicated to N
 // models, full N x N matching-distance matrix on 2 threads.
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <string>
-#include <unistd.h>
 #include <utility>
 #include <vector>
 
-#include <sfx/persistence/distances.hpp>
 #include <sfx/mesh/mesh_io.hpp>
+#include <sfx/persistence/distances.hpp>
 
 #include "bench_support.hpp"
 
@@ -80,10 +80,14 @@ int main(int argc, char** argv) try {
       if (i + 1 >= argc) throw sfx::ConfigError("bench_scaling: " + a + " needs a value");
       return argv[++i];
     };
-    if (a == "--quick") quick = true;
-    else if (a == "--dataset") dataset = value();
-    else if (a == "--sizes") sizes = parse_list(value());
-    else if (a == "--models") models = parse_list(value());
+    if (a == "--quick")
+      quick = true;
+    else if (a == "--dataset")
+      dataset = value();
+    else if (a == "--sizes")
+      sizes = parse_list(value());
+    else if (a == "--models")
+      models = parse_list(value());
     else
       throw sfx::ConfigError("bench_scaling: unknown option '" + a +
                              "' (usage: bench_scaling [--quick] [--dataset DIR] [--sizes N,N,..] [--models N,N,..])");
@@ -97,8 +101,7 @@ int main(int argc, char** argv) try {
   const auto f3 = bench::mapping("integral-geodesic");
   const auto radius = bench::measuring("radius-avg");
 
-  std::printf("sfx bench_scaling%s: wall seconds per stage (one thread) and throughput\n\n",
-              quick ? " (--quick)" : "");
+  std::printf("sfx bench_scaling%s: wall seconds per stage (one thread) and throughput\n\n", quick ? " (--quick)" : "");
   std::printf("%-16s %2s %9s %8s | %8s %8s %8s %8s %8s %8s | %9s %9s %9s | %8s\n", "mesh", "k", "faces", "nodes",
               "load s", "f1 s", "f3 s", "G^f s", "phi s", "SF s", "load f/s", "f3 f/s", "G^f f/s", "RSS MB");
   std::vector<std::string> summary;
@@ -133,15 +136,16 @@ int main(int argc, char** argv) try {
     const double faces = double(mesh.face_count());
     const std::string label = entries[best].file.substr(entries[best].file.find('/') + 1);
     std::printf("%-16s %2zu %9zu %8zu | %8.3f %8.3f %8.3f %8.3f %8.4f %8.6f | %9.2e %9.2e %9.2e | %8.1f\n",
-                label.c_str(), best_k, mesh.face_count(), graph.nodes.size(), t_load, t_f1, t_f3, t_graph, t_phi,
-                t_sf, faces / t_load, faces / t_f3, faces / t_graph, bench::peak_rss_mb());
+                label.c_str(), best_k, mesh.face_count(), graph.nodes.size(), t_load, t_f1, t_f3, t_graph, t_phi, t_sf,
+                faces / t_load, faces / t_f3, faces / t_graph, bench::peak_rss_mb());
     std::fflush(stdout);
     char line[512];
-    std::snprintf(line, sizeof line,
-                  "summary: scaling %zu faces (%s, %zu subdivisions): load / f1 / f3 / G^f / phi / SF s | %.3f / %.3f / "
-                  "%.3f / %.3f / %.4f / %.6f (load %.2g, f3 %.2g faces/s) |  | ",
-                  mesh.face_count(), label.c_str(), best_k, t_load, t_f1, t_f3, t_graph, t_phi, t_sf, faces / t_load,
-                  faces / t_f3);
+    std::snprintf(
+        line, sizeof line,
+        "summary: scaling %zu faces (%s, %zu subdivisions): load / f1 / f3 / G^f / phi / SF s | %.3f / %.3f / "
+        "%.3f / %.3f / %.4f / %.6f (load %.2g, f3 %.2g faces/s) |  | ",
+        mesh.face_count(), label.c_str(), best_k, t_load, t_f1, t_f3, t_graph, t_phi, t_sf, faces / t_load,
+        faces / t_f3);
     summary.push_back(line);
   }
 
@@ -154,9 +158,10 @@ int main(int argc, char** argv) try {
     diagrams.push_back(sfx::size_function(g.nodes, g.edges, g.phi));
   std::size_t points = 0;
   for (const auto& d : diagrams) points += sfx::cornerpoint_count(d) + sfx::cornerline_count(d);
-  std::printf("\nDistance matrix (matching distance, 2 threads) of %zu real f1/radius-avg diagrams (mean %.1f "
-              "points) replicated to N models\n",
-              diagrams.size(), double(points) / double(diagrams.size()));
+  std::printf(
+      "\nDistance matrix (matching distance, 2 threads) of %zu real f1/radius-avg diagrams (mean %.1f "
+      "points) replicated to N models\n",
+      diagrams.size(), double(points) / double(diagrams.size()));
   std::printf("%8s %12s %12s %14s\n", "models", "pairs", "seconds", "us / pair");
   for (std::size_t n : models) {
     std::vector<sfx::SizeFunction> fns;
@@ -168,8 +173,9 @@ int main(int argc, char** argv) try {
     const double pairs = double(n) * double(n - 1) / 2;
     std::printf("%8zu %12.0f %12.4f %14.3f\n", n, pairs, t, 1e6 * t / pairs);
     char line[256];
-    std::snprintf(line, sizeof line, "summary: distance matrix vs models, %zu real diagrams (2 threads) | %.4f s, %.3f us/pair |  | ",
-                  n, t, 1e6 * t / pairs);
+    std::snprintf(line, sizeof line,
+                  "summary: distance matrix vs models, %zu real diagrams (2 threads) | %.4f s, %.3f us/pair |  | ", n,
+                  t, 1e6 * t / pairs);
     summary.push_back(line);
   }
   std::printf("peak RSS %.1f MB\n", bench::peak_rss_mb());

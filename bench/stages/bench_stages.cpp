@@ -19,8 +19,8 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <thread>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <sfx/persistence/diagram_io.hpp>
@@ -46,14 +46,20 @@ int main(int argc, char** argv) try {
   std::size_t mesh_count = 0;  // 0 = all
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--quick") quick = true;
-    else if (a == "--dataset" && i + 1 < argc) dataset = argv[++i];
-    else if (a == "--meshes" && i + 1 < argc) mesh_count = std::stoul(argv[++i]);
-    else if (a == "--load-only") load_only = true;
-    else if (a == "--threads" && i + 1 < argc) threads = std::max(1, std::stoi(argv[++i]));
+    if (a == "--quick")
+      quick = true;
+    else if (a == "--dataset" && i + 1 < argc)
+      dataset = argv[++i];
+    else if (a == "--meshes" && i + 1 < argc)
+      mesh_count = std::stoul(argv[++i]);
+    else if (a == "--load-only")
+      load_only = true;
+    else if (a == "--threads" && i + 1 < argc)
+      threads = std::max(1, std::stoi(argv[++i]));
     else
-      throw sfx::ConfigError("bench_stages: unknown or incomplete option '" + a +
-                             "' (usage: bench_stages [--quick] [--dataset DIR] [--meshes N] [--load-only [--threads T]])");
+      throw sfx::ConfigError(
+          "bench_stages: unknown or incomplete option '" + a +
+          "' (usage: bench_stages [--quick] [--dataset DIR] [--meshes N] [--load-only [--threads T]])");
   }
   const std::vector<bench::DatasetEntry> entries = bench::read_stats(dataset);
   if (quick) mesh_count = 8;
@@ -82,8 +88,8 @@ int main(int argc, char** argv) try {
   const std::vector<std::string> mapping_names{"barycenter-distance", "bounding-sphere-distance", "integral-geodesic",
                                                "curvature-geodesic"};
   const std::vector<std::string> measuring_names{
-      "area",         "radius-min",  "radius-max",  "radius-avg",  "boundary-up-length", "boundary-down-length",
-      "cone-up-area", "cone-down-area", "bbox-pair-1", "bbox-pair-2", "bbox-pair-3",       "mapping-value"};
+      "area",         "radius-min",     "radius-max",  "radius-avg",  "boundary-up-length", "boundary-down-length",
+      "cone-up-area", "cone-down-area", "bbox-pair-1", "bbox-pair-2", "bbox-pair-3",        "mapping-value"};
   std::vector<std::unique_ptr<sfx::MappingFunction>> maps;
   std::vector<std::unique_ptr<sfx::MeasuringFunction>> measures;
   for (const auto& m : mapping_names) maps.push_back(bench::mapping(m));
@@ -125,9 +131,9 @@ int main(int argc, char** argv) try {
   double t_matrix = 0, t_eval = 0, pr_best = -1;
   std::string best;
   std::size_t bytes = 0, bytes_max = 0, descriptor_count = 0;
-  std::vector<std::size_t> stored;   // the exact binary form (version 1), per size function
-  std::vector<std::size_t> compact;  // the compact binary32 form (version 2)
-  double worst_error_ratio = 0;      // max over size functions of d_match(sf, compact) / bound
+  std::vector<std::size_t> stored;                      // the exact binary form (version 1), per size function
+  std::vector<std::size_t> compact;                     // the compact binary32 form (version 2)
+  double worst_error_ratio = 0;                         // max over size functions of d_match(sf, compact) / bound
   double worst_matrix_change = 0, worst_pr_change = 0;  // matrices and PR area from the compact forms
   for (std::size_t d = 0; d < descriptors.size(); ++d) {
     double t0 = bench::wall_seconds();
@@ -157,7 +163,8 @@ int main(int argc, char** argv) try {
       }
       const sfx::DistanceMatrix mc = sfx::distance_matrix(rounded, sfx::matching_distance, 2);
       for (std::size_t k = 0; k < m.values.size(); ++k)
-        if (std::isfinite(m.values[k])) worst_matrix_change = std::max(worst_matrix_change, std::abs(mc.values[k] - m.values[k]));
+        if (std::isfinite(m.values[k]))
+          worst_matrix_change = std::max(worst_matrix_change, std::abs(mc.values[k] - m.values[k]));
       sfx::RetrievalInput ic = input;
       ic.distances = mc.values.data();
       try {
@@ -171,8 +178,8 @@ int main(int argc, char** argv) try {
     }
     for (const auto& sf : descriptors[d]) {
       // In memory: the two vectors' payload (what a descriptor costs in a cache or a matrix job).
-      const std::size_t b = sf.cornerpoints.size() * sizeof(sfx::Cornerpoint) +
-                            sf.cornerlines.size() * sizeof(sfx::Cornerline);
+      const std::size_t b =
+          sf.cornerpoints.size() * sizeof(sfx::Cornerpoint) + sf.cornerlines.size() * sizeof(sfx::Cornerline);
       bytes += b;
       bytes_max = std::max(bytes_max, b);
       stored.push_back(sfx::encode_size_function(sf).size());
@@ -181,16 +188,16 @@ int main(int argc, char** argv) try {
   }
 
   const double n = double(pick.size()), per_face = double(faces);
-  std::printf("sfx bench_stages%s: %zu models (%.0f faces on average), %zu G^f (%.1f nodes on average), "
-              "%zu descriptors\n\n",
-              quick ? " (--quick)" : "", pick.size(), per_face / n, graphs, double(nodes) / double(graphs),
-              descriptors.size());
+  std::printf(
+      "sfx bench_stages%s: %zu models (%.0f faces on average), %zu G^f (%.1f nodes on average), "
+      "%zu descriptors\n\n",
+      quick ? " (--quick)" : "", pick.size(), per_face / n, graphs, double(nodes) / double(graphs), descriptors.size());
   std::printf("%-40s %10s %12s %14s\n", "stage", "seconds", "ms / model", "throughput");
   std::vector<std::string> summary;
   auto row = [&](const std::string& stage, double s, double units, const char* unit) {
     std::printf("%-40s %10.3f %12.3f %10.3g %s\n", stage.c_str(), s, 1e3 * s / n, units / s, unit);
-    summary.push_back("summary: stage " + stage + " | " + fixed(s, 3) + " s, " + fixed(1e3 * s / n, 2) +
-                      " ms/model, " + fixed(units / s, 0) + " " + unit + " |  | ");
+    summary.push_back("summary: stage " + stage + " | " + fixed(s, 3) + " s, " + fixed(1e3 * s / n, 2) + " ms/model, " +
+                      fixed(units / s, 0) + " " + unit + " |  | ");
   };
   row("load+validate (CPU)", t_load, per_face, "faces/s");
   double t_maps = 0;
@@ -208,39 +215,48 @@ int main(int argc, char** argv) try {
   const double per_model = t_load + t_maps + t_skeleton + t_measuring + t_sf;
   std::printf("%-40s %10.3f %12.3f   (%.2fx load+validate)\n", "per-model stages, total (CPU)", per_model,
               1e3 * per_model / n, per_model / t_load);
-  std::printf("\nbytes per descriptor (in memory): mean %.0f, max %zu\n",
-              double(bytes) / double(descriptor_count), bytes_max);
+  std::printf("\nbytes per descriptor (in memory): mean %.0f, max %zu\n", double(bytes) / double(descriptor_count),
+              bytes_max);
   std::sort(stored.begin(), stored.end());
-  const auto stored_at = [&](double q) { return stored[std::min(stored.size() - 1, std::size_t(q * double(stored.size())))]; };
-  const std::size_t over = static_cast<std::size_t>(stored.end() - std::upper_bound(stored.begin(), stored.end(), 1024));
+  const auto stored_at = [&](double q) {
+    return stored[std::min(stored.size() - 1, std::size_t(q * double(stored.size())))];
+  };
+  const std::size_t over =
+      static_cast<std::size_t>(stored.end() - std::upper_bound(stored.begin(), stored.end(), 1024));
   double stored_mean = 0;
   for (std::size_t b : stored) stored_mean += double(b) / double(stored.size());
   std::printf("bytes per descriptor (stored binary): mean %.0f, median %zu, p99 %zu, max %zu; %zu of %zu over 1 KB\n",
               stored_mean, stored_at(0.5), stored_at(0.99), stored.back(), over, stored.size());
   std::sort(compact.begin(), compact.end());
-  const auto compact_at = [&](double q) { return compact[std::min(compact.size() - 1, std::size_t(q * double(compact.size())))]; };
+  const auto compact_at = [&](double q) {
+    return compact[std::min(compact.size() - 1, std::size_t(q * double(compact.size())))];
+  };
   const std::size_t compact_over =
       static_cast<std::size_t>(compact.end() - std::upper_bound(compact.begin(), compact.end(), 1024));
   double compact_mean = 0;
   for (std::size_t b : compact) compact_mean += double(b) / double(compact.size());
-  std::printf("bytes per descriptor (compact binary32): mean %.0f, median %zu, p99 %zu, max %zu; %zu of %zu over 1 KB\n",
-              compact_mean, compact_at(0.5), compact_at(0.99), compact.back(), compact_over, compact.size());
-  std::printf("compact forms: d_match(exact, compact) <= %.3f x its bound 2^-24 max|v|; distance matrices change by "
-              "at most %.3g, PR area by at most %.3g\n",
-              worst_error_ratio, worst_matrix_change, worst_pr_change);
+  std::printf(
+      "bytes per descriptor (compact binary32): mean %.0f, median %zu, p99 %zu, max %zu; %zu of %zu over 1 KB\n",
+      compact_mean, compact_at(0.5), compact_at(0.99), compact.back(), compact_over, compact.size());
+  std::printf(
+      "compact forms: d_match(exact, compact) <= %.3f x its bound 2^-24 max|v|; distance matrices change by "
+      "at most %.3g, PR area by at most %.3g\n",
+      worst_error_ratio, worst_matrix_change, worst_pr_change);
   std::printf("best descriptor by PR area: %s (%.3f)\n", best.c_str(), pr_best);
   std::printf("peak RSS %.1f MB\n", bench::peak_rss_mb());
   // One line per figure for bench/run_all.sh's summary table.
   for (const std::string& line : summary) std::printf("%s\n", line.c_str());
   std::printf("summary: bytes per descriptor, in memory (mean / max) | %.0f / %zu B |  | \n",
               double(bytes) / double(descriptor_count), bytes_max);
-  std::printf("summary: bytes per descriptor, exact binary (mean / p99 / max) | %.0f / %zu / %zu B, %zu of %zu over 1 KB"
-              " |  | \n",
-              stored_mean, stored_at(0.99), stored.back(), over, stored.size());
-  std::printf("summary: bytes per descriptor, compact binary32 (mean / p99 / max) | %.0f / %zu / %zu B, %zu of %zu over "
-              "1 KB; matrices move <= %.2g, PR area <= %.2g | <= 1024 B | %s\n",
-              compact_mean, compact_at(0.99), compact.back(), compact_over, compact.size(), worst_matrix_change,
-              worst_pr_change, compact.back() <= 1024 && worst_error_ratio <= 1.0 + 1e-9 ? "met" : "MISSED");
+  std::printf(
+      "summary: bytes per descriptor, exact binary (mean / p99 / max) | %.0f / %zu / %zu B, %zu of %zu over 1 KB"
+      " |  | \n",
+      stored_mean, stored_at(0.99), stored.back(), over, stored.size());
+  std::printf(
+      "summary: bytes per descriptor, compact binary32 (mean / p99 / max) | %.0f / %zu / %zu B, %zu of %zu over "
+      "1 KB; matrices move <= %.2g, PR area <= %.2g | <= 1024 B | %s\n",
+      compact_mean, compact_at(0.99), compact.back(), compact_over, compact.size(), worst_matrix_change,
+      worst_pr_change, compact.back() <= 1024 && worst_error_ratio <= 1.0 + 1e-9 ? "met" : "MISSED");
   std::printf("summary: bench_stages peak RSS | %.1f MB |  | \n", bench::peak_rss_mb());
   return 0;
 } catch (const std::exception& e) {

@@ -6,9 +6,9 @@
 
 #include <boost/program_options.hpp>
 
+#include <sfx/core/registry.hpp>
 #include <sfx/experiment/experiment.hpp>
 #include <sfx/preprocess/preprocess.hpp>
-#include <sfx/core/registry.hpp>
 
 namespace sfx::cli {
 

@@ -20,9 +20,12 @@ namespace {
 std::string describe(const std::optional<DescriptorEncoding>& e) {
   if (!e) return "diagram text";
   switch (*e) {
-    case DescriptorEncoding::exact: return "binary, version 1 (exact, binary64)";
-    case DescriptorEncoding::compact_exact: return "binary, version 2 (compact, binary64)";
-    case DescriptorEncoding::compact_single: return "binary, version 2 (compact, binary32)";
+    case DescriptorEncoding::exact:
+      return "binary, version 1 (exact, binary64)";
+    case DescriptorEncoding::compact_exact:
+      return "binary, version 2 (compact, binary64)";
+    case DescriptorEncoding::compact_single:
+      return "binary, version 2 (compact, binary32)";
   }
   return "?";
 }
@@ -30,8 +33,8 @@ std::string describe(const std::optional<DescriptorEncoding>& e) {
 po::options_description diagram_options() {
   po::options_description d;
   d.add_options()("to", po::value<std::string>()->value_name("text|exact|compact|compact-exact")->default_value("text"),
-                  "the form to print or write (see above)")(
-      "out", po::value<std::string>()->value_name("FILE"), "write to FILE instead of printing (binary forms need it)")(
+                  "the form to print or write (see above)")("out", po::value<std::string>()->value_name("FILE"),
+                                                            "write to FILE instead of printing (binary forms need it)")(
       "info", "print the form found, the counts, the sizes of both binary forms and the compact bound");
   return d;
 }

@@ -1,9 +1,9 @@
 // The command table, and the help and command-line parsing generated from it.
 #include <sstream>
 
+#include <sfx/core/text.hpp>
 #include <sfx/preprocess/degrade.hpp>
 #include <sfx/preprocess/preprocess.hpp>
-#include <sfx/core/text.hpp>
 
 #include "commands.hpp"
 
@@ -54,7 +54,8 @@ std::vector<std::string> usage_words(const Command& c) {
 std::string preprocess_steps_help() {
   // One parameter: name (type, default, range or choices)  doc
   auto describe = [](const ParamSpec& p) {
-    std::string line = "      " + p.name + " (" + to_string(p.type) + ", default " + format_param_value(p.default_value);
+    std::string line =
+        "      " + p.name + " (" + to_string(p.type) + ", default " + format_param_value(p.default_value);
     if (p.min || p.max) line += ", range " + format_param_range(p);
     if (!p.choices.empty()) line += ", one of " + join_alternatives(p.choices, ", ");
     return line + ")  " + p.doc + "\n";
@@ -124,14 +125,14 @@ std::string command_help(const Command& command) {
 std::string help_topic(const std::string& topic) {
   if (const Command* c = find_command(topic)) return command_help(*c);
   if (topic == "preprocess-steps") return preprocess_steps_help();
-  if (topic == "help") return "usage: sfx help [COMMAND]\n  Shows the commands, or one command's options (also `sfx COMMAND --help`).\n";
+  if (topic == "help")
+    return "usage: sfx help [COMMAND]\n  Shows the commands, or one command's options (also `sfx COMMAND --help`).\n";
   return "";
 }
 
 std::string overview() {
   std::string out = "usage: sfx <command> [options]\n\ncommands:\n";
-  for (const auto& c : commands())
-    out += "  " + usage_line(c, 2) + "\n" + std::string(27, ' ') + c.summary + "\n";
+  for (const auto& c : commands()) out += "  " + usage_line(c, 2) + "\n" + std::string(27, ' ') + c.summary + "\n";
   out +=
       "  help [COMMAND]           show help for a command (also `sfx COMMAND --help`)\n"
       "\n"

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include <boost/system/system_error.hpp>
 #include <boost/program_options.hpp>
+#include <boost/system/system_error.hpp>
 
 #include <sfx/error.hpp>
 #include <sfx/version.hpp>
@@ -48,8 +48,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> rest(args.begin() + 1, args.end());
   try {
     if (command == "--version" || command == "version") {
-      std::cout << "sfx " << SFX_VERSION_STRING << " (plugin API " << SFX_PLUGIN_API_VERSION << ", ABI "
-                << SFX_ABI_TAG << ")\n";
+      std::cout << "sfx " << SFX_VERSION_STRING << " (plugin API " << SFX_PLUGIN_API_VERSION << ", ABI " << SFX_ABI_TAG
+                << ")\n";
       return 0;
     }
     if (command == "help" || command == "--help" || command == "-h") return help(rest);

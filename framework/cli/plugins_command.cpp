@@ -5,9 +5,9 @@
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
+#include <sfx/core/registry.hpp>
 #include <sfx/error.hpp>
 #include <sfx/experiment/experiment.hpp>
-#include <sfx/core/registry.hpp>
 
 #include <filesystem>
 
@@ -27,16 +27,22 @@ nlohmann::json to_json(const RegisteredPlugin& p) {
   const auto& d = p.descriptor;
   nlohmann::json params = nlohmann::json::array();
   for (const auto& s : d.params) {
-    nlohmann::json j = {{"name", s.name}, {"type", to_string(s.type)}, {"default", to_json(s.default_value)},
-                        {"doc", s.doc}};
+    nlohmann::json j = {
+        {"name", s.name}, {"type", to_string(s.type)}, {"default", to_json(s.default_value)}, {"doc", s.doc}};
     if (s.min) j["min"] = *s.min;
     if (s.max) j["max"] = *s.max;
     if (!s.choices.empty()) j["choices"] = s.choices;
     params.push_back(j);
   }
-  return {{"kind", to_string(d.kind())}, {"name", d.name},       {"version", d.version},
-          {"summary", d.summary},        {"doc", d.doc},         {"library", p.library_path},
-          {"library_name", p.library_name}, {"library_version", p.library_version}, {"params", params}};
+  return {{"kind", to_string(d.kind())},
+          {"name", d.name},
+          {"version", d.version},
+          {"summary", d.summary},
+          {"doc", d.doc},
+          {"library", p.library_path},
+          {"library_name", p.library_name},
+          {"library_version", p.library_version},
+          {"params", params}};
 }
 
 void print_text(const RegisteredPlugin& p) {
@@ -72,8 +78,8 @@ namespace {
 
 po::options_description plugins_options() {
   po::options_description d;
-  d.add_options()("kind", po::value<std::string>()->value_name("mapping|measuring|distance|descriptor"), "only this kind")(
-      "json", "print JSON")("doc", "include each plugin's long documentation")(
+  d.add_options()("kind", po::value<std::string>()->value_name("mapping|measuring|distance|descriptor"),
+                  "only this kind")("json", "print JSON")("doc", "include each plugin's long documentation")(
       "plugin-path", po::value<std::vector<std::string>>()->value_name("DIR")->composing(),
       "also load the plugins in this folder")(
       "experiment", po::value<std::string>()->value_name("EXPERIMENT.yaml"),
@@ -88,10 +94,14 @@ int run(const po::variables_map& vm) {
 
   std::optional<PluginKind> only;
   if (!kind.empty()) {
-    if (kind == "mapping") only = PluginKind::mapping;
-    else if (kind == "measuring") only = PluginKind::measuring;
-    else if (kind == "distance") only = PluginKind::distance;
-    else if (kind == "descriptor") only = PluginKind::descriptor;
+    if (kind == "mapping")
+      only = PluginKind::mapping;
+    else if (kind == "measuring")
+      only = PluginKind::measuring;
+    else if (kind == "distance")
+      only = PluginKind::distance;
+    else if (kind == "descriptor")
+      only = PluginKind::descriptor;
     else {
       std::cerr << "sfx plugins: --kind must be mapping, measuring, distance or descriptor, not '" << kind << "'\n";
       return 2;

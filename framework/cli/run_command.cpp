@@ -4,12 +4,12 @@
 
 #include <boost/program_options.hpp>
 
-#include <sfx/experiment/experiment.hpp>
-#include <sfx/retrieval/metrics.hpp>
-#include <sfx/run/pipeline.hpp>
-#include <sfx/preprocess/preprocess.hpp>
 #include <sfx/core/registry.hpp>
 #include <sfx/core/text.hpp>
+#include <sfx/experiment/experiment.hpp>
+#include <sfx/preprocess/preprocess.hpp>
+#include <sfx/retrieval/metrics.hpp>
+#include <sfx/run/pipeline.hpp>
 
 #include "commands.hpp"
 
@@ -23,8 +23,7 @@ po::options_description run_options() {
   po::options_description d;
   d.add_options()("jobs,j", po::value<int>()->value_name("N")->default_value(0), "worker threads (0: all cores)")(
       "out", po::value<std::string>()->value_name("DIR"),
-      "output folder (default: output.dir of the file, else results/<name> beside it)")(
-      "quiet", "no progress output")(
+      "output folder (default: output.dir of the file, else results/<name> beside it)")("quiet", "no progress output")(
       "strict", "stop at the first model that fails (exit 1) instead of reporting it (exit 3)")(
       "no-cache", "neither read nor write the descriptor cache");
   return d;
@@ -70,7 +69,8 @@ int run(const po::variables_map& vm) {
   if (!result.failures.empty()) {
     std::cerr << "sfx: " << result.failures.size() << " model failure(s):\n";
     for (const auto& f : result.failures)
-      std::cerr << "  " << f.model << " [" << f.stage << (f.what.empty() ? "" : ", " + f.what) << "]: " << f.message << "\n";
+      std::cerr << "  " << f.model << " [" << f.stage << (f.what.empty() ? "" : ", " + f.what) << "]: " << f.message
+                << "\n";
   }
   if (!result.skipped.empty()) {
     std::cerr << "sfx: " << result.skipped.size() << " descriptor(s) left out of the results:\n";

@@ -4,10 +4,10 @@
 
 #include <boost/program_options.hpp>
 
-#include <sfx/experiment/experiment.hpp>
-#include <sfx/mesh/mesh_io.hpp>
 #include <sfx/core/registry.hpp>
+#include <sfx/experiment/experiment.hpp>
 #include <sfx/graph/skeleton.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 #include "commands.hpp"
 
@@ -27,8 +27,8 @@ po::options_description skeleton_options() {
       "preprocess", po::value<std::vector<std::string>>()->value_name("STEP[:name=value,...]")->composing(),
       "a repair step applied before (`sfx help preprocess-steps`)")(
       "plugin-path", po::value<std::vector<std::string>>()->value_name("DIR")->composing(),
-      "also load the plugins in this folder")(
-      "out", po::value<std::string>()->value_name("PREFIX")->required(), "where to write the two files");
+      "also load the plugins in this folder")("out", po::value<std::string>()->value_name("PREFIX")->required(),
+                                              "where to write the two files");
   return d;
 }
 
@@ -88,8 +88,8 @@ int run(const po::variables_map& vm) {
   write_region_ply(mesh, f, graph, out + ".regions.ply");
   for (const auto& w : graph.warnings) std::cerr << "sfx: warning: " << w << "\n";
   std::cout << mesh_path << ": " << graph.node_count() << " nodes, " << graph.arc_count() << " arcs, "
-            << independent_cycles(graph) << " cycles (" << graph.levels.size() << " levels, "
-            << graph.refinement_rounds << " refinement rounds)\n"
+            << independent_cycles(graph) << " cycles (" << graph.levels.size() << " levels, " << graph.refinement_rounds
+            << " refinement rounds)\n"
             << "wrote " << out << ".graph.obj and " << out << ".regions.ply\n";
   return 0;
 }

@@ -1,7 +1,7 @@
 // `sfx synth --out DIR`: the project's own classed shapes (no download needed).
 #include <charconv>
-#include <limits>
 #include <iostream>
+#include <limits>
 
 #include <boost/program_options.hpp>
 
@@ -63,8 +63,8 @@ int run(const po::variables_map& vm) {
     std::cerr << "\r" << done << "/" << total << " " << m.file << "        " << std::flush;
   });
   std::cerr << "\n";
-  std::cout << "wrote " << models.size() << " models in " << synth_classes().size() << " classes and "
-            << out << "/classes.csv\n";
+  std::cout << "wrote " << models.size() << " models in " << synth_classes().size() << " classes and " << out
+            << "/classes.csv\n";
   return 0;
 }
 

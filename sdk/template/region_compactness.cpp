@@ -32,7 +32,9 @@ class RegionCompactness final : public sfx::MeasuringFunction {
 
 SFX_PLUGIN_LIBRARY(region_compactness, "1.0.0") {
   registrar.add(sfx::make_measuring_plugin<RegionCompactness>(
-      {"region-compactness", library_version, "isoperimetric ratio 4π·area/perimeter² of each region",
+      {"region-compactness",
+       library_version,
+       "isoperimetric ratio 4π·area/perimeter² of each region",
        "φ(R) = (4π·area(R) / L(∂R)²)^power, L the total length of the region's boundary "
        "components; 0 for a region without boundary. Invariant under similarity transforms.",
        {sfx::ParamSpec::real("power", 1.0, 0.1, 10.0, "exponent applied to the ratio")}}));

@@ -4,18 +4,18 @@
 // Inputs starting with the binary magic "SFXD" go through the strict decoder instead, twice: as
 // they are (the checksum almost always rejects them) and with the trailing CRC-32 recomputed, so
 // that the fuzzer reaches the checks behind it; what decodes must re-encode to the same bytes.
-#include <cstddef>
-#include <cstdint>
-#include <cstdlib>
-#include <cstdio>
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include <zlib.h>
 
-#include <sfx/persistence/diagram_io.hpp>
 #include <sfx/error.hpp>
+#include <sfx/persistence/diagram_io.hpp>
 
 namespace {
 
@@ -91,8 +91,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       };
       for (const auto& p : sf.cornerpoints) {
         const double x = nearest_float(p.x), y = nearest_float(p.y);
-        if (std::abs(x - p.x) > bound || std::abs(y - p.y) > bound) fail("a compact binary32 point moved beyond the bound", text);
-        if (x < y && !std::binary_search(rounded.cornerpoints.begin(), rounded.cornerpoints.end(), sfx::Cornerpoint{x, y, 1}, by_xy))
+        if (std::abs(x - p.x) > bound || std::abs(y - p.y) > bound)
+          fail("a compact binary32 point moved beyond the bound", text);
+        if (x < y && !std::binary_search(rounded.cornerpoints.begin(), rounded.cornerpoints.end(),
+                                         sfx::Cornerpoint{x, y, 1}, by_xy))
           fail("a compact binary32 point vanished off the diagonal", text);
       }
       const auto by_x = [](const sfx::Cornerline& a, const sfx::Cornerline& b) { return a.x < b.x; };

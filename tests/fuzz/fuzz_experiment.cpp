@@ -7,9 +7,9 @@
 #include <memory>
 #include <string>
 
+#include <sfx/core/registry.hpp>
 #include <sfx/error.hpp>
 #include <sfx/experiment/experiment.hpp>
-#include <sfx/core/registry.hpp>
 
 namespace {
 
@@ -36,20 +36,29 @@ void register_stand_ins(sfx::Registrar& r) {
     r.add(sfx::make_mapping_plugin<NoMapping>({name, "1.0.0", "stand-in", "", {}}));
   r.add(sfx::make_mapping_plugin<NoMapping>(
       {"integral-geodesic", "1.0.0", "stand-in", "", {ParamSpec::integer("samples", 48, 1, 4096, "b_i"), geodesic()}}));
-  r.add(sfx::make_mapping_plugin<NoMapping>({"curvature-geodesic", "1.0.0", "stand-in", "",
-                                             {ParamSpec::real("scale", 0.3, 0.01, 2, "r"),
-                                              ParamSpec::real("threshold", 0.3, 0.01, 1, "t"), geodesic()}}));
-  for (const char* name : {"area", "radius-min", "radius-max", "radius-avg", "boundary-up-length",
-                           "boundary-down-length", "cone-up-area", "cone-down-area", "bbox-pair-1", "bbox-pair-2",
-                           "bbox-pair-3", "mapping-value"})
+  r.add(sfx::make_mapping_plugin<NoMapping>(
+      {"curvature-geodesic",
+       "1.0.0",
+       "stand-in",
+       "",
+       {ParamSpec::real("scale", 0.3, 0.01, 2, "r"), ParamSpec::real("threshold", 0.3, 0.01, 1, "t"), geodesic()}}));
+  for (const char* name :
+       {"area", "radius-min", "radius-max", "radius-avg", "boundary-up-length", "boundary-down-length", "cone-up-area",
+        "cone-down-area", "bbox-pair-1", "bbox-pair-2", "bbox-pair-3", "mapping-value"})
     r.add(sfx::make_measuring_plugin<NoMeasuring>({name, "1.0.0", "stand-in", "", {}}));
   r.add(sfx::make_distance_plugin<NoDistance>({"matching", "1.0.0", "stand-in", "", {}}));
   r.add(sfx::make_distance_plugin<NoDistance>({"hausdorff", "1.0.0", "stand-in", "", {}}));
   r.add(sfx::make_distance_plugin<NoDistance>(
-      {"wasserstein", "1.0.0", "stand-in", "",
+      {"wasserstein",
+       "1.0.0",
+       "stand-in",
+       "",
        {ParamSpec::real("p", 1, 1, std::nullopt, "p"), ParamSpec::real("internal_p", 0, 0, std::nullopt, "q")}}));
   r.add(sfx::make_measuring_plugin<NoMeasuring>(
-      {"every-type", "1.0.0", "stand-in", "",
+      {"every-type",
+       "1.0.0",
+       "stand-in",
+       "",
        {ParamSpec::integer("n", 3, -5, 5, "int"), ParamSpec::real("x", 0.5, std::nullopt, 1e6, "real"),
         ParamSpec::boolean("flag", false, "bool"), ParamSpec::string("label", "a", "string"),
         ParamSpec::choice("mode", "fast", {"fast", "slow", "careful"}, "choice")}}));

@@ -108,7 +108,8 @@ TEST_CASE("meshes far from unit scale are validated, oriented and normalized as 
   // The same mesh with build_mesh(normalize = false) keeps its coordinates bit for bit.
   sfx::MeshLoadOptions keep;
   keep.normalize = false;
-  const sfx::TriangleMesh raw = sfx::build_mesh(sfx::read_polygon_soup_from_memory(tetra_off(1e300), "off", "raw"), keep);
+  const sfx::TriangleMesh raw =
+      sfx::build_mesh(sfx::read_polygon_soup_from_memory(tetra_off(1e300), "off", "raw"), keep);
   CHECK(raw.vertices[1].x == 1e300);
   // Beyond double range (the scale to the unit sphere would be infinite): a clear error.
   try {

@@ -28,8 +28,8 @@ std::uint64_t edge_key(VertexId a, VertexId b) {
 }
 
 // A surface of revolution around z: a pole, rings (rho, z) from bottom to top, a pole.
-TriangleMesh revolution(const std::vector<std::pair<double, double>>& rings, double z_bottom,
-                        double z_top, int slices) {
+TriangleMesh revolution(const std::vector<std::pair<double, double>>& rings, double z_bottom, double z_top,
+                        int slices) {
   TriangleMesh mesh;
   mesh.vertices.push_back({0, 0, z_bottom});
   for (const auto& [rho, z] : rings) {
@@ -67,12 +67,11 @@ TriangleMesh icosphere(int subdivisions, double radius) {
   require(radius > 0, "icosphere radius must be > 0");
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
   TriangleMesh mesh;
-  mesh.vertices = {{-1, t, 0}, {1, t, 0},   {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+  mesh.vertices = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
-  mesh.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                    {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                    {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                    {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  mesh.triangles = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                    {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                    {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   for (auto& p : mesh.vertices) p = p / norm(p);
   for (int level = 0; level < subdivisions; ++level) {
     std::unordered_map<std::uint64_t, VertexId> midpoint;
@@ -155,9 +154,7 @@ TriangleMesh torus(double major_radius, double minor_radius, int major_segments,
       mesh.vertices.push_back({rho * std::cos(theta), rho * std::sin(theta), minor_radius * std::sin(phi)});
     }
   }
-  auto id = [&](int i, int j) {
-    return VertexId((i % major_segments) * minor_segments + (j % minor_segments));
-  };
+  auto id = [&](int i, int j) { return VertexId((i % major_segments) * minor_segments + (j % minor_segments)); };
   for (int i = 0; i < major_segments; ++i) {
     for (int j = 0; j < minor_segments; ++j) {
       // d_theta x d_phi is the outward normal.
@@ -170,8 +167,7 @@ TriangleMesh torus(double major_radius, double minor_radius, int major_segments,
   return mesh;
 }
 
-TriangleMesh marching_tetrahedra(const ImplicitFunction& phi, const Vec3& lo, const Vec3& hi,
-                                 double cell) {
+TriangleMesh marching_tetrahedra(const ImplicitFunction& phi, const Vec3& lo, const Vec3& hi, double cell) {
   require(cell > 0 && hi.x > lo.x && hi.y > lo.y && hi.z > lo.z,
           "marching_tetrahedra needs cell > 0 and a non-empty box");
   const auto count = [&](double extent) { return std::size_t(std::ceil(extent / cell)) + 1; };
@@ -396,8 +392,7 @@ Vec3 area_barycenter(const TriangleMesh& mesh) {
 
 double signed_volume(const TriangleMesh& mesh) {
   double v = 0;
-  for (const auto& t : mesh.triangles)
-    v += dot(mesh.vertices[t[0]], cross(mesh.vertices[t[1]], mesh.vertices[t[2]]));
+  for (const auto& t : mesh.triangles) v += dot(mesh.vertices[t[0]], cross(mesh.vertices[t[1]], mesh.vertices[t[2]]));
   return v / 6.0;
 }
 

@@ -27,12 +27,10 @@ TriangleMesh uv_sphere(int slices, int stacks, double radius = 1.0);
 // Cylinder of `length` (>= 0) along z capped by two hemispheres of `radius`, centred at the origin:
 // z spans [-length/2 - radius, length/2 + radius]. `cap_stacks` rings per hemisphere (>= 1),
 // `body_stacks` bands on the cylinder (>= 1).
-TriangleMesh capsule(double radius, double length, int slices = 32, int cap_stacks = 8,
-                     int body_stacks = 16);
+TriangleMesh capsule(double radius, double length, int slices = 32, int cap_stacks = 8, int body_stacks = 16);
 
 // Torus around the z axis (lies in the xy plane), tube centre radius R > tube radius r > 0.
-TriangleMesh torus(double major_radius, double minor_radius, int major_segments = 64,
-                   int minor_segments = 32);
+TriangleMesh torus(double major_radius, double minor_radius, int major_segments = 64, int minor_segments = 32);
 
 // --- Implicit shapes (marching tetrahedra; resolution = grid cell size) ---
 
@@ -44,8 +42,7 @@ using ImplicitFunction = std::function<double(const Vec3&)>;
 // count as outside (symbolic perturbation), and crossing points are kept away from grid vertices,
 // so the result is always a closed, oriented 2-manifold without degenerate faces; each connected
 // component of {phi < 0} gives one component.
-TriangleMesh marching_tetrahedra(const ImplicitFunction& phi, const Vec3& lo, const Vec3& hi,
-                                 double cell);
+TriangleMesh marching_tetrahedra(const ImplicitFunction& phi, const Vec3& lo, const Vec3& hi, double cell);
 
 // A chain of `genus` (1..6) tori of tube radius 0.35 and centre radius 1 in the xy plane, centres
 // at x = 2i - (genus-1), i = 0..genus-1, smoothly joined where they touch: a closed surface of
@@ -83,11 +80,11 @@ TriangleMesh normalize_copy(const TriangleMesh& mesh);
 // --- Mesh facts used by tests ---
 
 double mesh_area(const TriangleMesh& mesh);
-Vec3 area_barycenter(const TriangleMesh& mesh);       // area-weighted triangle centroids
-double signed_volume(const TriangleMesh& mesh);       // > 0 for outward orientation
-int euler_characteristic(const TriangleMesh& mesh);   // V - E + F
+Vec3 area_barycenter(const TriangleMesh& mesh);      // area-weighted triangle centroids
+double signed_volume(const TriangleMesh& mesh);      // > 0 for outward orientation
+int euler_characteristic(const TriangleMesh& mesh);  // V - E + F
 std::size_t connected_component_count(const TriangleMesh& mesh);
-int mesh_genus(const TriangleMesh& mesh);             // (2 - chi) / 2, for one closed component
+int mesh_genus(const TriangleMesh& mesh);  // (2 - chi) / 2, for one closed component
 // Empty if the mesh is a closed, consistently oriented 2-manifold with no degenerate (zero-area
 // or repeated-index) faces and no unreferenced vertex; otherwise what is wrong, with the element.
 std::string manifold_problem(const TriangleMesh& mesh);

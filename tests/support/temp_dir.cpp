@@ -16,8 +16,7 @@ TempDir::TempDir(const std::string& tag) {
   static std::atomic<unsigned> counter{0};
   fs::path p;
   do {  // several test processes run at once (ctest -j): the pid keeps them apart
-    p = fs::temp_directory_path() /
-        ("sfx-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    p = fs::temp_directory_path() / ("sfx-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   } while (fs::exists(p));
   fs::create_directories(p);
   dir_ = p.string();

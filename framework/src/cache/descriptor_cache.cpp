@@ -135,8 +135,9 @@ class DescriptorCache::Impl {
       return value;
     }
     if (is_corruption(rc)) {
-      report_corrupt(kind, key, "lies on a corrupt database page (" + std::string(sqlite3_errmsg(c->db)) +
-                                    "; delete the file to rebuild the cache)");
+      report_corrupt(kind, key,
+                     "lies on a corrupt database page (" + std::string(sqlite3_errmsg(c->db)) +
+                         "; delete the file to rebuild the cache)");
       return std::nullopt;
     }
     fail(*c, rc, "reading " + describe(kind, key));
@@ -156,8 +157,7 @@ class DescriptorCache::Impl {
     step_or_fail(*c, c->begin, "starting a transaction");
     try {
       for (const auto& [key, value] : entries) insert(*c, kind, key, value);
-      step_or_fail(*c, c->commit,
-                   "committing " + std::to_string(entries.size()) + " entries of kind " + quoted(kind));
+      step_or_fail(*c, c->commit, "committing " + std::to_string(entries.size()) + " entries of kind " + quoted(kind));
     } catch (...) {
       rollback(*c);
       throw;
@@ -203,7 +203,8 @@ class DescriptorCache::Impl {
     if (rc != SQLITE_OK)
       throw DataError("descriptor cache " + quoted(path_) + ": cannot open or create the file (" +
                       (c->db ? sqlite3_errmsg(c->db) : sqlite3_errstr(rc)) +
-                      "); check that its directory exists and is writable, or use another cache path (with sfx run: another --out, or --no-cache)");
+                      "); check that its directory exists and is writable, or use another cache path (with sfx run: "
+                      "another --out, or --no-cache)");
     sqlite3_extended_result_codes(c->db, 1);
     sqlite3_busy_timeout(c->db, kBusyTimeoutMs);
     if (first) check_or_create_schema(*c);
@@ -238,7 +239,8 @@ class DescriptorCache::Impl {
       throw DataError("descriptor cache " + quoted(path_) + " has schema version " + std::to_string(version) +
                       " but this build of sfx reads version " + std::to_string(DescriptorCache::kSchemaVersion) +
                       (version > DescriptorCache::kSchemaVersion ? " (it was made by a newer sfx)" : "") +
-                      "; delete the file (it is only a cache) or use another cache path (with sfx run: another --out, or --no-cache)");
+                      "; delete the file (it is only a cache) or use another cache path (with sfx run: another --out, "
+                      "or --no-cache)");
     }
     if (app == 0 && version == 0 && objects == 0) return Identity::fresh;
     std::ostringstream m;
@@ -272,8 +274,7 @@ class DescriptorCache::Impl {
       if (now != Identity::cache) {
         exec(c, kCreateSchema, "creating the schema");
         exec(c, "PRAGMA application_id=" + std::to_string(kApplicationId), "writing the application id");
-        exec(c, "PRAGMA user_version=" + std::to_string(DescriptorCache::kSchemaVersion),
-             "writing the schema version");
+        exec(c, "PRAGMA user_version=" + std::to_string(DescriptorCache::kSchemaVersion), "writing the schema version");
       }
       exec(c, "COMMIT", "committing the schema");
     } catch (...) {
@@ -295,8 +296,8 @@ class DescriptorCache::Impl {
     std::vector<std::string> tables;
     {
       sqlite3_stmt* s = nullptr;
-      int rc = sqlite3_prepare_v2(c.db, "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%'",
-                                  -1, &s, nullptr);
+      int rc = sqlite3_prepare_v2(
+          c.db, "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%'", -1, &s, nullptr);
       if (rc == SQLITE_OK)
         while ((rc = sqlite3_step(s)) == SQLITE_ROW)
           tables.emplace_back(reinterpret_cast<const char*>(sqlite3_column_text(s, 0)));
@@ -309,8 +310,8 @@ class DescriptorCache::Impl {
       exec(c, "DROP TABLE \"" + name + "\"", "dropping table " + quoted(t) + " of the old schema");
     }
     return "descriptor cache " + quoted(path_) + " was made by an older sfx (cache schema version " +
-           std::to_string(old_version) + ", this build uses version " + std::to_string(DescriptorCache::kSchemaVersion) +
-           ", whose keys and checksums differ); its " +
+           std::to_string(old_version) + ", this build uses version " +
+           std::to_string(DescriptorCache::kSchemaVersion) + ", whose keys and checksums differ); its " +
            (entries >= 0 ? std::to_string(entries) + " " : std::string()) +
            "entries are discarded and the cache is rebuilt as results are computed";
   }
@@ -321,12 +322,11 @@ class DescriptorCache::Impl {
     bind_text(c, c.put, 2, key);
     // A non-null pointer even for an empty value: a null one would bind SQL NULL.
     int rc = sqlite3_bind_blob64(c.put, 3, value.data(), value.size(), SQLITE_STATIC);
-    if (rc == SQLITE_OK)
-      rc = sqlite3_bind_int64(c.put, 4, to_stored(cache_detail::entry_checksum(kind, key, value)));
+    if (rc == SQLITE_OK) rc = sqlite3_bind_int64(c.put, 4, to_stored(cache_detail::entry_checksum(kind, key, value)));
     if (rc != SQLITE_OK) fail(c, rc, "binding the value of " + describe(kind, key));
     rc = sqlite3_step(c.put);
-    if (rc != SQLITE_DONE) fail(c, rc, "writing " + describe(kind, key) + " (" + std::to_string(value.size()) +
-                                           " bytes)");
+    if (rc != SQLITE_DONE)
+      fail(c, rc, "writing " + describe(kind, key) + " (" + std::to_string(value.size()) + " bytes)");
   }
 
   void rollback(Connection& c) {
@@ -395,8 +395,9 @@ class DescriptorCache::Impl {
     std::string m = "descriptor cache " + quoted(path_) + ": " + doing + " failed: " + sqlite3_errmsg(c.db);
     switch (rc & 0xff) {
       case SQLITE_NOTADB:
-        m = "descriptor cache " + quoted(path_) + " is not an sfx descriptor cache (not an SQLite database: " +
-            sqlite3_errmsg(c.db) + "); it was left untouched: use another cache path (with sfx run: another --out, or --no-cache)";
+        m = "descriptor cache " + quoted(path_) +
+            " is not an sfx descriptor cache (not an SQLite database: " + sqlite3_errmsg(c.db) +
+            "); it was left untouched: use another cache path (with sfx run: another --out, or --no-cache)";
         break;
       case SQLITE_BUSY:
       case SQLITE_LOCKED:

@@ -11,21 +11,26 @@ namespace sfx {
 const char* to_string(ParamType type) {
   switch (type) {
     // The names of the ParamSpec factories, so that `sfx plugins` and errors speak the SDK's words.
-    case ParamType::integer: return "integer";
-    case ParamType::real: return "real";
-    case ParamType::boolean: return "boolean";
-    case ParamType::string: return "string";
-    case ParamType::choice: return "choice";
+    case ParamType::integer:
+      return "integer";
+    case ParamType::real:
+      return "real";
+    case ParamType::boolean:
+      return "boolean";
+    case ParamType::string:
+      return "string";
+    case ParamType::choice:
+      return "choice";
   }
   return "?";
 }
 
-ParamSpec ParamSpec::integer(std::string name, std::int64_t def, std::optional<double> min,
-                             std::optional<double> max, std::string doc) {
+ParamSpec ParamSpec::integer(std::string name, std::int64_t def, std::optional<double> min, std::optional<double> max,
+                             std::string doc) {
   return {std::move(name), ParamType::integer, def, min, max, {}, std::move(doc)};
 }
-ParamSpec ParamSpec::real(std::string name, double def, std::optional<double> min,
-                          std::optional<double> max, std::string doc) {
+ParamSpec ParamSpec::real(std::string name, double def, std::optional<double> min, std::optional<double> max,
+                          std::string doc) {
   return {std::move(name), ParamType::real, def, min, max, {}, std::move(doc)};
 }
 ParamSpec ParamSpec::boolean(std::string name, bool def, std::string doc) {
@@ -34,8 +39,7 @@ ParamSpec ParamSpec::boolean(std::string name, bool def, std::string doc) {
 ParamSpec ParamSpec::string(std::string name, std::string def, std::string doc) {
   return {std::move(name), ParamType::string, std::move(def), {}, {}, {}, std::move(doc)};
 }
-ParamSpec ParamSpec::choice(std::string name, std::string def, std::vector<std::string> choices,
-                            std::string doc) {
+ParamSpec ParamSpec::choice(std::string name, std::string def, std::vector<std::string> choices, std::string doc) {
   return {std::move(name), ParamType::choice, std::move(def), {}, {}, std::move(choices), std::move(doc)};
 }
 
@@ -55,8 +59,8 @@ const ParamValue& lookup(const std::map<std::string, ParamValue>& values, const 
                        : std::holds_alternative<double>(value)     ? "a real"
                        : std::holds_alternative<bool>(value)       ? "a boolean"
                                                                    : "a string (string or choice)";
-  throw PluginError("plugin read parameter '" + name + "' with " + accessor + "(), but its schema declares " +
-                    stored + "; use the accessor of the declared type");
+  throw PluginError("plugin read parameter '" + name + "' with " + accessor + "(), but its schema declares " + stored +
+                    "; use the accessor of the declared type");
 }
 }  // namespace
 

@@ -4,10 +4,14 @@ namespace sfx {
 
 const char* to_string(PluginKind kind) {
   switch (kind) {
-    case PluginKind::mapping: return "mapping";
-    case PluginKind::measuring: return "measuring";
-    case PluginKind::distance: return "distance";
-    case PluginKind::descriptor: return "descriptor";
+    case PluginKind::mapping:
+      return "mapping";
+    case PluginKind::measuring:
+      return "measuring";
+    case PluginKind::distance:
+      return "distance";
+    case PluginKind::descriptor:
+      return "descriptor";
   }
   return "?";
 }

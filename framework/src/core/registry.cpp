@@ -51,8 +51,8 @@ class StagingRegistrar final : public Registrar {
     validate_descriptor(descriptor, origin_);
     for (const auto& p : staged_)
       if (p.descriptor.kind() == descriptor.kind() && p.descriptor.name == descriptor.name)
-        throw PluginError(origin_ + ": registers " + to_string(descriptor.kind()) + " plugin '" +
-                          descriptor.name + "' twice");
+        throw PluginError(origin_ + ": registers " + to_string(descriptor.kind()) + " plugin '" + descriptor.name +
+                          "' twice");
     staged_.push_back({std::move(descriptor), origin_, lib_name_, lib_version_});
   }
   std::vector<RegisteredPlugin> take() { return std::move(staged_); }
@@ -89,8 +89,7 @@ void validate_descriptor(const PluginDescriptor& d, const std::string& origin) {
   std::set<std::string> seen;
   for (const auto& spec : d.params) {
     const std::string where = who + ", parameter '" + spec.name + "'";
-    if (!std::regex_match(spec.name, snake_case()))
-      throw PluginError(where + ": parameter names must be snake_case");
+    if (!std::regex_match(spec.name, snake_case())) throw PluginError(where + ": parameter names must be snake_case");
     if (!seen.insert(spec.name).second) throw PluginError(where + ": declared twice");
     if (spec.min && spec.max && *spec.min > *spec.max)
       throw PluginError(where + ": its range is empty (min " + format_param_value(*spec.min) + " > max " +
@@ -112,12 +111,15 @@ void validate_descriptor(const PluginDescriptor& d, const std::string& origin) {
                   std::isfinite(std::get<double>(spec.default_value)) &&
                   in_range(spec, std::get<double>(spec.default_value));
         break;
-      case ParamType::boolean: type_ok = std::holds_alternative<bool>(spec.default_value); break;
-      case ParamType::string: type_ok = std::holds_alternative<std::string>(spec.default_value); break;
+      case ParamType::boolean:
+        type_ok = std::holds_alternative<bool>(spec.default_value);
+        break;
+      case ParamType::string:
+        type_ok = std::holds_alternative<std::string>(spec.default_value);
+        break;
       case ParamType::choice:
         type_ok = std::holds_alternative<std::string>(spec.default_value) && !spec.choices.empty() &&
-                  std::count(spec.choices.begin(), spec.choices.end(),
-                             std::get<std::string>(spec.default_value)) == 1;
+                  std::count(spec.choices.begin(), spec.choices.end(), std::get<std::string>(spec.default_value)) == 1;
         break;
     }
     if (!type_ok)
@@ -170,13 +172,14 @@ void PluginRegistry::load_library(const std::string& path) {
     std::smatch m;
     if (std::regex_search(why, m, mangled)) {
       const std::string plain = boost::core::demangle(m.str().c_str());
-      if (plain != m.str()) why.replace(static_cast<std::size_t>(m.position()), m.str().size(), plain + " (" + m.str() + ")");
+      if (plain != m.str())
+        why.replace(static_cast<std::size_t>(m.position()), m.str().size(), plain + " (" + m.str() + ")");
     }
     throw PluginError(path + ": cannot be loaded: " + why);
   }
   if (!lib->handle.has(SFX_PLUGIN_ENTRY_NAME))
     throw PluginError(path + ": not an sfx plugin library (it exports no '" SFX_PLUGIN_ENTRY_NAME
-                      "' entry; define it with SFX_PLUGIN_LIBRARY and build with sfx_add_plugin)");
+                             "' entry; define it with SFX_PLUGIN_LIBRARY and build with sfx_add_plugin)");
   const PluginInfo* info = nullptr;
   try {
     info = lib->handle.get_alias<PluginInfoFunction>(SFX_PLUGIN_ENTRY_NAME)();
@@ -190,7 +193,8 @@ void PluginRegistry::load_library(const std::string& path) {
                       "; rebuild the plugin against this sfx SDK");
   const std::string abi = info->abi_tag ? info->abi_tag : "";
   if (abi != SFX_ABI_TAG)
-    throw PluginError(path + ": built with ABI '" + abi + "', but this sfx was built with ABI '" SFX_ABI_TAG
+    throw PluginError(path + ": built with ABI '" + abi +
+                      "', but this sfx was built with ABI '" SFX_ABI_TAG
                       "'; rebuild the plugin with the same compiler, standard library and Boost");
   if (!info->register_plugins) throw PluginError(path + ": its plugin entry has no registration function");
   StagingRegistrar registrar(path, info->library_name ? info->library_name : "",
@@ -262,9 +266,9 @@ void PluginRegistry::load_default_paths() {
     // A wrong SFX_PLUGIN_PATH entry is said, not skipped silently.
     boost::system::error_code ec;
     if (std::count(user.begin(), user.end(), dir) && !fs::is_directory(dir, ec))
-      problems_.push_back({dir, "SFX_PLUGIN_PATH names '" + dir + "', which " +
-                                    (fs::exists(dir, ec) ? "is not a folder; list the folder that holds it"
-                                                         : "does not exist")});
+      problems_.push_back(
+          {dir, "SFX_PLUGIN_PATH names '" + dir + "', which " +
+                    (fs::exists(dir, ec) ? "is not a folder; list the folder that holds it" : "does not exist")});
     load_directory(dir);
   }
 }
@@ -292,8 +296,7 @@ const RegisteredPlugin& PluginRegistry::get(PluginKind kind, const std::string& 
                            : " (available: " + join_alternatives(available, ", ") + ")";
   // Another kind with that name is a likely mix-up.
   for (PluginKind other : {PluginKind::mapping, PluginKind::measuring, PluginKind::distance, PluginKind::descriptor})
-    if (other != kind && find(other, name))
-      msg += "; '" + name + "' is a " + to_string(other) + " plugin";
+    if (other != kind && find(other, name)) msg += "; '" + name + "' is a " + to_string(other) + " plugin";
   if (!problems_.empty())
     msg += "; " + std::to_string(problems_.size()) + (problems_.size() == 1 ? " plugin library" : " plugin libraries") +
            " failed to load (see `sfx plugins`)";
@@ -324,7 +327,7 @@ Result instantiate(const RegisteredPlugin& plugin, const Params& params, PluginK
   try {
     r = (*factory)(params);
   } catch (const ConfigError&) {
-    throw;  // the user's parameters, already located in the experiment file
+    throw;                             // the user's parameters, already located in the experiment file
   } catch (const std::exception& e) {  // a bug of the plugin (e.g. reading an undeclared parameter)
     throw PluginError(std::string(to_string(kind)) + " plugin '" + plugin.descriptor.name + "' (" +
                       plugin.library_path + ") failed to initialise: " + e.what());

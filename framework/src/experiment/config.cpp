@@ -9,12 +9,12 @@
 #include <sstream>
 #include <string_view>
 
-#include <boost/filesystem.hpp>
 #include <yaml-cpp/yaml.h>
+#include <boost/filesystem.hpp>
 
-#include <sfx/retrieval/metrics.hpp>
 #include <sfx/core/registry.hpp>
 #include <sfx/core/text.hpp>
+#include <sfx/retrieval/metrics.hpp>
 
 #include "steps.hpp"
 #include "yaml_bool.hpp"
@@ -176,7 +176,8 @@ std::vector<RawParam> raw_params(const Parser& P, const YAML::Node& params) {
 
 void parse_instances(const Parser& P, const YAML::Node& section, PluginKind kind, const std::string& key,
                      std::vector<PluginInstance>& out) {
-  if (!section.IsMap()) P.fail(section, "'" + key + "' must map instance names to plugins, found " + Parser::kind_of(section));
+  if (!section.IsMap())
+    P.fail(section, "'" + key + "' must map instance names to plugins, found " + Parser::kind_of(section));
   std::set<std::string> seen;
   for (const auto& kv : section) {
     PluginInstance inst;
@@ -251,7 +252,8 @@ std::vector<StepConfig> parse_steps(const Parser& P, const YAML::Node& n, const 
       step.where = P.at(kv.first);
       params = kv.second;
       if (!params.IsNull() && !params.IsMap())
-        P.fail(params, what + " step '" + step.name + "' takes a mapping of parameter: value, found " + Parser::kind_of(params));
+        P.fail(params, what + " step '" + step.name + "' takes a mapping of parameter: value, found " +
+                           Parser::kind_of(params));
     } else {
       P.fail(item, what + " entries are a step name or `name: {param: value}` (one step per list entry)");
     }
@@ -278,9 +280,12 @@ const PluginInstance* Experiment::shape(const std::string& id) const { return fi
 
 const char* to_string(FusionConfig::Normalize normalize) {
   switch (normalize) {
-    case FusionConfig::Normalize::rank: return "rank";
-    case FusionConfig::Normalize::zscore: return "zscore";
-    case FusionConfig::Normalize::mean: return "mean";
+    case FusionConfig::Normalize::rank:
+      return "rank";
+    case FusionConfig::Normalize::zscore:
+      return "zscore";
+    case FusionConfig::Normalize::mean:
+      return "mean";
   }
   return "?";
 }
@@ -398,19 +403,21 @@ YAML::Node load_document(const std::string& text, const std::string& path) {
 }
 
 // sfx (the schema version), name and plugin_paths.
-void parse_header(const Parser& P, const YAML::Node& root, const std::string& path, const fs::path& base, Experiment& ex) {
-  P.check_keys(root,
-               {"sfx", "name", "plugin_paths", "dataset", "skeleton", "mappings", "measurings", "distances",
-                "shape_descriptors", "descriptors", "sweep", "fusion", "evaluation", "output", "limits", "cache",
-                "preprocess", "robustness"},
-               "the experiment file");
+void parse_header(const Parser& P, const YAML::Node& root, const std::string& path, const fs::path& base,
+                  Experiment& ex) {
+  P.check_keys(
+      root,
+      {"sfx", "name", "plugin_paths", "dataset", "skeleton", "mappings", "measurings", "distances", "shape_descriptors",
+       "descriptors", "sweep", "fusion", "evaluation", "output", "limits", "cache", "preprocess", "robustness"},
+      "the experiment file");
   if (!root["sfx"]) P.fail(root, "missing 'sfx: 1' (the schema version) at the top of the file");
   P.integer(root["sfx"], "sfx (schema version)", 1, 1);
   ex.name = root["name"] ? P.name(root["name"], "name") : fs::path(path).stem().string();
   // The name is the default output folder results/<name>: one path component, no way out.
   if (root["name"] && (ex.name.find_first_of("/\\") != std::string::npos || ex.name == "." || ex.name == ".."))
-    P.fail(root["name"], "name '" + ex.name + "' must be a plain name (no '/', '\\', '.' or '..'): it names the "
-                         "default output folder results/<name>; set output.dir to write elsewhere");
+    P.fail(root["name"], "name '" + ex.name +
+                             "' must be a plain name (no '/', '\\', '.' or '..'): it names the "
+                             "default output folder results/<name>; set output.dir to write elsewhere");
 
   if (const auto pp = root["plugin_paths"]) {
     if (!pp.IsSequence()) P.fail(pp, "plugin_paths must be a list of folders");
@@ -422,7 +429,9 @@ void parse_dataset(const Parser& P, const YAML::Node& root, const fs::path& base
   if (!root["dataset"]) P.fail(root, "missing 'dataset:' section");
   {
     const auto d = root["dataset"];
-    P.check_keys(d, {"root", "classes", "include_classes", "exclude_classes", "max_per_class", "distractors", "max_faces", "generate"},
+    P.check_keys(d,
+                 {"root", "classes", "include_classes", "exclude_classes", "max_per_class", "distractors", "max_faces",
+                  "generate"},
                  "dataset");
     ex.dataset.where = P.at(d);
     if (!d["root"]) P.fail(d, "dataset needs 'root: <folder>'");
@@ -440,12 +449,14 @@ void parse_dataset(const Parser& P, const YAML::Node& root, const fs::path& base
     }
     if (d["include_classes"]) ex.dataset.include_classes = P.names(d["include_classes"], "dataset.include_classes");
     if (d["exclude_classes"]) ex.dataset.exclude_classes = P.names(d["exclude_classes"], "dataset.exclude_classes");
-    if (d["max_per_class"]) ex.dataset.max_per_class = P.integer(d["max_per_class"], "dataset.max_per_class", 0, 1 << 30);
+    if (d["max_per_class"])
+      ex.dataset.max_per_class = P.integer(d["max_per_class"], "dataset.max_per_class", 0, 1 << 30);
     if (const auto dd = d["distractors"]) {
       P.check_keys(dd, {"classes", "per_class"}, "dataset.distractors");
       if (!dd["classes"]) P.fail(dd, "dataset.distractors needs 'classes: [...]'");
       ex.dataset.distractor_classes = P.names(dd["classes"], "dataset.distractors.classes");
-      if (dd["per_class"]) ex.dataset.distractors_per_class = P.integer(dd["per_class"], "dataset.distractors.per_class", 0, 1 << 30);
+      if (dd["per_class"])
+        ex.dataset.distractors_per_class = P.integer(dd["per_class"], "dataset.distractors.per_class", 0, 1 << 30);
     }
     if (d["max_faces"]) ex.dataset.max_faces = P.integer(d["max_faces"], "dataset.max_faces", 4, 1LL << 40);
     if (const auto g = d["generate"]) {
@@ -453,7 +464,8 @@ void parse_dataset(const Parser& P, const YAML::Node& root, const fs::path& base
       ex.dataset.generate = g["kind"] ? P.name(g["kind"], "dataset.generate.kind") : "synth";
       if (ex.dataset.generate != "synth") P.fail(g["kind"], "dataset.generate.kind must be 'synth'");
       // Two per class at least: a class of one model has no relevant item, so nothing is scored.
-      if (g["per_class"]) ex.dataset.generate_per_class = P.integer(g["per_class"], "dataset.generate.per_class", 2, 1000);
+      if (g["per_class"])
+        ex.dataset.generate_per_class = P.integer(g["per_class"], "dataset.generate.per_class", 2, 1000);
       if (g["seed"]) ex.dataset.generate_seed = P.integer(g["seed"], "dataset.generate.seed", 0, 1LL << 62);
     }
   }
@@ -511,7 +523,8 @@ void parse_training(const Parser& P, const YAML::Node& t, TrainingConfig& traini
         for (std::size_t j = 0; j < k; ++j)
           if (training.models[j] == training.models[k])
             P.fail(t["models"][k], "sweep.training.models lists '" + training.models[k] + "' twice (entries " +
-                                       std::to_string(j + 1) + " and " + std::to_string(k + 1) + "); name each model once");
+                                       std::to_string(j + 1) + " and " + std::to_string(k + 1) +
+                                       "); name each model once");
   } else if (t["per_class"]) {
     training.mode = TrainingConfig::Mode::per_class;
     training.per_class = P.integer(t["per_class"], "sweep.training.per_class", 1, 1 << 20);
@@ -525,23 +538,29 @@ void parse_sweep(const Parser& P, const YAML::Node& root, Experiment& ex) {
   const auto s = root["sweep"];
   if (!s) return;
   if (s.IsMap() && s["combine"])
-    P.fail(s["combine"], "sweep.combine was replaced by the 'fusion:' section; write e.g.\n  fusion:\n    combined: "
-                         "{members: {top: 3}, weights: learned}\n(see configs/README.md)");
-  P.check_keys(s, {"mappings", "measurings", "distance", "shape_descriptors", "training", "criterion", "top_k"}, "sweep");
+    P.fail(s["combine"],
+           "sweep.combine was replaced by the 'fusion:' section; write e.g.\n  fusion:\n    combined: "
+           "{members: {top: 3}, weights: learned}\n(see configs/README.md)");
+  P.check_keys(s, {"mappings", "measurings", "distance", "shape_descriptors", "training", "criterion", "top_k"},
+               "sweep");
   auto& sw = ex.sweep;
   sw.enabled = true;
   sw.where = P.at(s);
   sw.mappings = expand_ids(P, s["mappings"] ? s["mappings"] : YAML::Node("all"), ex.mappings, "sweep.mappings");
-  sw.measurings = expand_ids(P, s["measurings"] ? s["measurings"] : YAML::Node("all"), ex.measurings, "sweep.measurings");
+  sw.measurings =
+      expand_ids(P, s["measurings"] ? s["measurings"] : YAML::Node("all"), ex.measurings, "sweep.measurings");
   // An empty list (or 'all' of an empty section) would leave the sweep nothing to compare.
   if (sw.mappings.empty())
-    P.fail(s["mappings"] ? s["mappings"] : s, "sweep.mappings selects no mapping instance; name at least one (or 'all' with a 'mappings:' section)");
+    P.fail(s["mappings"] ? s["mappings"] : s,
+           "sweep.mappings selects no mapping instance; name at least one (or 'all' with a 'mappings:' section)");
   if (sw.measurings.empty())
     P.fail(s["measurings"] ? s["measurings"] : s,
            "sweep.measurings selects no measuring instance; name at least one (or 'all' with a 'measurings:' section)");
   if (!s["distance"]) {
     if (ex.distances.size() != 1)
-      P.fail(s, "sweep needs 'distance: <instance>' or a list of them (the ranking is over mapping x measuring x distance)");
+      P.fail(
+          s,
+          "sweep needs 'distance: <instance>' or a list of them (the ranking is over mapping x measuring x distance)");
     sw.distances = {ex.distances.front().id};
   } else {
     sw.distances = expand_ids(P, s["distance"], ex.distances, "sweep.distance");
@@ -572,10 +591,15 @@ void parse_evaluation(const Parser& P, const YAML::Node& root, Experiment& ex) {
   P.check_keys(e, {"recall_at", "ties"}, "evaluation");
   if (const auto t = e["ties"]) {
     const std::string rule = P.scalar(t, "evaluation.ties");
-    if (rule == "expected") ex.evaluation.ties = TieRule::expected;
-    else if (rule == "index") ex.evaluation.ties = TieRule::index;
-    else P.fail(t, "evaluation.ties must be 'expected' (every order of equally distant models equally likely) or "
-                   "'index' (the model listed first ranks first), not '" + rule + "'");
+    if (rule == "expected")
+      ex.evaluation.ties = TieRule::expected;
+    else if (rule == "index")
+      ex.evaluation.ties = TieRule::index;
+    else
+      P.fail(t,
+             "evaluation.ties must be 'expected' (every order of equally distant models equally likely) or "
+             "'index' (the model listed first ranks first), not '" +
+                 rule + "'");
   }
   if (const auto r = e["recall_at"]) {
     if (!r.IsSequence()) P.fail(r, "evaluation.recall_at must be a list of ranks");
@@ -584,7 +608,6 @@ void parse_evaluation(const Parser& P, const YAML::Node& root, Experiment& ex) {
 }
 
 void parse_output(const Parser& P, const YAML::Node& root, const fs::path& base, Experiment& ex) {
-
   ex.output.dir = (base / "results" / ex.name).lexically_normal().string();
   if (const auto o = root["output"]) {
     P.check_keys(o, {"dir", "report", "matrices", "diagrams", "binary_diagrams"}, "output");
@@ -609,7 +632,8 @@ void parse_limits(const Parser& P, const YAML::Node& root, Experiment& ex) {
   if (!l) return;
   P.check_keys(l, {"max_models", "max_descriptors", "max_matrix_entries"}, "limits");
   if (l["max_models"]) ex.limits.max_models = P.integer(l["max_models"], "limits.max_models", 1, 1LL << 40);
-  if (l["max_descriptors"]) ex.limits.max_descriptors = P.integer(l["max_descriptors"], "limits.max_descriptors", 1, 1LL << 30);
+  if (l["max_descriptors"])
+    ex.limits.max_descriptors = P.integer(l["max_descriptors"], "limits.max_descriptors", 1, 1LL << 30);
   if (l["max_matrix_entries"])
     ex.limits.max_matrix_entries = P.integer(l["max_matrix_entries"], "limits.max_matrix_entries", 1, 1LL << 50);
 }
@@ -659,18 +683,25 @@ FusionConfig parse_fusion(const Parser& P, const YAML::Node& key, const YAML::No
   if (value["members"]) parse_fusion_members(P, value["members"], f);
   if (const auto n = value["normalize"]) {
     const std::string v = P.name(n, ctx + ".normalize");
-    if (v == "rank") f.normalize = FusionConfig::Normalize::rank;
-    else if (v == "zscore") f.normalize = FusionConfig::Normalize::zscore;
-    else if (v == "mean") f.normalize = FusionConfig::Normalize::mean;
-    else P.fail(n, ctx + ".normalize must be rank (per-query ranks, symmetrised; the default), zscore or mean, not '" +
-                       v + "'" + did_you_mean(v, {"rank", "zscore", "mean"}));
+    if (v == "rank")
+      f.normalize = FusionConfig::Normalize::rank;
+    else if (v == "zscore")
+      f.normalize = FusionConfig::Normalize::zscore;
+    else if (v == "mean")
+      f.normalize = FusionConfig::Normalize::mean;
+    else
+      P.fail(n, ctx + ".normalize must be rank (per-query ranks, symmetrised; the default), zscore or mean, not '" + v +
+                    "'" + did_you_mean(v, {"rank", "zscore", "mean"}));
   }
   if (const auto w = value["weights"]) {
     const std::string v = P.name(w, ctx + ".weights");
-    if (v == "equal") f.weights = FusionConfig::Weights::equal;
-    else if (v == "learned") f.weights = FusionConfig::Weights::learned;
-    else P.fail(w, ctx + ".weights must be equal or learned (on the sweep's training set), not '" + v + "'" +
-                       did_you_mean(v, {"equal", "learned"}));
+    if (v == "equal")
+      f.weights = FusionConfig::Weights::equal;
+    else if (v == "learned")
+      f.weights = FusionConfig::Weights::learned;
+    else
+      P.fail(w, ctx + ".weights must be equal or learned (on the sweep's training set), not '" + v + "'" +
+                    did_you_mean(v, {"equal", "learned"}));
   }
   return f;
 }
@@ -687,9 +718,11 @@ void parse_fusions(const Parser& P, const YAML::Node& root, Experiment& ex) {
       P.fail(kv.first, "fusion name '" + f.name + "' is already used (by another fusion or a shape descriptor)");
     if (f.members == FusionConfig::Members::top && !ex.sweep.enabled)
       P.fail(kv.second["members"], "fusion." + f.name + ".members {top: K} needs a 'sweep:' section to rank by");
-    if (f.weights == FusionConfig::Weights::learned && !(ex.sweep.enabled && ex.sweep.training.mode != TrainingConfig::Mode::none))
-      P.fail(kv.second["weights"], "fusion." + f.name + ".weights: learned needs the sweep's training set "
-                                   "(sweep.training); use equal, or add one");
+    if (f.weights == FusionConfig::Weights::learned &&
+        !(ex.sweep.enabled && ex.sweep.training.mode != TrainingConfig::Mode::none))
+      P.fail(kv.second["weights"], "fusion." + f.name +
+                                       ".weights: learned needs the sweep's training set "
+                                       "(sweep.training); use equal, or add one");
     if (f.members == FusionConfig::Members::list)
       for (const auto& id : f.member_ids) {
         bool found = false;
@@ -698,7 +731,8 @@ void parse_fusions(const Parser& P, const YAML::Node& root, Experiment& ex) {
           std::vector<std::string> avail;
           for (const auto& d : ex.descriptors) avail.push_back(d.id());
           P.fail(kv.second["members"], "fusion." + f.name + ".members: no descriptor matches '" + id + "'" +
-                                           did_you_mean(id, avail) + " (write mapping/measuring/distance ids, shape "
+                                           did_you_mean(id, avail) +
+                                           " (write mapping/measuring/distance ids, shape "
                                            "descriptor names, '*' for any text)");
         }
       }
@@ -789,11 +823,11 @@ Experiment parse_experiment_text(const std::string& text, const std::string& pat
   parse_cache(P, root, ex);
   if (const auto pp = root["preprocess"]) ex.preprocess = parse_steps(P, pp, "preprocess");
   parse_robustness(P, root, ex);
-  if (ex.descriptors.empty())
-    P.fail(root, "nothing to compute: add a 'descriptors:' list or a 'sweep:' section");
+  if (ex.descriptors.empty()) P.fail(root, "nothing to compute: add a 'descriptors:' list or a 'sweep:' section");
   if (ex.descriptors.size() > ex.limits.max_descriptors)
-    P.fail(root, "the experiment builds " + std::to_string(ex.descriptors.size()) + " descriptors, more than limits.max_descriptors = " +
-                     std::to_string(ex.limits.max_descriptors) + "; narrow the sweep or raise the limit");
+    P.fail(root, "the experiment builds " + std::to_string(ex.descriptors.size()) +
+                     " descriptors, more than limits.max_descriptors = " + std::to_string(ex.limits.max_descriptors) +
+                     "; narrow the sweep or raise the limit");
   return ex;
 }
 

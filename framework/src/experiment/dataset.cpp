@@ -113,14 +113,16 @@ std::vector<Entry> read_cla(const std::string& file, const std::string& root) {
   }
   std::size_t i = 0;
   auto next = [&](const char* what) -> std::string {
-    if (i >= tokens.size()) throw ConfigError(file + ": truncated .cla file: expected " + what + " after line " + std::to_string(lineno));
+    if (i >= tokens.size())
+      throw ConfigError(file + ": truncated .cla file: expected " + what + " after line " + std::to_string(lineno));
     return tokens[i++];
   };
   auto number = [&](const char* what) -> long {
     const std::string t = next(what);
     char* end = nullptr;
     long v = std::strtol(t.c_str(), &end, 10);
-    if (*end || v < 0) throw ConfigError(file + ":" + std::to_string(token_line[i - 1]) + ": expected " + what + ", found '" + t + "'");
+    if (*end || v < 0)
+      throw ConfigError(file + ":" + std::to_string(token_line[i - 1]) + ": expected " + what + ", found '" + t + "'");
     return v;
   };
   if (next("'PSB'") != "PSB") throw ConfigError(file + ":1: not a PSB .cla file (it must start with 'PSB 1')");
@@ -168,8 +170,9 @@ void check_dataset_paths(const DatasetConfig& config) {
     throw ConfigError(config.root + ": dataset folder " + (fs::exists(config.root) ? "is a file" : "not found") +
                       " (dataset.root" + at(config, config.root_where) + "); give the folder that holds the meshes");
   if (!fs::is_regular_file(config.classes))
-    throw ConfigError(config.classes + ": class file " + (fs::is_directory(config.classes) ? "is a folder" : "not found") +
-                      " (dataset.classes" + at(config, config.classes_where) + ")");
+    throw ConfigError(config.classes + ": class file " +
+                      (fs::is_directory(config.classes) ? "is a folder" : "not found") + " (dataset.classes" +
+                      at(config, config.classes_where) + ")");
 }
 
 bool listed(const std::vector<std::string>& v, const std::string& s) {
@@ -206,7 +209,8 @@ void check_class_filters(const DatasetConfig& config, const std::vector<Entry>& 
   for (const auto& c : config.distractor_classes)
     for (const auto* filter : {&config.include_classes, &config.exclude_classes})
       if (listed(*filter, c))
-        throw ConfigError(config.classes + ": class '" + c + "' is in dataset.distractors.classes and also in dataset." +
+        throw ConfigError(config.classes + ": class '" + c +
+                          "' is in dataset.distractors.classes and also in dataset." +
                           (filter == &config.include_classes ? "include_classes" : "exclude_classes") +
                           "; a class is either queried, left out, or used as distractors: name it in one list");
 }
@@ -215,18 +219,22 @@ void check_class_filters(const DatasetConfig& config, const std::vector<Entry>& 
 // would find itself at distance 0 and inflate its class's scores.
 void check_no_duplicates(const DatasetConfig& config, const std::vector<Entry>& entries) {
   std::map<std::string, const Entry*> seen_names, seen_files;
-  auto line_of = [&](const Entry& e) { return e.line ? config.classes + ":" + std::to_string(e.line) : config.classes; };
-  auto describe = [](const Entry& e) { return "'" + e.name + "' (" + (e.klass.empty() ? "no class" : "class '" + e.klass + "'") + ")"; };
+  auto line_of = [&](const Entry& e) {
+    return e.line ? config.classes + ":" + std::to_string(e.line) : config.classes;
+  };
+  auto describe = [](const Entry& e) {
+    return "'" + e.name + "' (" + (e.klass.empty() ? "no class" : "class '" + e.klass + "'") + ")";
+  };
   for (const auto& e : entries) {
     if (auto [it, fresh] = seen_names.emplace(e.name, &e); !fresh)
       throw ConfigError(line_of(e) + ": model " + describe(e) + " is listed twice; first at " + line_of(*it->second) +
-                      " as " + describe(*it->second) + "; keep one line per model");
+                        " as " + describe(*it->second) + "; keep one line per model");
     boost::system::error_code canonical_ec;
     fs::path file = fs::weakly_canonical(e.path, canonical_ec);
     if (canonical_ec) file = e.path;
     if (auto [it, fresh] = seen_files.emplace(file.string(), &e); !fresh)
       throw ConfigError(line_of(e) + ": model " + describe(e) + " is the same file as " + describe(*it->second) +
-                      " at " + line_of(*it->second) + " (" + file.string() + "); keep one line per mesh");
+                        " at " + line_of(*it->second) + " (" + file.string() + "); keep one line per mesh");
   }
 }
 

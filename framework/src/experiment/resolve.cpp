@@ -11,9 +11,9 @@
 
 #include <boost/filesystem.hpp>
 
-#include <sfx/experiment/dataset.hpp>
 #include <sfx/core/registry.hpp>
 #include <sfx/core/text.hpp>
+#include <sfx/experiment/dataset.hpp>
 
 #include "sampling.hpp"
 #include "steps.hpp"
@@ -44,10 +44,11 @@ Params resolve_params_of(const std::vector<ParamSpec>& schema, const std::vector
         throw ConfigError((rp.key_where.line ? rp.key_where : where).str() + ": " + subject + ": parameter '" +
                           rp.name + "' is given twice ('" + raw[j].text + "', then '" + rp.text + "'); give it once");
     if (it == schema.end()) {
-      std::string msg = (rp.key_where.line ? rp.key_where : where).str() + ": " + subject +
-                        " has no parameter '" + rp.name + "'";
+      std::string msg =
+          (rp.key_where.line ? rp.key_where : where).str() + ": " + subject + " has no parameter '" + rp.name + "'";
       msg += did_you_mean(rp.name, declared);
-      msg += declared.empty() ? " (it takes no parameters)" : " (parameters: " + join_alternatives(declared, ", ") + ")";
+      msg +=
+          declared.empty() ? " (it takes no parameters)" : " (parameters: " + join_alternatives(declared, ", ") + ")";
       throw ConfigError(msg);
     }
     const ParamSpec& spec = *it;
@@ -85,11 +86,15 @@ Params resolve_params_of(const std::vector<ParamSpec>& schema, const std::vector
       }
       case ParamType::boolean: {
         bool value = false;
-        if (!rp.quoted && parse_yaml_bool(s, value)) params.set(spec.name, value);
-        else throw ConfigError(what + " (true or false), found '" + s + "'");
+        if (!rp.quoted && parse_yaml_bool(s, value))
+          params.set(spec.name, value);
+        else
+          throw ConfigError(what + " (true or false), found '" + s + "'");
         break;
       }
-      case ParamType::string: params.set(spec.name, s); break;
+      case ParamType::string:
+        params.set(spec.name, s);
+        break;
       case ParamType::choice: {
         if (std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end()) {
           std::string msg = here + ", parameter '" + spec.name + "': expected one of " +
@@ -136,13 +141,14 @@ namespace {
 void check_limits(const Experiment& ex, const Dataset& ds) {
   const std::size_t n = ds.models.size();
   if (n > ex.limits.max_models)
-    throw ConfigError(ex.path + ": the dataset has " + std::to_string(n) + " models, more than limits.max_models = " +
-                      std::to_string(ex.limits.max_models));
+    throw ConfigError(ex.path + ": the dataset has " + std::to_string(n) +
+                      " models, more than limits.max_models = " + std::to_string(ex.limits.max_models));
   if (static_cast<double>(n) * n * ex.descriptors.size() > static_cast<double>(ex.limits.max_matrix_entries))
-    throw ConfigError(ex.path + ": " + std::to_string(ex.descriptors.size()) + " descriptors over " + std::to_string(n) +
-                      " models need " + std::to_string(static_cast<std::uint64_t>(n) * n * ex.descriptors.size()) +
-                      " distance entries, more than limits.max_matrix_entries = " +
-                      std::to_string(ex.limits.max_matrix_entries) + "; narrow the experiment or raise the limit");
+    throw ConfigError(
+        ex.path + ": " + std::to_string(ex.descriptors.size()) + " descriptors over " + std::to_string(n) +
+        " models need " + std::to_string(static_cast<std::uint64_t>(n) * n * ex.descriptors.size()) +
+        " distance entries, more than limits.max_matrix_entries = " + std::to_string(ex.limits.max_matrix_entries) +
+        "; narrow the experiment or raise the limit");
 }
 
 // Before any work: a typo in a training model's name is a configuration error.

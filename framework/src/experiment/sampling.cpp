@@ -33,12 +33,14 @@ std::vector<std::size_t> pick_training(const SweepConfig& sweep, const Dataset& 
   std::vector<std::size_t> out;
   if (sweep.training.mode == TrainingConfig::Mode::models) {
     for (const auto& name : sweep.training.models) {
-      auto it = std::find_if(candidates.begin(), candidates.end(), [&](std::size_t i) { return ds.models[i].name == name; });
+      auto it =
+          std::find_if(candidates.begin(), candidates.end(), [&](std::size_t i) { return ds.models[i].name == name; });
       if (it == candidates.end())
         throw DataError("sweep.training.models: '" + name + "' failed (see above), so it cannot be a training model");
       if (ds.models[*it].label < 0)
-        throw ConfigError(sweep.where.str() + ": sweep.training.models: '" + name +
-                          "' is a distractor (it has no class), so it cannot be a training query; name labelled models");
+        throw ConfigError(
+            sweep.where.str() + ": sweep.training.models: '" + name +
+            "' is a distractor (it has no class), so it cannot be a training query; name labelled models");
       out.push_back(*it);
     }
   } else if (sweep.training.mode == TrainingConfig::Mode::per_class) {

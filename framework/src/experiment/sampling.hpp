@@ -11,7 +11,6 @@
 
 namespace sfx::detail {
 
-
 // Keeps `k` of a class's members drawn with `seed` from the class's own generator (all if it has
 // no more); sorts them by name first.
 void draw_per_class(std::vector<std::size_t>& members, const Dataset& ds, const std::string& class_name,

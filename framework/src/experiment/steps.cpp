@@ -1,7 +1,7 @@
 #include "steps.hpp"
 
-#include <sfx/error.hpp>
 #include <sfx/core/text.hpp>
+#include <sfx/error.hpp>
 
 namespace sfx::detail {
 
@@ -22,24 +22,29 @@ void resolve_steps(std::vector<StepConfig>& steps, StepKind kind) {
       } else {
         for (const auto& s : degrade_steps()) known.push_back(s.name);
       }
-      std::string msg = step.where.str() + ": unknown " + (pre ? "preprocess" : "degrade") + " step '" + step.name + "'";
+      std::string msg =
+          step.where.str() + ": unknown " + (pre ? "preprocess" : "degrade") + " step '" + step.name + "'";
       msg += did_you_mean(step.name, known);
       msg += " (steps: " + join_alternatives(known, ", ") + ")";
       throw ConfigError(msg);
     }
     if (pre && step.name == "from-points" && &step != &steps.front())
-      throw ConfigError(step.where.str() + ": preprocess step 'from-points' must come first: it turns a point cloud "
+      throw ConfigError(step.where.str() +
+                        ": preprocess step 'from-points' must come first: it turns a point cloud "
                         "into a mesh, and the steps after it repair that mesh");
-    step.params = resolve_params_of(*schema, step.raw_params,
-                                    std::string(pre ? "preprocess" : "degrade") + " step '" + step.name + "'", step.where);
+    step.params =
+        resolve_params_of(*schema, step.raw_params,
+                          std::string(pre ? "preprocess" : "degrade") + " step '" + step.name + "'", step.where);
     // What the schema's per-parameter ranges cannot say, checked here rather than once per model.
     if (!pre && step.name == "sample-points" && &step != &steps.back())
-      throw ConfigError(step.where.str() + ": degrade step 'sample-points' must be the last: it leaves a point "
+      throw ConfigError(step.where.str() +
+                        ": degrade step 'sample-points' must be the last: it leaves a point "
                         "cloud, with no faces for the steps after it (repair it with a preprocess step instead)");
     if (!pre && step.name == "punch-holes" && step.params.get_real("min_radius") > step.params.get_real("max_radius"))
       throw ConfigError(step.where.str() + ": degrade step 'punch-holes': min_radius " +
                         format_param_value(step.params.get_real("min_radius")) + " is above max_radius " +
-                        format_param_value(step.params.get_real("max_radius")) + "; the radii spread over [min_radius, max_radius]");
+                        format_param_value(step.params.get_real("max_radius")) +
+                        "; the radii spread over [min_radius, max_radius]");
   }
 }
 

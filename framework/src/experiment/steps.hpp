@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include <sfx/preprocess/degrade.hpp>
 #include <sfx/experiment/experiment.hpp>
+#include <sfx/preprocess/degrade.hpp>
 #include <sfx/preprocess/preprocess.hpp>
 
 namespace sfx::detail {

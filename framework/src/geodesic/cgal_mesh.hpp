@@ -23,8 +23,8 @@ inline CgalMesh to_cgal_mesh(const TriangleMesh& mesh, const std::string& contex
   for (const Vec3& p : mesh.vertices) out.add_vertex(CgalKernel::Point_3(p.x, p.y, p.z));
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     const Triangle& t = mesh.triangles[f];
-    const auto face = out.add_face(CgalMesh::Vertex_index(t[0]), CgalMesh::Vertex_index(t[1]),
-                                   CgalMesh::Vertex_index(t[2]));
+    const auto face =
+        out.add_face(CgalMesh::Vertex_index(t[0]), CgalMesh::Vertex_index(t[1]), CgalMesh::Vertex_index(t[2]));
     if (face == CgalMesh::null_face())
       throw MeshError(context + "face " + std::to_string(f) + " (" + std::to_string(t[0]) + ", " +
                       std::to_string(t[1]) + ", " + std::to_string(t[2]) +

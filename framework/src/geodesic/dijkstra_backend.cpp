@@ -2,8 +2,8 @@
 // bound on the surface geodesic distance whose error depends on the edge directions. It is also
 // the heat backend's upper clamp, once per heat query (48 per f3), hence the tuned queue.
 #include <cstdint>
-#include <string>
 #include <limits>
+#include <string>
 #include <utility>
 
 #include <sfx/error.hpp>

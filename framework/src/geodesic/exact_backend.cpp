@@ -17,9 +17,7 @@ using ShortestPath = CGAL::Surface_mesh_shortest_path<ShortestPathTraits>;
 class ExactBackend final : public MeshGeodesicSolver::Backend {
  public:
   explicit ExactBackend(const TriangleMesh& mesh)
-      : context_(geodesic_context(mesh, GeodesicMethod::exact)),
-        mesh_(to_cgal_mesh(mesh, context_)),
-        paths_(mesh_) {}
+      : context_(geodesic_context(mesh, GeodesicMethod::exact)), mesh_(to_cgal_mesh(mesh, context_)), paths_(mesh_) {}
 
   std::vector<double> distances(const std::vector<VertexId>& sources) override {
     std::vector<double> out(mesh_.number_of_vertices());

@@ -63,15 +63,21 @@ void add_clipped(const Vec3& a, const Vec3& b, const Vec3& c, double sa, double 
     part = full;
     part_centroid = centroid;
   } else if (positive == 1) {
-    if (sa > 0) corner(a, b, c, sa, sb, sc, full, part, part_centroid);
-    else if (sb > 0) corner(b, c, a, sb, sc, sa, full, part, part_centroid);
-    else corner(c, a, b, sc, sa, sb, full, part, part_centroid);
+    if (sa > 0)
+      corner(a, b, c, sa, sb, sc, full, part, part_centroid);
+    else if (sb > 0)
+      corner(b, c, a, sb, sc, sa, full, part, part_centroid);
+    else
+      corner(c, a, b, sc, sa, sb, full, part, part_centroid);
   } else if (positive == 2) {
     double cut = 0;
     Vec3 cut_centroid;
-    if (!(sa > 0)) corner(a, b, c, sa, sb, sc, full, cut, cut_centroid);
-    else if (!(sb > 0)) corner(b, c, a, sb, sc, sa, full, cut, cut_centroid);
-    else corner(c, a, b, sc, sa, sb, full, cut, cut_centroid);
+    if (!(sa > 0))
+      corner(a, b, c, sa, sb, sc, full, cut, cut_centroid);
+    else if (!(sb > 0))
+      corner(b, c, a, sb, sc, sa, full, cut, cut_centroid);
+    else
+      corner(c, a, b, sc, sa, sb, full, cut, cut_centroid);
     part = full - cut;
     if (!(part > 0)) return;
     part_centroid = (centroid * full - cut_centroid * cut) / part;
@@ -93,8 +99,14 @@ void check_scale(double scale) {
 class CapEvaluator {
  public:
   CapEvaluator(const TriangleMesh& mesh, double scale)
-      : mesh_(mesh), r_(scale), r2_(scale * scale), disk_(kPi * scale * scale), adj_(vertex_adjacency(mesh)),
-        inc_(vertex_faces(mesh)), vstamp_(mesh.vertex_count(), 0), fstamp_(mesh.face_count(), 0) {
+      : mesh_(mesh),
+        r_(scale),
+        r2_(scale * scale),
+        disk_(kPi * scale * scale),
+        adj_(vertex_adjacency(mesh)),
+        inc_(vertex_faces(mesh)),
+        vstamp_(mesh.vertex_count(), 0),
+        fstamp_(mesh.face_count(), 0) {
     face_area_.resize(mesh.face_count());
     face_centroid_.resize(mesh.face_count());
     face_normal_.resize(mesh.face_count());
@@ -193,9 +205,11 @@ std::vector<VertexId> poisson_centres(const TriangleMesh& mesh, const Vec3& cent
     order[v] = static_cast<VertexId>(v);
     key[v] = distance(mesh.vertices[v], center);
   }
-  std::sort(order.begin(), order.end(), [&](VertexId a, VertexId b) { return key[a] != key[b] ? key[a] > key[b] : a < b; });
+  std::sort(order.begin(), order.end(),
+            [&](VertexId a, VertexId b) { return key[a] != key[b] ? key[a] > key[b] : a < b; });
   auto cell = [h](const Vec3& p) {
-    return std::array<long long, 3>{static_cast<long long>(std::floor(p.x / h)), static_cast<long long>(std::floor(p.y / h)),
+    return std::array<long long, 3>{static_cast<long long>(std::floor(p.x / h)),
+                                    static_cast<long long>(std::floor(p.y / h)),
                                     static_cast<long long>(std::floor(p.z / h))};
   };
   std::map<std::array<long long, 3>, std::vector<VertexId>> grid;
@@ -362,8 +376,8 @@ ProtrusionTips protrusion_tips(const TriangleMesh& mesh, double scale, double th
   return tips;
 }
 
-ScalarField curvature_geodesic_distance(const TriangleMesh& mesh, double scale, double threshold,
-                                        GeodesicMethod method, ProtrusionTips* tips_out) {
+ScalarField curvature_geodesic_distance(const TriangleMesh& mesh, double scale, double threshold, GeodesicMethod method,
+                                        ProtrusionTips* tips_out) {
   const MeshGeodesicSolver solver(mesh, method);  // first: it checks the mesh
   return curvature_geodesic_distance(solver, scale, threshold, tips_out);
 }

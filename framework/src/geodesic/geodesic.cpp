@@ -7,10 +7,10 @@
 #include <limits>
 #include <numeric>
 
+#include <sfx/core/text.hpp>
 #include <sfx/error.hpp>
 #include <sfx/geometry/mesh_geometry.hpp>
 #include <sfx/plugin.hpp>
-#include <sfx/core/text.hpp>
 
 #include "core/union_find.hpp"
 #include "geodesic/backend.hpp"
@@ -23,9 +23,12 @@ constexpr double kIntegralGeodesicConstantSpread = 0.02;
 
 const char* to_string(GeodesicMethod method) {
   switch (method) {
-    case GeodesicMethod::heat: return "heat";
-    case GeodesicMethod::exact: return "exact";
-    case GeodesicMethod::dijkstra: return "dijkstra";
+    case GeodesicMethod::heat:
+      return "heat";
+    case GeodesicMethod::exact:
+      return "exact";
+    case GeodesicMethod::dijkstra:
+      return "dijkstra";
   }
   return "?";
 }
@@ -36,15 +39,14 @@ GeodesicMethod parse_geodesic_method(const std::string& name) {
   if (name == "heat") return GeodesicMethod::heat;
   if (name == "exact") return GeodesicMethod::exact;
   if (name == "dijkstra") return GeodesicMethod::dijkstra;
-  throw ConfigError("unknown geodesic method '" + name + "': expected " +
-                    join_alternatives(geodesic_method_names()));
+  throw ConfigError("unknown geodesic method '" + name + "': expected " + join_alternatives(geodesic_method_names()));
 }
 
 namespace detail {
 
 std::string geodesic_context(const TriangleMesh& mesh, GeodesicMethod method) {
-  return std::string("geodesic distances (") + to_string(method) + "): " +
-         (mesh.source.empty() ? std::string("mesh") : mesh.source) + ": ";
+  return std::string("geodesic distances (") + to_string(method) +
+         "): " + (mesh.source.empty() ? std::string("mesh") : mesh.source) + ": ";
 }
 
 }  // namespace detail
@@ -89,12 +91,19 @@ void check_mesh(const TriangleMesh& mesh, GeodesicMethod method) {
 
 GeodesicSolver::~GeodesicSolver() = default;
 
-MeshGeodesicSolver::MeshGeodesicSolver(const TriangleMesh& mesh, GeodesicMethod method) : mesh_(&mesh), method_(method) {
+MeshGeodesicSolver::MeshGeodesicSolver(const TriangleMesh& mesh, GeodesicMethod method)
+    : mesh_(&mesh), method_(method) {
   check_mesh(mesh, method);
   switch (method) {
-    case GeodesicMethod::heat: backend_ = detail::make_heat_backend(mesh); break;
-    case GeodesicMethod::exact: backend_ = detail::make_exact_backend(mesh); break;
-    case GeodesicMethod::dijkstra: backend_ = detail::make_dijkstra_backend(mesh); break;
+    case GeodesicMethod::heat:
+      backend_ = detail::make_heat_backend(mesh);
+      break;
+    case GeodesicMethod::exact:
+      backend_ = detail::make_exact_backend(mesh);
+      break;
+    case GeodesicMethod::dijkstra:
+      backend_ = detail::make_dijkstra_backend(mesh);
+      break;
   }
   if (!backend_) throw Error("MeshGeodesicSolver: unknown geodesic method " + std::to_string(static_cast<int>(method)));
 }
@@ -159,20 +168,18 @@ std::unique_ptr<GeodesicSolver> make_geodesic_solver(const TriangleMesh& mesh, G
 }
 
 std::shared_ptr<const GeodesicSolver> shared_geodesic_solver(const MeshContext& context, const TriangleMesh& mesh,
-                                                            GeodesicMethod method) {
+                                                             GeodesicMethod method) {
   return context.shared<GeodesicSolver>(std::string("sfx.geodesic-solver/") + to_string(method),
                                         [&] { return make_geodesic_solver(mesh, method); });
 }
 
 ScalarField integral_geodesic_distance(const TriangleMesh& mesh, std::size_t samples, GeodesicMethod method) {
-  if (samples == 0)
-    throw ConfigError("integral geodesic distance: 'samples' must be at least 1 (got 0)");
+  if (samples == 0) throw ConfigError("integral geodesic distance: 'samples' must be at least 1 (got 0)");
   return integral_geodesic_distance(MeshGeodesicSolver(mesh, method), samples);
 }
 
 ScalarField integral_geodesic_distance(const GeodesicSolver& solver, std::size_t samples) {
-  if (samples == 0)
-    throw ConfigError("integral geodesic distance: 'samples' must be at least 1 (got 0)");
+  if (samples == 0) throw ConfigError("integral geodesic distance: 'samples' must be at least 1 (got 0)");
   const TriangleMesh& mesh = solver.mesh();
   std::vector<std::vector<double>> g;
   const std::vector<VertexId> basis = farthest_point_samples(solver, samples, &g);

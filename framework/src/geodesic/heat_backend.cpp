@@ -32,8 +32,8 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
-#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/Weights/utils.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 
 #include "geodesic/backend.hpp"
 #include "geodesic/cgal_mesh.hpp"
@@ -155,8 +155,7 @@ struct Face {
 class HeatBackend final : public MeshGeodesicSolver::Backend {
  public:
   explicit HeatBackend(const TriangleMesh& mesh)
-      : context_(geodesic_context(mesh, GeodesicMethod::heat)), mesh_(mesh),
-        upper_bound_(make_dijkstra_backend(mesh)) {
+      : context_(geodesic_context(mesh, GeodesicMethod::heat)), mesh_(mesh), upper_bound_(make_dijkstra_backend(mesh)) {
     try {
       build();
     } catch (const MeshError&) {
@@ -254,11 +253,13 @@ class HeatBackend final : public MeshGeodesicSolver::Backend {
     const SparseMatrix heat_matrix = mass_matrix + SparseMatrix(time_step * laplace);
     heat_.compute(heat_matrix);
     if (heat_.info() != Eigen::Success)
-      throw MeshError(context_ + "the heat-method factorization (mass + t * cotan Laplacian) failed; "
+      throw MeshError(context_ +
+                      "the heat-method factorization (mass + t * cotan Laplacian) failed; "
                       "degenerate or nearly degenerate triangles are the usual cause");
     poisson_.compute(laplace);
     if (poisson_.info() != Eigen::Success)
-      throw MeshError(context_ + "the heat-method factorization (cotan Laplacian) failed; "
+      throw MeshError(context_ +
+                      "the heat-method factorization (cotan Laplacian) failed; "
                       "degenerate or nearly degenerate triangles are the usual cause");
     gradient_.resize(faces_.size());
     rhs_.resize(n);
@@ -295,8 +296,8 @@ class HeatBackend final : public MeshGeodesicSolver::Backend {
     for (std::size_t f = 0; f < faces_.size(); ++f) {
       const Face& t = faces_[f];
       const Vector3& a = gradient_[f];
-      const Vector3 v_ij = t.pj - t.pi, v_ik = t.pk - t.pi, v_ji = t.pi - t.pj, v_jk = t.pk - t.pj,
-                    v_ki = t.pi - t.pk, v_kj = t.pj - t.pk;
+      const Vector3 v_ij = t.pj - t.pi, v_ik = t.pk - t.pi, v_ji = t.pi - t.pj, v_jk = t.pk - t.pj, v_ki = t.pi - t.pk,
+                    v_kj = t.pj - t.pk;
       divergence_[t.i] += (1. / 2) * ((a * v_ij) * t.cot_k + (a * v_ik) * t.cot_j);
       divergence_[t.j] += (1. / 2) * ((a * v_jk) * t.cot_i + (a * v_ji) * t.cot_k);
       divergence_[t.k] += (1. / 2) * ((a * v_ki) * t.cot_j + (a * v_kj) * t.cot_i);
@@ -322,7 +323,7 @@ class HeatBackend final : public MeshGeodesicSolver::Backend {
   std::string context_;
   const TriangleMesh& mesh_;
   std::unique_ptr<MeshGeodesicSolver::Backend> upper_bound_;  // Dijkstra
-  std::vector<int> to_unknown_;  // input vertex -> unknown index
+  std::vector<int> to_unknown_;                               // input vertex -> unknown index
   std::vector<Face> faces_;
   Solver heat_, poisson_;
   std::vector<Vector3> gradient_;

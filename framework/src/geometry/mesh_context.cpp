@@ -2,18 +2,20 @@
 
 #include <boost/core/demangle.hpp>
 
-#include <sfx/geometry/bounding.hpp>
 #include <sfx/error.hpp>
+#include <sfx/geometry/bounding.hpp>
 
 namespace sfx {
 
 const std::array<Vec3, 6>& LazyMeshContext::box_face_centers() const {
-  std::call_once(box_once_, [this] { box_face_centers_ = oriented_bounding_box(mesh_.vertices).face_centers_by_area(); });
+  std::call_once(box_once_,
+                 [this] { box_face_centers_ = oriented_bounding_box(mesh_.vertices).face_centers_by_area(); });
   return box_face_centers_;
 }
 
-std::shared_ptr<const void> LazyMeshContext::shared_object(const std::string& key, const std::type_info& type,
-                                                           const std::function<std::shared_ptr<const void>()>& make) const {
+std::shared_ptr<const void> LazyMeshContext::shared_object(
+    const std::string& key, const std::type_info& type,
+    const std::function<std::shared_ptr<const void>()>& make) const {
   std::shared_ptr<Slot> slot;
   {
     const std::lock_guard<std::mutex> lock(slots_mutex_);
@@ -22,8 +24,9 @@ std::shared_ptr<const void> LazyMeshContext::shared_object(const std::string& ke
     slot = entry;
   }
   if (slot->type != std::type_index(type))
-    throw PluginError("mesh context: the shared object '" + key + "' was made as " + boost::core::demangle(slot->type.name()) +
-                      " and is now asked for as " + boost::core::demangle(type.name()) + "; one key must name one type");
+    throw PluginError("mesh context: the shared object '" + key + "' was made as " +
+                      boost::core::demangle(slot->type.name()) + " and is now asked for as " +
+                      boost::core::demangle(type.name()) + "; one key must name one type");
   // Outside the map's lock: make() may be slow and may itself ask for other shared objects.
   const std::lock_guard<std::mutex> lock(slot->mutex);
   if (!slot->value) {

@@ -40,8 +40,10 @@ class UnionFind {
   void unite(std::uint32_t a, std::uint32_t b) {
     a = find(a);
     b = find(b);
-    if (a < b) parent_[b] = a;
-    else if (b < a) parent_[a] = b;
+    if (a < b)
+      parent_[b] = a;
+    else if (b < a)
+      parent_[a] = b;
   }
 
  private:
@@ -72,7 +74,7 @@ int clip(const PolyPoint* in, int n, PolyPoint* out, double c, bool above) {
 
 struct NodeAccumulator {
   double area = 0;
-  Vec3 moment;          // sum of area * centroid
+  Vec3 moment;  // sum of area * centroid
   double f_integral = 0;
   long long v = 0, e = 0, faces = 0;
   double f_min = std::numeric_limits<double>::infinity();
@@ -117,8 +119,8 @@ void check_triangles(const TriangleMesh& mesh) {
     for (auto v : tri) {
       if (v >= nv) {
         std::ostringstream msg;
-        msg << mesh_label(mesh) << ": face " << t << " references vertex " << v << " but the mesh has "
-            << nv << " vertices";
+        msg << mesh_label(mesh) << ": face " << t << " references vertex " << v << " but the mesh has " << nv
+            << " vertices";
         throw MeshError(msg.str());
       }
     }
@@ -178,9 +180,8 @@ using HalfEdgeIt = std::vector<std::uint32_t>::const_iterator;
 [[noreturn]] void throw_inconsistent(const TriangleMesh& mesh, std::uint32_t h0, std::uint32_t h1, std::size_t a,
                                      VertexId b) {
   std::ostringstream msg;
-  msg << mesh_label(mesh) << ": faces " << h0 / 3 << " and " << h1 / 3
-      << " are inconsistently oriented along edge (" << a << ", " << b
-      << "); orient all faces counter-clockwise seen from outside";
+  msg << mesh_label(mesh) << ": faces " << h0 / 3 << " and " << h1 / 3 << " are inconsistently oriented along edge ("
+      << a << ", " << b << "); orient all faces counter-clockwise seen from outside";
   throw MeshError(msg.str());
 }
 
@@ -400,8 +401,10 @@ std::vector<std::uint32_t> link_contours(const LevelInput& in, const Pieces& p, 
       int up = -1, down = -1;
       for (int i = 0; i < 3; ++i) {
         const auto ia = p.interval[tri[i]], ib = p.interval[tri[(i + 1) % 3]];
-        if (ia <= j && j < ib) up = i;
-        else if (ib <= j && j < ia) down = i;
+        if (ia <= j && j < ib)
+          up = i;
+        else if (ib <= j && j < ia)
+          down = i;
       }
       const auto from = x.id(p, in.edges, in.edges.face_edges[t][down], j);
       const auto to = x.id(p, in.edges, in.edges.face_edges[t][up], j);
@@ -543,9 +546,8 @@ void finish_region(NodeId n, const NodeAccumulator& a, const std::vector<ArcDraf
 
 }  // namespace
 
-SkeletalGraph partition_by_levels(const TriangleMesh& mesh, const MeshEdges& edges,
-                                  const std::vector<double>& f, double f_min, double f_max,
-                                  const std::vector<double>& levels, PieceIndex* index) {
+SkeletalGraph partition_by_levels(const TriangleMesh& mesh, const MeshEdges& edges, const std::vector<double>& f,
+                                  double f_min, double f_max, const std::vector<double>& levels, PieceIndex* index) {
   const LevelInput in{mesh, edges, f, levels};
   Pieces p = number_pieces(in);
   const auto roots = number_regions(in, p);

@@ -12,7 +12,7 @@ namespace sfx::detail {
 
 // Undirected edges of a closed 2-manifold, each with its two faces.
 struct MeshEdges {
-  std::vector<std::array<VertexId, 2>> ends;             // a < b
+  std::vector<std::array<VertexId, 2>> ends;  // a < b
   std::vector<std::array<FaceId, 2>> faces;
   std::vector<std::array<std::uint32_t, 3>> face_edges;  // edge of (t[i], t[(i+1)%3])
 };
@@ -35,8 +35,8 @@ struct PieceIndex {
 
 // The graph for fixed, strictly increasing levels (no refinement, no warnings). Nodes are ordered
 // by (interval, first piece), arcs by (level, first crossing). `f_min`/`f_max` are stored as given.
-SkeletalGraph partition_by_levels(const TriangleMesh& mesh, const MeshEdges& edges,
-                                  const std::vector<double>& f, double f_min, double f_max,
-                                  const std::vector<double>& levels, PieceIndex* index = nullptr);
+SkeletalGraph partition_by_levels(const TriangleMesh& mesh, const MeshEdges& edges, const std::vector<double>& f,
+                                  double f_min, double f_max, const std::vector<double>& levels,
+                                  PieceIndex* index = nullptr);
 
 }  // namespace sfx::detail

@@ -24,15 +24,14 @@ void check_field(const TriangleMesh& mesh, const ScalarField& f) {
   if (f.size() != mesh.vertex_count()) {
     std::ostringstream msg;
     msg << "skeletal graph of " << mesh_label(mesh) << ": the mapping function has " << f.size()
-        << " values but the mesh has " << mesh.vertex_count()
-        << " vertices; it must give exactly one value per vertex";
+        << " values but the mesh has " << mesh.vertex_count() << " vertices; it must give exactly one value per vertex";
     throw Error(msg.str());
   }
   for (std::size_t v = 0; v < f.size(); ++v) {
     if (!std::isfinite(f[v])) {
       std::ostringstream msg;
-      msg << "skeletal graph of " << mesh_label(mesh) << ": the mapping function is " << f[v]
-          << " at vertex " << v << "; it must be finite at every vertex";
+      msg << "skeletal graph of " << mesh_label(mesh) << ": the mapping function is " << f[v] << " at vertex " << v
+          << "; it must be finite at every vertex";
       throw Error(msg.str());
     }
   }
@@ -46,8 +45,8 @@ void check_settings(const SkeletonSettings& s) {
   }
   if (s.max_refinement_rounds < 0 || s.max_refinement_rounds > kMaxRefinementRounds) {
     std::ostringstream msg;
-    msg << "skeletal graph: max_refinement_rounds = " << s.max_refinement_rounds
-        << " is out of range; expected 0 .. " << kMaxRefinementRounds;
+    msg << "skeletal graph: max_refinement_rounds = " << s.max_refinement_rounds << " is out of range; expected 0 .. "
+        << kMaxRefinementRounds;
     throw ConfigError(msg.str());
   }
   if (s.explicit_levels.size() > std::size_t(kMaxLevels)) {
@@ -110,9 +109,8 @@ std::vector<double> splitting_levels(const SkeletalGraph& g, const std::vector<d
   return extra;
 }
 
-SkeletalGraph build_refined(const TriangleMesh& mesh, const detail::MeshEdges& edges,
-                            const std::vector<double>& f, double f_min, double f_max,
-                            std::vector<double> levels, bool refine, int max_rounds) {
+SkeletalGraph build_refined(const TriangleMesh& mesh, const detail::MeshEdges& edges, const std::vector<double>& f,
+                            double f_min, double f_max, std::vector<double> levels, bool refine, int max_rounds) {
   auto graph = detail::partition_by_levels(mesh, edges, f, f_min, f_max, levels);
   int rounds = 0;
   auto handles = [&] {
@@ -150,8 +148,7 @@ SkeletalGraph build_refined(const TriangleMesh& mesh, const detail::MeshEdges& e
       msg << "after " << rounds << " refinement round(s) " << where.str()
           << ", and no level can separate its saddles (equal values of f)";
     } else {
-      msg << "after " << rounds << " refinement rounds (the bound) " << where.str()
-          << "; raise max_refinement_rounds";
+      msg << "after " << rounds << " refinement rounds (the bound) " << where.str() << "; raise max_refinement_rounds";
     }
     msg << ". The graph has " << missing << " cycle(s) fewer than the surface has handles.";
     graph.warnings.push_back(msg.str());
@@ -178,8 +175,8 @@ SkeletalGraph degenerate_graph(const TriangleMesh& mesh, const ScalarField& f, c
   auto graph = detail::partition_by_levels(mesh, p.edges, f.values, p.f_min, p.f_max, {});
   std::ostringstream msg;
   msg.precision(17);
-  msg << "skeletal graph of " << mesh_label(mesh) << ": the mapping function is constant (range ["
-      << p.f_min << ", " << p.f_max << "]); no level can be placed, the graph has a single node";
+  msg << "skeletal graph of " << mesh_label(mesh) << ": the mapping function is constant (range [" << p.f_min << ", "
+      << p.f_max << "]); no level can be placed, the graph has a single node";
   graph.warnings.push_back(msg.str());
   return graph;
 }
@@ -203,8 +200,7 @@ std::vector<double> uniform_levels(double f_min, double f_max, int count) {
   return levels;
 }
 
-SkeletalGraph build_skeletal_graph(const TriangleMesh& mesh, const ScalarField& f,
-                                   const SkeletonSettings& settings) {
+SkeletalGraph build_skeletal_graph(const TriangleMesh& mesh, const ScalarField& f, const SkeletonSettings& settings) {
   check_settings(settings);
   const auto p = prepare(mesh, f);
   if (is_degenerate(p.f_min, p.f_max)) return degenerate_graph(mesh, f, p);
@@ -219,12 +215,12 @@ SkeletalGraph build_skeletal_graph(const TriangleMesh& mesh, const ScalarField& 
                        settings.max_refinement_rounds);
 }
 
-std::vector<SkeletalGraph> build_multiresolution(const TriangleMesh& mesh, const ScalarField& f,
-                                                 int base_levels, int resolutions) {
+std::vector<SkeletalGraph> build_multiresolution(const TriangleMesh& mesh, const ScalarField& f, int base_levels,
+                                                 int resolutions) {
   if (base_levels < 0 || resolutions < 1) {
     std::ostringstream msg;
-    msg << "skeletal graph multiresolution: base_levels = " << base_levels << " and resolutions = "
-        << resolutions << "; expected base_levels >= 0 and resolutions >= 1";
+    msg << "skeletal graph multiresolution: base_levels = " << base_levels << " and resolutions = " << resolutions
+        << "; expected base_levels >= 0 and resolutions >= 1";
     throw ConfigError(msg.str());
   }
   const auto p = prepare(mesh, f);
@@ -234,8 +230,8 @@ std::vector<SkeletalGraph> build_multiresolution(const TriangleMesh& mesh, const
   for (int r = 0; r < resolutions; ++r) {
     if (count > kMaxLevels) {
       std::ostringstream msg;
-      msg << "skeletal graph multiresolution: resolution " << r << " would need " << count
-          << " levels (at most " << kMaxLevels << "); use fewer resolutions";
+      msg << "skeletal graph multiresolution: resolution " << r << " would need " << count << " levels (at most "
+          << kMaxLevels << "); use fewer resolutions";
       throw ConfigError(msg.str());
     }
     if (is_degenerate(p.f_min, p.f_max)) {
@@ -243,8 +239,7 @@ std::vector<SkeletalGraph> build_multiresolution(const TriangleMesh& mesh, const
     } else {
       const auto uniform = uniform_levels(p.f_min, p.f_max, int(count));
       std::vector<double> levels;
-      std::set_union(uniform.begin(), uniform.end(), previous.begin(), previous.end(),
-                     std::back_inserter(levels));
+      std::set_union(uniform.begin(), uniform.end(), previous.begin(), previous.end(), std::back_inserter(levels));
       levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
       graphs.push_back(build_refined(mesh, p.edges, f.values, p.f_min, p.f_max, std::move(levels), true,
                                      SkeletonSettings{}.max_refinement_rounds));
@@ -262,16 +257,15 @@ std::vector<NodeId> face_regions(const TriangleMesh& mesh, const ScalarField& f,
   if (check.node_count() != graph.node_count() || check.arc_count() != graph.arc_count()) {
     std::ostringstream msg;
     msg << "face_regions: the skeletal graph (" << graph.node_count() << " nodes, " << graph.arc_count()
-        << " arcs) was not built from " << mesh_label(mesh) << " and this field (which give "
-        << check.node_count() << " nodes, " << check.arc_count() << " arcs at its levels)";
+        << " arcs) was not built from " << mesh_label(mesh) << " and this field (which give " << check.node_count()
+        << " nodes, " << check.arc_count() << " arcs at its levels)";
     throw Error(msg.str());
   }
   std::vector<NodeId> result(mesh.face_count());
   for (std::size_t t = 0; t < mesh.face_count(); ++t) {
     const auto& tri = mesh.triangles[t];
     const double centroid = (f[tri[0]] + f[tri[1]] + f[tri[2]]) / 3.0;
-    auto k = std::uint32_t(std::upper_bound(graph.levels.begin(), graph.levels.end(), centroid) -
-                           graph.levels.begin());
+    auto k = std::uint32_t(std::upper_bound(graph.levels.begin(), graph.levels.end(), centroid) - graph.levels.begin());
     const auto lo = index.face_first[t];
     const auto hi = lo + (index.piece_offset[t + 1] - index.piece_offset[t]) - 1;
     k = std::clamp(k, lo, hi);

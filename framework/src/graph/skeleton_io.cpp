@@ -22,8 +22,8 @@ void write_atomically(const std::string& path, const std::string& what,
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) {
-      throw Error("cannot write " + what + " '" + path + "': opening '" + tmp +
-                  "' failed: " + std::strerror(errno) + "; check that the directory exists and is writable");
+      throw Error("cannot write " + what + " '" + path + "': opening '" + tmp + "' failed: " + std::strerror(errno) +
+                  "; check that the directory exists and is writable");
     }
     out.precision(12);
     body(out);
@@ -43,12 +43,18 @@ void write_atomically(const std::string& path, const std::string& what,
 std::array<unsigned char, 3> hsv_to_rgb(double h, double s, double v) {
   const double c = v * s, hp = h * 6.0, x = c * (1 - std::abs(std::fmod(hp, 2.0) - 1));
   double r = 0, g = 0, b = 0;
-  if (hp < 1) r = c, g = x;
-  else if (hp < 2) r = x, g = c;
-  else if (hp < 3) g = c, b = x;
-  else if (hp < 4) g = x, b = c;
-  else if (hp < 5) r = x, b = c;
-  else r = c, b = x;
+  if (hp < 1)
+    r = c, g = x;
+  else if (hp < 2)
+    r = x, g = c;
+  else if (hp < 3)
+    g = c, b = x;
+  else if (hp < 4)
+    g = x, b = c;
+  else if (hp < 5)
+    r = x, b = c;
+  else
+    r = c, b = x;
   const double m = v - c;
   auto byte = [&](double u) { return static_cast<unsigned char>(std::lround(255.0 * (u + m))); };
   return {byte(r), byte(g), byte(b)};

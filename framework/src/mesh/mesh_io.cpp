@@ -172,7 +172,8 @@ PolygonSoup read_polygon_soup(const std::string& path, const MeshLoadOptions& op
 void check_face_limit(const std::string& name, std::size_t triangles, std::size_t max_faces) {
   if (max_faces != 0 && triangles > max_faces)
     throw MeshError(name + ": " + std::to_string(triangles) + " triangles exceed the limit of " +
-                    std::to_string(max_faces) + " (dataset.max_faces in an experiment); simplify the mesh or "
+                    std::to_string(max_faces) +
+                    " (dataset.max_faces in an experiment); simplify the mesh or "
                     "raise the limit");
 }
 
@@ -197,16 +198,15 @@ TriangleMesh build_mesh(const PolygonSoup& soup, const MeshLoadOptions& options)
     // New diagonals (triangulation, flips) must leave a valid surface, and no zero-area face.
     const MeshValidation after = validate_mesh(mesh);
     if (!after.ok())
-      throw MeshError(after.message(name + (repair ? " (after flipping zero-area caps)"
-                                                   : " (after triangulating its polygons)")));
+      throw MeshError(
+          after.message(name + (repair ? " (after flipping zero-area caps)" : " (after triangulating its polygons)")));
   }
   // Closed and consistently oriented: a negative enclosed volume means every face points inward.
   // (At unit scale: the triple products of far larger or smaller coordinates overflow or vanish.)
   std::vector<Vec3> scaled;
   const std::vector<Vec3>& at_unit = detail::at_unit_scale(mesh.vertices, scaled);
   double volume6 = 0;
-  for (const Triangle& t : mesh.triangles)
-    volume6 += dot(at_unit[t[0]], cross(at_unit[t[1]], at_unit[t[2]]));
+  for (const Triangle& t : mesh.triangles) volume6 += dot(at_unit[t[0]], cross(at_unit[t[1]], at_unit[t[2]]));
   if (volume6 < 0)
     for (Triangle& t : mesh.triangles) std::swap(t[1], t[2]);
   if (options.normalize) normalize(mesh);

@@ -13,15 +13,15 @@ namespace {
 
 bool is_ignored_statement(std::string_view k) {
   // Attributes and groupings with no effect on the surface; 'l' and 'p' are polylines and points.
-  return k == "vt" || k == "vn" || k == "vp" || k == "g" || k == "o" || k == "s" || k == "usemtl" ||
-         k == "mtllib" || k == "l" || k == "p" || k == "mg" || k == "lod" || k == "usemap" || k == "maplib" ||
-         k == "shadow_obj" || k == "trace_obj" || k == "bevel" || k == "c_interp" || k == "d_interp";
+  return k == "vt" || k == "vn" || k == "vp" || k == "g" || k == "o" || k == "s" || k == "usemtl" || k == "mtllib" ||
+         k == "l" || k == "p" || k == "mg" || k == "lod" || k == "usemap" || k == "maplib" || k == "shadow_obj" ||
+         k == "trace_obj" || k == "bevel" || k == "c_interp" || k == "d_interp";
 }
 
 bool is_freeform_statement(std::string_view k) {
-  return k == "cstype" || k == "deg" || k == "bmat" || k == "step" || k == "curv" || k == "curv2" ||
-         k == "surf" || k == "parm" || k == "trim" || k == "hole" || k == "scrv" || k == "sp" || k == "end" ||
-         k == "con" || k == "ctech" || k == "stech";
+  return k == "cstype" || k == "deg" || k == "bmat" || k == "step" || k == "curv" || k == "curv2" || k == "surf" ||
+         k == "parm" || k == "trim" || k == "hole" || k == "scrv" || k == "sp" || k == "end" || k == "con" ||
+         k == "ctech" || k == "stech";
 }
 
 }  // namespace

@@ -9,11 +9,12 @@
 
 namespace sfx::detail {
 
-void check_declared_count(std::size_t declared, std::size_t min_bytes, std::size_t available,
-                          const char* what, const std::string& where) {
+void check_declared_count(std::size_t declared, std::size_t min_bytes, std::size_t available, const char* what,
+                          const std::string& where) {
   if (min_bytes != 0 && declared > available / min_bytes)
     throw MeshError(where + ": the header declares " + std::to_string(declared) + " " + what + " but only " +
-                    std::to_string(available) + " bytes follow, which cannot hold them; the file is "
+                    std::to_string(available) +
+                    " bytes follow, which cannot hold them; the file is "
                     "truncated or the header count is wrong");
 }
 
@@ -52,7 +53,8 @@ void skip_optional_colour(TextScanner& in, const Name& element) {
     ++n;
   }
   if (n > 4)
-    in.fail(element() + " has " + std::to_string(n) + " values after the expected ones; at most a colour "
+    in.fail(element() + " has " + std::to_string(n) +
+            " values after the expected ones; at most a colour "
             "(1, 3 or 4 values) may follow; the line is garbled or holds two elements");
 }
 
@@ -69,21 +71,30 @@ OffLayout read_keyword(TextScanner& in) {
   const std::string_view keyword = in.token_on_line();
   std::string_view k = keyword;
   OffLayout layout;
-  if (k.substr(0, 2) == "ST") { layout.st = true; k.remove_prefix(2); }
-  if (!k.empty() && k.front() == 'C') { layout.colour = true; k.remove_prefix(1); }
-  if (!k.empty() && k.front() == 'N') { layout.normals = true; k.remove_prefix(1); }
+  if (k.substr(0, 2) == "ST") {
+    layout.st = true;
+    k.remove_prefix(2);
+  }
+  if (!k.empty() && k.front() == 'C') {
+    layout.colour = true;
+    k.remove_prefix(1);
+  }
+  if (!k.empty() && k.front() == 'N') {
+    layout.normals = true;
+    k.remove_prefix(1);
+  }
   if (k != "OFF") {
     if (k == "4OFF" || k == "nOFF")
-      in.fail_at(header_line, "the " + std::string(keyword) + " variant (homogeneous or n-dimensional "
-                 "coordinates) is not supported; convert to plain 3D OFF");
+      in.fail_at(header_line, "the " + std::string(keyword) +
+                                  " variant (homogeneous or n-dimensional "
+                                  "coordinates) is not supported; convert to plain 3D OFF");
     in.fail_at(header_line, "not an OFF file: the first token is " + quote(keyword) + ", expected 'OFF'");
   }
   if (in.line_has_more()) {
     const std::string_view t = in.token_on_line();
-    if (t == "BINARY")
-      in.fail_at(header_line, "binary OFF is not supported; convert the file to ASCII OFF");
+    if (t == "BINARY") in.fail_at(header_line, "binary OFF is not supported; convert the file to ASCII OFF");
     in.fail_at(header_line, "unexpected token " + quote(t) + " after " + std::string(keyword) +
-               "; the counts belong on the next line");
+                                "; the counts belong on the next line");
   }
   return layout;
 }
@@ -96,20 +107,19 @@ struct OffCounts {
 // The counts line 'vertices faces [edges]', checked against the bytes that follow and the
 // limits before anything is reserved.
 OffCounts read_counts(TextScanner& in, const std::string& source, const ReadLimits& limits) {
-  if (!in.advance_to_content())
-    in.fail("the file ends after the header; expected the counts 'vertices faces edges'");
+  if (!in.advance_to_content()) in.fail("the file ends after the header; expected the counts 'vertices faces edges'");
   const std::size_t counts_line = in.line();
   std::uint64_t counts[3] = {0, 0, 0};
   int n_counts = 0;
   while (in.line_has_more()) {
     const std::string_view t = in.token_on_line();
     if (n_counts == 3 || !parse_unsigned(t, counts[n_counts]))
-      in.fail_at(counts_line, "bad counts line: " + quote(t) + " is not a non-negative integer; "
-                 "expected 'vertices faces edges'");
+      in.fail_at(counts_line, "bad counts line: " + quote(t) +
+                                  " is not a non-negative integer; "
+                                  "expected 'vertices faces edges'");
     ++n_counts;
   }
-  if (n_counts < 2)
-    in.fail_at(counts_line, "the counts line must give the number of vertices and faces (and edges)");
+  if (n_counts < 2) in.fail_at(counts_line, "the counts line must give the number of vertices and faces (and edges)");
   if (counts[0] > UINT32_MAX || counts[1] > UINT32_MAX)
     in.fail_at(counts_line, "the header counts exceed 2^32 - 1 elements");
   const std::size_t n_vertices = static_cast<std::size_t>(counts[0]);
@@ -200,16 +210,14 @@ PolygonSoup parse_off(std::string_view content, const std::string& source, const
   TextScanner in(content, source);
   PolygonSoup soup;
   soup.source = source;
-  if (!in.advance_to_content())
-    throw MeshError(source + ": the file is empty (expected an OFF header)");
+  if (!in.advance_to_content()) throw MeshError(source + ": the file is empty (expected an OFF header)");
   const OffLayout layout = read_keyword(in);
   const OffCounts counts = read_counts(in, source, limits);
   read_vertices(in, layout, counts, soup);
   read_faces(in, counts, soup);
   if (in.advance_to_content())
-    in.fail("unexpected data " + quote(in.token_on_line()) + " after the last of the " +
-            std::to_string(counts.faces) + " faces declared on line " + std::to_string(counts.line) +
-            "; the header counts do not match the body");
+    in.fail("unexpected data " + quote(in.token_on_line()) + " after the last of the " + std::to_string(counts.faces) +
+            " faces declared on line " + std::to_string(counts.line) + "; the header counts do not match the body");
   return soup;
 }
 

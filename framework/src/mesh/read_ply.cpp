@@ -93,7 +93,8 @@ PlyProperty parse_property(TextScanner& in) {
     p.is_list = true;
     const std::string_view ct = in.token_on_line();
     if (!type_named(ct, p.count_type) || is_float(p.count_type))
-      in.fail("list count type " + quote(ct) + " is not an integer type; expected uchar, ushort, uint, char, short "
+      in.fail("list count type " + quote(ct) +
+              " is not an integer type; expected uchar, ushort, uint, char, short "
               "or int");
     p.count_type_name = std::string(ct);
     t = in.token_on_line();
@@ -131,10 +132,14 @@ PlyHeader parse_header(std::string_view content, const std::string& source) {
     } else if (key == "format") {
       if (have_format) in.fail("a second 'format' line; a PLY header has one");
       const std::string_view f = in.token_on_line();
-      if (f == "ascii") h.format = PlyFormat::ascii;
-      else if (f == "binary_little_endian") h.format = PlyFormat::binary_le;
-      else if (f == "binary_big_endian") h.format = PlyFormat::binary_be;
-      else in.fail("unknown PLY format " + quote(f) + "; expected ascii, binary_little_endian or binary_big_endian");
+      if (f == "ascii")
+        h.format = PlyFormat::ascii;
+      else if (f == "binary_little_endian")
+        h.format = PlyFormat::binary_le;
+      else if (f == "binary_big_endian")
+        h.format = PlyFormat::binary_be;
+      else
+        in.fail("unknown PLY format " + quote(f) + "; expected ascii, binary_little_endian or binary_big_endian");
       in.rest_of_line();
       have_format = true;
     } else if (key == "element") {
@@ -142,8 +147,7 @@ PlyHeader parse_header(std::string_view content, const std::string& source) {
       e.line = in.line();
       e.name = std::string(in.token_on_line());
       const std::string_view c = in.token_on_line();
-      if (e.name.empty() || !parse_unsigned(c, e.count))
-        in.fail("bad element line; expected 'element <name> <count>'");
+      if (e.name.empty() || !parse_unsigned(c, e.count)) in.fail("bad element line; expected 'element <name> <count>'");
       if (in.line_has_more()) in.fail("unexpected " + quote(in.token_on_line()) + " after the element count");
       h.elements.push_back(std::move(e));
     } else if (key == "property") {
@@ -188,7 +192,8 @@ void assign_face_roles(PlyElement& e, const std::string& source) {
   for (PlyProperty& p : e.properties)
     if (p.name == "vertex_indices" || p.name == "vertex_index") {
       if (indices)
-        throw MeshError(where + ": '" + indices->name + "' and '" + p.name + "' both name the face's vertices; "
+        throw MeshError(where + ": '" + indices->name + "' and '" + p.name +
+                        "' both name the face's vertices; "
                         "keep one");
       indices = &p;
     }
@@ -208,24 +213,26 @@ void assign_roles(PlyHeader& h, PlyRead what, const std::string& source) {
     if (e.name != "vertex" && e.name != "face") continue;
     PlyElement*& first = e.name == "vertex" ? vertex : face;
     if (first)
-      throw MeshError(element_at(e, source) + " is declared twice (first on line " + std::to_string(first->line) +
-                      ")");
+      throw MeshError(element_at(e, source) + " is declared twice (first on line " + std::to_string(first->line) + ")");
     first = &e;
   }
   if (!vertex) throw MeshError(source + ": the PLY header declares no 'vertex' element");
   if (vertex->count > UINT32_MAX)
-    throw MeshError(element_at(*vertex, source) + ": " + std::to_string(vertex->count) + " vertices exceed the "
+    throw MeshError(element_at(*vertex, source) + ": " + std::to_string(vertex->count) +
+                    " vertices exceed the "
                     "2^32 - 1 that sfx can index");
   assign_vertex_roles(*vertex, points, source);
   if (points) {
     if (vertex->count == 0) throw MeshError(element_at(*vertex, source) + " is empty: the point cloud has no points");
     if (face && face->count != 0)
-      throw MeshError(element_at(*face, source) + " with " + std::to_string(face->count) + " entries: a point cloud "
+      throw MeshError(element_at(*face, source) + " with " + std::to_string(face->count) +
+                      " entries: a point cloud "
                       "has only vertices (a PLY with faces is a mesh: load it without `from-points`)");
     face = nullptr;
   } else {
     if (!face)
-      throw MeshError(source + ": the PLY header declares no 'face' element (a point cloud is not a mesh; with "
+      throw MeshError(source +
+                      ": the PLY header declares no 'face' element (a point cloud is not a mesh; with "
                       "normals it can be reconstructed by the `from-points` preprocess step)");
     assign_face_roles(*face, source);
   }
@@ -298,7 +305,8 @@ class AsciiBody {
       for (std::uint64_t i = 0; i < e.count; ++i) read_record(e, i);
     }
     if (in_.advance_to_content())
-      fail("unexpected data " + quote(in_.token_on_line()) + " after the last element; the header counts do not "
+      fail("unexpected data " + quote(in_.token_on_line()) +
+           " after the last element; the header counts do not "
            "match the body");
   }
 
@@ -329,8 +337,10 @@ class AsciiBody {
              "' is out of the range of its type " + range_of(p.count_type));
       for (std::uint64_t k = 0; k < n; ++k) {
         const std::string_view v = next_token(e, i, p);
-        if (p.role == Role::indices) record_.indices.push_back(index(v, p, e, i));
-        else value(v, p, e, i);
+        if (p.role == Role::indices)
+          record_.indices.push_back(index(v, p, e, i));
+        else
+          value(v, p, e, i);
       }
     }
     if (in_.line_has_more())
@@ -362,8 +372,7 @@ class AsciiBody {
       fail(what() + not_a_double(t));
     } else if (!is_float(type)) {
       if (v != std::floor(v)) fail(what() + " is not an integer");
-      if (v < info(type).min || v > info(type).max)
-        fail(what() + " is out of the range of its type " + range_of(type));
+      if (v < info(type).min || v > info(type).max) fail(what() + " is out of the range of its type " + range_of(type));
     }
     if (p.role != Role::skip && !std::isfinite(v))
       fail(what() + " is not a finite number; vertex coordinates and normals must be finite");
@@ -392,12 +401,11 @@ class AsciiBody {
     if (!parse_unsigned(t, u)) {
       // Slow path: 3.0 is an index too; everything else gets its own message.
       double v = 0;
-      if (!parse_double(t, v)) fail(record_name(e, i) + ": " + quote(t) + " (property '" + p.name + "')" +
-                                    not_a_double(t));
+      if (!parse_double(t, v))
+        fail(record_name(e, i) + ": " + quote(t) + " (property '" + p.name + "')" + not_a_double(t));
       if (!std::isfinite(v) || v != std::floor(v))
         fail(record_name(e, i) + ": vertex index " + quote(t) + " is not an integer");
-      if (v < 0)
-        fail(record_name(e, i) + ": vertex index " + std::string(t) + " is negative; PLY indices are 0-based");
+      if (v < 0) fail(record_name(e, i) + ": vertex index " + std::string(t) + " is negative; PLY indices are 0-based");
       if (!(v < static_cast<double>(h_.vertex->count)))
         fail(record_name(e, i) + ": " + index_out_of_range(std::string(t), *h_.vertex));
       u = static_cast<std::uint64_t>(v);
@@ -422,8 +430,7 @@ class AsciiBody {
 
 class BinaryBody {
  public:
-  BinaryBody(std::string_view content, const PlyHeader& h, const std::string& source, PolygonSoup& soup,
-             bool normals)
+  BinaryBody(std::string_view content, const PlyHeader& h, const std::string& source, PolygonSoup& soup, bool normals)
       : bytes_(reinterpret_cast<const unsigned char*>(content.data())),
         end_(content.size()),
         pos_(h.body_offset),
@@ -441,8 +448,8 @@ class BinaryBody {
         min_record += static_cast<std::size_t>(p.is_list ? info(p.count_type).size : info(p.type).size);
         fixed = fixed && !p.is_list;
       }
-      check_declared_count(e.count, std::max<std::size_t>(1, min_record), end_ - pos_,
-                           (e.name + " elements").c_str(), source_ + ":" + std::to_string(e.line));
+      check_declared_count(e.count, std::max<std::size_t>(1, min_record), end_ - pos_, (e.name + " elements").c_str(),
+                           source_ + ":" + std::to_string(e.line));
       reserve(h_, e, soup_, normals_, false);
       if (!e.used && fixed) {
         pos_ += static_cast<std::size_t>(e.count) * min_record;  // fits: checked just above
@@ -451,7 +458,8 @@ class BinaryBody {
       for (std::uint64_t i = 0; i < e.count; ++i) read_record(e, i);
     }
     if (pos_ != end_)
-      throw MeshError(source_ + ": " + std::to_string(end_ - pos_) + " bytes follow the last element; the header "
+      throw MeshError(source_ + ": " + std::to_string(end_ - pos_) +
+                      " bytes follow the last element; the header "
                       "counts do not match the body");
   }
 
@@ -476,7 +484,8 @@ class BinaryBody {
 
   static std::int64_t as_integer(std::uint64_t v, PlyType t) {
     const int size = info(t).size;
-    if (is_signed(t) && (v >> (8 * size - 1)) != 0) return static_cast<std::int64_t>(v) - (std::int64_t(1) << (8 * size));
+    if (is_signed(t) && (v >> (8 * size - 1)) != 0)
+      return static_cast<std::int64_t>(v) - (std::int64_t(1) << (8 * size));
     return static_cast<std::int64_t>(v);
   }
 
@@ -515,12 +524,13 @@ class BinaryBody {
       need(1, count_size, e, i);
       const std::int64_t n = as_integer(bits(count_size), p.count_type);
       if (n < 0)
-        throw MeshError(at(e, i, pos_) + ": the list length " + std::to_string(n) + " of '" + p.name +
-                        "' is negative");
+        throw MeshError(at(e, i, pos_) + ": the list length " + std::to_string(n) + " of '" + p.name + "' is negative");
       pos_ += static_cast<std::size_t>(count_size);
       need(static_cast<std::uint64_t>(n), size, e, i);
-      if (p.role == Role::indices) read_indices(static_cast<std::size_t>(n), p, e, i);
-      else pos_ += static_cast<std::size_t>(n) * static_cast<std::size_t>(size);
+      if (p.role == Role::indices)
+        read_indices(static_cast<std::size_t>(n), p, e, i);
+      else
+        pos_ += static_cast<std::size_t>(n) * static_cast<std::size_t>(size);
     }
     if (e.used) store(h_, e, record_, soup_, normals_);
   }
@@ -530,7 +540,8 @@ class BinaryBody {
     for (std::size_t k = 0; k < n; ++k, pos_ += static_cast<std::size_t>(size)) {
       const std::int64_t v = as_integer(bits(size), p.type);
       if (v < 0)
-        throw MeshError(at(e, i, pos_) + ": vertex index " + std::to_string(v) + " is negative; PLY indices are "
+        throw MeshError(at(e, i, pos_) + ": vertex index " + std::to_string(v) +
+                        " is negative; PLY indices are "
                         "0-based");
       if (static_cast<std::uint64_t>(v) >= h_.vertex->count)
         throw MeshError(at(e, i, pos_) + ": " + index_out_of_range(std::to_string(v), *h_.vertex));

@@ -20,8 +20,7 @@ namespace {
 bool iequals(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i])))
-      return false;
+    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i]))) return false;
   return true;
 }
 
@@ -81,10 +80,13 @@ PolygonSoup parse_binary(std::string_view content, const std::string& source, co
     if (size < expected)
       why = "the file is truncated, the count is wrong, or it is not an STL file";
     else if ((size - 84) % 50 == 0)
-      why = "the file holds " + std::to_string(records) + " whole 50-byte triangle records, so the count (bytes "
-            "80-83) is probably wrong; rewrite it as " + std::to_string(records) + " if the data is intact";
+      why = "the file holds " + std::to_string(records) +
+            " whole 50-byte triangle records, so the count (bytes "
+            "80-83) is probably wrong; rewrite it as " +
+            std::to_string(records) + " if the data is intact";
     else
-      why = std::to_string(size - expected) + " bytes follow the last declared triangle: the count is wrong, data "
+      why = std::to_string(size - expected) +
+            " bytes follow the last declared triangle: the count is wrong, data "
             "was appended, or it is not an STL file";
     throw MeshError(source + ": binary STL header declares " + std::to_string(n) + " triangles (" +
                     std::to_string(expected) + " bytes) but the file has " + std::to_string(size) + " bytes; " + why);
@@ -143,14 +145,12 @@ PolygonSoup parse_ascii(std::string_view content, const std::string& source, con
     }
     if (!in.advance_to_content()) in.fail("the file ends inside " + context + "; the file is truncated");
     const std::string_view end = in.token_on_line();
-    if (iequals(end, "vertex"))
-      in.fail(context + " has more than three vertices; STL facets are triangles");
+    if (iequals(end, "vertex")) in.fail(context + " has more than three vertices; STL facets are triangles");
     if (!iequals(end, "endloop")) in.fail("expected 'endloop' in " + context + ", found " + quote(end));
     expect_keyword(in, "endfacet", context);
     lines.push_back(facet_line);
   }
-  if (in.advance_to_content())
-    in.fail("unexpected data " + quote(in.token_on_line()) + " after 'endsolid'");
+  if (in.advance_to_content()) in.fail("unexpected data " + quote(in.token_on_line()) + " after 'endsolid'");
   PolygonSoup soup;
   soup.source = source;
   weld(corners, soup);

@@ -36,8 +36,8 @@ PolygonSoup parse_ply(std::string_view content, const std::string& source, const
 
 // Largest vertex/face count a header may declare before any allocation: each element needs at
 // least `min_bytes` of the remaining content.
-void check_declared_count(std::size_t declared, std::size_t min_bytes, std::size_t available,
-                          const char* what, const std::string& where);
+void check_declared_count(std::size_t declared, std::size_t min_bytes, std::size_t available, const char* what,
+                          const std::string& where);
 
 // Triple products overflow for coordinates beyond ~1e102, squared lengths beyond ~1e154, and
 // both vanish at the reciprocal scales: a good mesh would be "zero-area", wrongly oriented or

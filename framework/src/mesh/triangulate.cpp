@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include <sfx/geometry/bounding.hpp>
 #include <sfx/error.hpp>
+#include <sfx/geometry/bounding.hpp>
 #include <sfx/mesh/mesh_io.hpp>
 
 #include "readers.hpp"
@@ -28,8 +28,7 @@ bool inside_or_on(const P2& p, const P2& a, const P2& b, const P2& c, double ori
 void ear_clip(const std::vector<Vec3>& vertices, const std::vector<VertexId>& face, std::vector<Triangle>& out) {
   const std::size_t k = face.size();
   auto fan = [&](const std::vector<std::size_t>& ring) {
-    for (std::size_t i = 1; i + 1 < ring.size(); ++i)
-      out.push_back({face[ring[0]], face[ring[i]], face[ring[i + 1]]});
+    for (std::size_t i = 1; i + 1 < ring.size(); ++i) out.push_back({face[ring[0]], face[ring[i]], face[ring[i + 1]]});
   };
   std::vector<std::size_t> ring(k);
   for (std::size_t i = 0; i < k; ++i) ring[i] = i;
@@ -126,8 +125,10 @@ Normalization normalize(TriangleMesh& mesh) {
   total.center = total.center + c / total.scale;
   total.scale *= s;
   if (!std::isfinite(total.scale) || !(total.scale > 0))
-    throw MeshError(name + ": cannot normalize: the mesh is too small or too large for double precision (its "
-                    "scale factor to the unit sphere is " + std::to_string(total.scale) + "); rescale the model");
+    throw MeshError(name +
+                    ": cannot normalize: the mesh is too small or too large for double precision (its "
+                    "scale factor to the unit sphere is " +
+                    std::to_string(total.scale) + "); rescale the model");
   return total;
 }
 

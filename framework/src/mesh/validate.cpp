@@ -123,7 +123,7 @@ Vec3 newell(const std::vector<Vec3>& v, const VertexId* idx, std::size_t k, doub
 }
 
 struct HalfEdge {
-  std::uint64_t key;   // (min vertex << 32) | max vertex
+  std::uint64_t key;  // (min vertex << 32) | max vertex
   std::uint32_t face;
   std::uint32_t corner;  // CSR position of the start vertex
   bool forward;          // start vertex is the smaller one
@@ -148,8 +148,8 @@ std::vector<char> check_coordinates(const Input& in, MeshValidation& result) {
   }
   if (non_finite.count)
     report(result, "non-finite-coordinates", non_finite.count,
-           plural(non_finite.count, "vertex has", "vertices have") + " non-finite coordinates (first: " +
-               non_finite.firsts() + "); fix or remove them");
+           plural(non_finite.count, "vertex has", "vertices have") +
+               " non-finite coordinates (first: " + non_finite.firsts() + "); fix or remove them");
   return finite;
 }
 
@@ -239,9 +239,10 @@ void report_face_problems(const Input& in, const FaceChecks& c, MeshValidation& 
   const std::size_t n = in.vertices.size();
   if (c.out_of_range.count)
     report(result, "out-of-range-indices", c.out_of_range.count,
-           plural(c.out_of_range.count, "face refers", "faces refer") + " to vertices that do not exist (first: " +
-               c.out_of_range.firsts() + "; the mesh has " + plural(n, "vertex", "vertices") + ", indices 0-" +
-               std::to_string(n - 1) + ", counted from 0: in an OBJ file, which counts from 1, add 1); the face "
+           plural(c.out_of_range.count, "face refers", "faces refer") +
+               " to vertices that do not exist (first: " + c.out_of_range.firsts() + "; the mesh has " +
+               plural(n, "vertex", "vertices") + ", indices 0-" + std::to_string(n - 1) +
+               ", counted from 0: in an OBJ file, which counts from 1, add 1); the face "
                "list does not match the vertex list");
   if (c.degenerate.count)
     report(result, "degenerate-faces", c.degenerate.count,
@@ -253,8 +254,9 @@ void report_face_problems(const Input& in, const FaceChecks& c, MeshValidation& 
                zero_area_remedy(in.zero_area_hint));
   if (c.polygons.count && !in.triangulate)
     report(result, "non-triangle-faces", c.polygons.count,
-           plural(c.polygons.count, "face is not a triangle", "faces are not triangles") + " (first: " +
-               c.polygons.firsts() + "); refused because triangulation is off (MeshLoadOptions::triangulate = "
+           plural(c.polygons.count, "face is not a triangle", "faces are not triangles") +
+               " (first: " + c.polygons.firsts() +
+               "); refused because triangulation is off (MeshLoadOptions::triangulate = "
                "false); enable it or triangulate the file");
 }
 
@@ -289,15 +291,12 @@ std::vector<HalfEdge> sorted_half_edges(const Input& in, const std::vector<char>
   }
   for (std::size_t v = 0; v < n; ++v)
     std::sort(half_edges.begin() + static_cast<std::ptrdiff_t>(bucket[v]),
-              half_edges.begin() + static_cast<std::ptrdiff_t>(bucket[v + 1]), [](const HalfEdge& x, const HalfEdge& y) {
-                return x.key != y.key ? x.key < y.key : x.face < y.face;
-              });
+              half_edges.begin() + static_cast<std::ptrdiff_t>(bucket[v + 1]),
+              [](const HalfEdge& x, const HalfEdge& y) { return x.key != y.key ? x.key < y.key : x.face < y.face; });
   return half_edges;
 }
 
-std::string edge_name(std::uint64_t key) {
-  return std::to_string(key >> 32) + "-" + std::to_string(key & 0xffffffffu);
-}
+std::string edge_name(std::uint64_t key) { return std::to_string(key >> 32) + "-" + std::to_string(key & 0xffffffffu); }
 
 // The CSR position of the corner that follows `corner` in its face.
 std::uint32_t next_corner(const FaceTable& faces, std::uint32_t face, std::uint32_t corner) {
@@ -347,7 +346,8 @@ EdgeChecks check_edges(const Input& in, const std::vector<HalfEdge>& half_edges)
       const HalfEdge& y = half_edges[j - 1];
       if (x.forward == y.forward)
         c.flipped.add_lazy([&] {
-          return "vertices " + edge_name(key) + " in faces " + std::to_string(x.face) + " and " + std::to_string(y.face);
+          return "vertices " + edge_name(key) + " in faces " + std::to_string(x.face) + " and " +
+                 std::to_string(y.face);
         });
       join_fans(in.faces, key, x, y, c.corners);
     }
@@ -359,13 +359,13 @@ EdgeChecks check_edges(const Input& in, const std::vector<HalfEdge>& half_edges)
 void report_edge_problems(const EdgeChecks& c, MeshValidation& result) {
   if (c.boundary.count)
     report(result, "boundary-edges", c.boundary.count,
-           "not a closed 2-manifold: " + plural(c.boundary.count, "boundary edge", "boundary edges") + " (first: " +
-               c.boundary.firsts() + "); fill the holes so that every edge has exactly two faces");
+           "not a closed 2-manifold: " + plural(c.boundary.count, "boundary edge", "boundary edges") +
+               " (first: " + c.boundary.firsts() + "); fill the holes so that every edge has exactly two faces");
   if (c.non_manifold_edges.count)
     report(result, "non-manifold-edges", c.non_manifold_edges.count,
-           "not a 2-manifold: " +
-               plural(c.non_manifold_edges.count, "edge is", "edges are") + " shared by more than two faces (first: " +
-               c.non_manifold_edges.firsts() + "); remove the extra faces or split the edges");
+           "not a 2-manifold: " + plural(c.non_manifold_edges.count, "edge is", "edges are") +
+               " shared by more than two faces (first: " + c.non_manifold_edges.firsts() +
+               "); remove the extra faces or split the edges");
 }
 
 // A vertex is manifold when its corners form one fan (one connected set through shared edges).
@@ -447,8 +447,9 @@ MeshValidation run(const Input& in) {
   const std::size_t n = in.vertices.size();
   const std::size_t n_faces = in.faces.size();
   if (n == 0 || n_faces == 0) {
-    report(result, "empty", 1, "the mesh is empty (" + plural(n, "vertex", "vertices") + ", " +
-                                   plural(n_faces, "face", "faces") + "); the file holds no surface");
+    report(result, "empty", 1,
+           "the mesh is empty (" + plural(n, "vertex", "vertices") + ", " + plural(n_faces, "face", "faces") +
+               "); the file holds no surface");
     return result;
   }
   const std::vector<char> finite = check_coordinates(in, result);
@@ -480,7 +481,11 @@ std::string MeshValidation::message(const std::string& source) const {
 
 MeshValidation validate_mesh(const PolygonSoup& soup, const MeshLoadOptions& options) {
   std::vector<Vec3> scaled;
-  Input in{detail::at_unit_scale(soup.vertices, scaled), {}, &soup.vertex_lines, &soup.face_lines, options.triangulate,
+  Input in{detail::at_unit_scale(soup.vertices, scaled),
+           {},
+           &soup.vertex_lines,
+           &soup.face_lines,
+           options.triangulate,
            options.repair_zero_area ? ZeroAreaHint::repaired_on_load : ZeroAreaHint::repair_off};
   in.faces.offsets.reserve(soup.faces.size() + 1);
   in.faces.offsets.push_back(0);

@@ -70,7 +70,8 @@ void write_ply_impl(const TriangleMesh& mesh, const std::vector<std::array<std::
 
 void write_mesh(const TriangleMesh& mesh, const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".ply") return write_ply_impl(mesh, nullptr, path);
   if (ext != ".off" && ext != ".obj")
     throw Error(path + ": cannot write meshes as '" + ext + "'; use .off, .obj or .ply");

@@ -5,8 +5,8 @@
 
 #include <boost/filesystem.hpp>
 
-#include <sfx/persistence/diagram_io.hpp>
 #include <sfx/error.hpp>
+#include <sfx/persistence/diagram_io.hpp>
 
 #include <sfx/core/files.hpp>
 

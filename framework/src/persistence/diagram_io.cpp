@@ -82,9 +82,13 @@ void put_u16(std::string& out, std::uint16_t v) { detail::append_le(out, v, 2); 
 void put_u32(std::string& out, std::uint32_t v) { detail::append_le(out, v, 4); }
 void put_f64(std::string& out, double d) { detail::append_le(out, detail::bits_of(d), 8); }
 void put_f32(std::string& out, float f) { detail::append_le(out, detail::bits_of(f), 4); }
-std::uint64_t get_le(const std::string& in, std::size_t at, int bytes) { return detail::load_le(in.data() + at, bytes); }
+std::uint64_t get_le(const std::string& in, std::size_t at, int bytes) {
+  return detail::load_le(in.data() + at, bytes);
+}
 double get_f64(const std::string& in, std::size_t at) { return detail::double_from_bits(get_le(in, at, 8)); }
-float get_f32(const std::string& in, std::size_t at) { return detail::float_from_bits(detail::load_le32(in.data() + at)); }
+float get_f32(const std::string& in, std::size_t at) {
+  return detail::float_from_bits(detail::load_le32(in.data() + at));
+}
 
 std::uint32_t crc32_of(const std::string& bytes, std::size_t length) { return detail::crc32_of(bytes.data(), length); }
 
@@ -103,9 +107,7 @@ constexpr std::uint16_t kFixedVersion = 1, kCompactVersion = 2, kNewestVersion =
 constexpr std::uint16_t kBinary32 = 1;  // version 2 flag: values are IEEE binary32
 constexpr std::size_t kHeader = 16, kPoint = 20, kLine = 12, kTrailer = 4, kCompactHeader = 8;
 
-[[noreturn]] void corrupt(const std::string& what) {
-  throw DataError("size function descriptor: " + what);
-}
+[[noreturn]] void corrupt(const std::string& what) { throw DataError("size function descriptor: " + what); }
 
 // The nearest binary32 value, as a double. Through a volatile: GCC 12.2 at -O2 deletes the loop
 // `for (auto& p : points) p.x = static_cast<float>(p.x);` as if the conversion were exact.
@@ -231,8 +233,7 @@ void check_canonical(const SizeFunction& sf) {
   for (std::size_t i = 0; i < sf.cornerpoints.size(); ++i) {
     const Cornerpoint& p = sf.cornerpoints[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !(p.x < p.y))
-      corrupt("cornerpoint " + std::to_string(i) + " is (" + show(p.x) + ", " + show(p.y) +
-              "), expected finite x < y");
+      corrupt("cornerpoint " + std::to_string(i) + " is (" + show(p.x) + ", " + show(p.y) + "), expected finite x < y");
     if (negative_zero(p.x) || negative_zero(p.y))
       corrupt("cornerpoint " + std::to_string(i) + " holds -0, which the canonical form writes as 0");
     if (p.multiplicity == 0) corrupt("cornerpoint " + std::to_string(i) + " has multiplicity 0");
@@ -245,7 +246,8 @@ void check_canonical(const SizeFunction& sf) {
   for (std::size_t i = 0; i < sf.cornerlines.size(); ++i) {
     const Cornerline& l = sf.cornerlines[i];
     if (!std::isfinite(l.x)) corrupt("cornerline " + std::to_string(i) + " is at x = " + show(l.x));
-    if (negative_zero(l.x)) corrupt("cornerline " + std::to_string(i) + " is at -0, which the canonical form writes as 0");
+    if (negative_zero(l.x))
+      corrupt("cornerline " + std::to_string(i) + " is at -0, which the canonical form writes as 0");
     if (l.multiplicity == 0) corrupt("cornerline " + std::to_string(i) + " has multiplicity 0");
     if (i > 0 && !(sf.cornerlines[i - 1].x < l.x))
       corrupt("cornerline " + std::to_string(i) + " is out of canonical order");
@@ -331,7 +333,8 @@ std::string to_diagram_text(const SizeFunction& sf) {
   if (lines > kMaxDiagramTextLines)
     throw DataError("size function: its text form would have " + std::to_string(lines) +
                     " lines (one per cornerpoint or cornerline, counted with multiplicity), more than the " +
-                    std::to_string(kMaxDiagramTextLines) + " written as text; keep it binary (sfx diagram --to "
+                    std::to_string(kMaxDiagramTextLines) +
+                    " written as text; keep it binary (sfx diagram --to "
                     "exact or compact) or summarize it (sfx diagram --info)");
   std::string out;
   for (const auto& p : sf.cornerpoints) {
@@ -377,8 +380,8 @@ SizeFunction parse_diagram_text(const std::string& text, const std::string& sour
 
     const std::string where = source_name + ":" + std::to_string(line_no) + ": ";
     if (tokens.size() != 2)
-      throw DataError(where + "expected two numbers 'birth death' per line, found " +
-                      std::to_string(tokens.size()) + " fields" +
+      throw DataError(where + "expected two numbers 'birth death' per line, found " + std::to_string(tokens.size()) +
+                      " fields" +
                       (tokens.size() == 3 ? " (files with a dimension column must be reduced to "
                                             "dimension 0 and the column removed)"
                                           : ""));
@@ -393,10 +396,8 @@ SizeFunction parse_diagram_text(const std::string& text, const std::string& sour
       throw DataError(where + "'" + tokens[k] + "' is not a number (" + (k == 0 ? "birth" : "death") +
                       " column; use digits, or inf for a cornerline's death)");
     }
-    if (std::isnan(birth) || std::isnan(death))
-      throw DataError(where + "NaN is not a valid birth or death value");
-    if (std::isinf(birth))
-      throw DataError(where + "birth is " + show(birth) + "; a size function's births are finite");
+    if (std::isnan(birth) || std::isnan(death)) throw DataError(where + "NaN is not a valid birth or death value");
+    if (std::isinf(birth)) throw DataError(where + "birth is " + show(birth) + "; a size function's births are finite");
     if (death < birth)
       throw DataError(where + "death " + show(death) + " is below birth " + show(birth) +
                       "; a cornerpoint (x, y) needs x <= y");
@@ -420,8 +421,10 @@ std::string encode_size_function(const SizeFunction& input, DescriptorEncoding e
       sf.cornerlines.size() > std::numeric_limits<std::uint32_t>::max())
     throw DataError("size function descriptor: too many entries to encode");
   switch (encoding) {
-    case DescriptorEncoding::exact: return encode_fixed(sf);
-    case DescriptorEncoding::compact_exact: return encode_compact(sf, false);
+    case DescriptorEncoding::exact:
+      return encode_fixed(sf);
+    case DescriptorEncoding::compact_exact:
+      return encode_compact(sf, false);
     case DescriptorEncoding::compact_single:
       if (!all_fit_binary32(sf)) return encode_compact(sf, false);
       // Rounding is monotone, so x <= y survives; points that land on the diagonal or on each
@@ -462,7 +465,7 @@ bool is_binary_descriptor(const std::string& bytes) { return bytes.compare(0, 4,
 
 double compact_single_error_bound(const SizeFunction& input) {
   SizeFunction sf = input;
-  canonicalize(sf);  // what the encoder decides on: dropped entries do not force binary64
+  canonicalize(sf);                       // what the encoder decides on: dropped entries do not force binary64
   if (!all_fit_binary32(sf)) return 0.0;  // stored losslessly in binary64
   double largest = 0;
   for (const auto& p : sf.cornerpoints) largest = std::max({largest, std::abs(p.x), std::abs(p.y)});

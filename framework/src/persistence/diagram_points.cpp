@@ -30,8 +30,8 @@ void collect_points(const SizeFunction& sf, const char* distance, const char* wh
     const Cornerpoint& p = sf.cornerpoints[i];
     // Written so that NaN fails too.
     if (!(std::isfinite(p.x) && std::isfinite(p.y) && p.x <= p.y))
-      throw Error(std::string(distance) + " (" + which + " size function): cornerpoint " + std::to_string(i) + " is (" + show(p.x) + ", " +
-                  show(p.y) + "); cornerpoints need finite coordinates with x <= y");
+      throw Error(std::string(distance) + " (" + which + " size function): cornerpoint " + std::to_string(i) + " is (" +
+                  show(p.x) + ", " + show(p.y) + "); cornerpoints need finite coordinates with x <= y");
     if (p.x == p.y || p.multiplicity == 0) continue;
     out.x.push_back(p.x);
     out.y.push_back(p.y);
@@ -50,8 +50,8 @@ void collect_points(const SizeFunction& sf, const char* distance, const char* wh
 void check_lines(const SizeFunction& sf, const char* distance, const char* which) {
   for (std::size_t i = 0; i < sf.cornerlines.size(); ++i)
     if (!std::isfinite(sf.cornerlines[i].x))
-      throw Error(std::string(distance) + " (" + which + " size function): cornerline " + std::to_string(i) + " is at x = " +
-                  show(sf.cornerlines[i].x) + "; cornerlines need a finite abscissa");
+      throw Error(std::string(distance) + " (" + which + " size function): cornerline " + std::to_string(i) +
+                  " is at x = " + show(sf.cornerlines[i].x) + "; cornerlines need a finite abscissa");
 }
 
 void sorted_lines(const SizeFunction& sf, std::vector<Cornerline>& out) {

@@ -14,8 +14,8 @@ namespace sfx {
 
 double DistanceMatrix::at(std::size_t i, std::size_t j) const {
   if (i >= count || j >= count)
-    throw Error("distance matrix: index (" + std::to_string(i) + ", " + std::to_string(j) +
-                ") is outside the " + std::to_string(count) + " x " + std::to_string(count) + " matrix");
+    throw Error("distance matrix: index (" + std::to_string(i) + ", " + std::to_string(j) + ") is outside the " +
+                std::to_string(count) + " x " + std::to_string(count) + " matrix");
   return values[i * count + j];
 }
 
@@ -39,7 +39,10 @@ DistanceMatrix distance_matrix(const std::vector<SizeFunction>& functions, const
     std::size_t lo = 0, hi = n - 1;
     while (lo + 1 < hi) {
       const std::size_t mid = (lo + hi) / 2;
-      if (row_start(mid) <= range.begin()) lo = mid; else hi = mid;
+      if (row_start(mid) <= range.begin())
+        lo = mid;
+      else
+        hi = mid;
     }
     std::size_t i = lo, j = i + 1 + (range.begin() - row_start(i));
     for (std::size_t k = range.begin(); k != range.end(); ++k) {
@@ -53,7 +56,8 @@ DistanceMatrix distance_matrix(const std::vector<SizeFunction>& functions, const
     }
   };
   // More threads than cores would only be refused by TBB's scheduler (with a warning).
-  const int concurrency = threads == 0 ? tbb::task_arena::automatic : std::min(threads, tbb::info::default_concurrency());
+  const int concurrency =
+      threads == 0 ? tbb::task_arena::automatic : std::min(threads, tbb::info::default_concurrency());
   tbb::task_arena arena(concurrency);
   arena.execute([&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pairs, 64), body); });
   return result;

@@ -22,12 +22,10 @@ std::string format_double(double v) {
 // Sizes only: finiteness is checked in filtration_order's first pass over φ.
 void check_phi(std::size_t node_count, const std::vector<double>& phi) {
   if (phi.size() != node_count)
-    throw Error("size_function: the measuring function gave " + std::to_string(phi.size()) +
-                " values for a graph of " + std::to_string(node_count) +
-                " nodes; it must give exactly one value per node");
+    throw Error("size_function: the measuring function gave " + std::to_string(phi.size()) + " values for a graph of " +
+                std::to_string(node_count) + " nodes; it must give exactly one value per node");
   if (node_count > std::numeric_limits<std::uint32_t>::max())
-    throw Error("size_function: " + std::to_string(node_count) +
-                " nodes is more than the 2^32-1 node ids can address");
+    throw Error("size_function: " + std::to_string(node_count) + " nodes is more than the 2^32-1 node ids can address");
 }
 
 [[noreturn]] void reject_non_finite(const std::vector<double>& phi) {
@@ -434,12 +432,11 @@ void canonicalize_trusted(SizeFunction& sf) {
     p.y += 0.0;
   }
   for (Cornerline& l : sf.cornerlines) l.x += 0.0;
-  pts.erase(std::remove_if(pts.begin(), pts.end(),
-                           [](const Cornerpoint& p) { return p.multiplicity == 0 || p.x == p.y; }),
-            pts.end());
-  std::sort(pts.begin(), pts.end(), [](const Cornerpoint& a, const Cornerpoint& b) {
-    return a.x < b.x || (a.x == b.x && a.y < b.y);
-  });
+  pts.erase(
+      std::remove_if(pts.begin(), pts.end(), [](const Cornerpoint& p) { return p.multiplicity == 0 || p.x == p.y; }),
+      pts.end());
+  std::sort(pts.begin(), pts.end(),
+            [](const Cornerpoint& a, const Cornerpoint& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   std::size_t out = 0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
     if (out > 0 && pts[out - 1].x == pts[i].x && pts[out - 1].y == pts[i].y)
@@ -466,8 +463,7 @@ void canonicalize_trusted(SizeFunction& sf) {
 
 }  // namespace
 
-SizeFunction size_function(std::size_t node_count,
-                           const std::vector<std::array<std::uint32_t, 2>>& edges,
+SizeFunction size_function(std::size_t node_count, const std::vector<std::array<std::uint32_t, 2>>& edges,
                            const std::vector<double>& phi) {
   check_phi(node_count, phi);
   return compute(node_count, edges.size(), phi, [&](std::size_t k) { return edges[k]; });
@@ -491,8 +487,8 @@ void validate_size_function(const SizeFunction& sf, const std::string& context) 
   }
   for (std::size_t i = 0; i < sf.cornerlines.size(); ++i)
     if (!std::isfinite(sf.cornerlines[i].x))
-      throw Error(context + ": cornerline " + std::to_string(i) + " is at x = " +
-                  format_double(sf.cornerlines[i].x) + "; a cornerline needs a finite abscissa");
+      throw Error(context + ": cornerline " + std::to_string(i) + " is at x = " + format_double(sf.cornerlines[i].x) +
+                  "; a cornerline needs a finite abscissa");
 }
 
 void canonicalize(SizeFunction& sf) {

@@ -288,7 +288,7 @@ double flow_cost(Scratch& s, double p, double q) {
         break;
       }
       const double dy = s.dist[y] - s.pi[y];  // reduced cost of x -> y: cost + pi[x] - pi[y]
-      if (y >= n && y < n + m) {  // into b_l: from row units not on it, from D_B if not fed by it
+      if (y >= n && y < n + m) {              // into b_l: from row units not on it, from D_B if not fed by it
         const std::size_t l = y - n;
         for (std::uint32_t k = s.col_begin[l]; k < s.col_begin[l + 1]; ++k) {
           const std::size_t i = s.col_row[k];
@@ -433,8 +433,10 @@ double gain_cost(Scratch& s, double p, double q) {
   double total = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const int j = s.target[i];
-    total += j >= 0 ? power(ground(R.x[i] - C.x[static_cast<std::size_t>(j)], R.y[i] - C.y[static_cast<std::size_t>(j)], q), p)
-                    : R.diag[i];
+    total +=
+        j >= 0
+            ? power(ground(R.x[i] - C.x[static_cast<std::size_t>(j)], R.y[i] - C.y[static_cast<std::size_t>(j)], q), p)
+            : R.diag[i];
   }
   for (std::size_t j = 0; j < m; ++j)
     if (s.source[j] == kFree) total += C.diag[j];
@@ -494,16 +496,13 @@ std::string show(double v) { return std::to_string(v); }
 
 }  // namespace
 
-double wasserstein_distance(const SizeFunction& a, const SizeFunction& b, double p,
-                            const WassersteinOptions& options) {
+double wasserstein_distance(const SizeFunction& a, const SizeFunction& b, double p, const WassersteinOptions& options) {
   if (!(p >= 1) || !(p <= kMaxWassersteinP))
     throw Error("wasserstein_distance: p = " + show(p) + ", expected 1 <= p <= " + show(kMaxWassersteinP) +
                 " (W_p approaches the matching distance, its p = inf limit, long before)");
   const double q = options.internal_p;
-  if (!(q >= 1))
-    throw Error("wasserstein_distance: internal_p = " + show(q) + ", expected q >= 1 or +inf (max-norm)");
-  if (!(options.auction_relative_error > 0))
-    throw Error("wasserstein_distance: auction_relative_error must be > 0");
+  if (!(q >= 1)) throw Error("wasserstein_distance: internal_p = " + show(q) + ", expected q >= 1 or +inf (max-norm)");
+  if (!(options.auction_relative_error > 0)) throw Error("wasserstein_distance: auction_relative_error must be > 0");
 
   Scratch& s = scratch();
   detail::load_pair(a, b, "wasserstein_distance", s);  // validates both

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <map>
 #include <numeric>
-#include <sfx/preprocess/degrade.hpp>
 #include <sfx/error.hpp>
+#include <sfx/preprocess/degrade.hpp>
 #include <sfx/preprocess/preprocess.hpp>
 #include <unordered_map>
 
@@ -83,8 +83,8 @@ std::vector<std::vector<VertexId>> vertex_neighbours(const PolygonSoup& soup) {
 }
 
 // Marks the vertices within r of the centre reached through such vertices; `stack` is reused.
-void mark_disc(const PolygonSoup& soup, const std::vector<std::vector<VertexId>>& adjacent, VertexId centre,
-               double r, std::vector<char>& removed, std::vector<VertexId>& stack) {
+void mark_disc(const PolygonSoup& soup, const std::vector<std::vector<VertexId>>& adjacent, VertexId centre, double r,
+               std::vector<char>& removed, std::vector<VertexId>& stack) {
   const Vec3 c = soup.vertices[centre];
   removed[centre] = 1;
   stack.assign(1, centre);

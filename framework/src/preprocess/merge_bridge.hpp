@@ -39,7 +39,6 @@ PmpMesh hull_of(const std::vector<PmpPoint>& points);
 // removed and their boundaries joined by six triangles (the three vertex pairings tried, the
 // shortest kept). No boolean operation, so self-intersecting inputs are fine; genus(a) + genus(b)
 // is kept. The fallback bridge when a hull cannot be united. p and q must be vertices.
-PmpMesh tube_join(const PmpMesh& a, const PmpPoint& p, const PmpMesh& b, const PmpPoint& q,
-                  const std::string& context);
+PmpMesh tube_join(const PmpMesh& a, const PmpPoint& p, const PmpMesh& b, const PmpPoint& q, const std::string& context);
 
 }  // namespace sfx::detail

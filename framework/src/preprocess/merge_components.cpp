@@ -209,8 +209,8 @@ std::string ratio(double value, double diagonal) { return short_number(diagonal 
 
 }  // namespace
 
-PolygonSoup merge_components_soup(PolygonSoup soup, const std::vector<std::size_t>& face_component,
-                                  std::size_t count, const Params& params, StepReport& report) {
+PolygonSoup merge_components_soup(PolygonSoup soup, const std::vector<std::size_t>& face_component, std::size_t count,
+                                  const Params& params, StepReport& report) {
   const std::string context = step_context(soup, "components");
   const double diagonal = bbox_diagonal(soup.vertices);
   const double bridge_radius = params.get_real("bridge_radius") * diagonal;
@@ -337,8 +337,8 @@ PolygonSoup merge_components_soup(PolygonSoup soup, const std::vector<std::size_
     }
     for (const ClosestPair& e : edges)  // refuse before any boolean work
       if (e.gap > max_gap * diagonal)
-        throw MeshError(context + label[solids[e.a]] + " and " + label[solids[e.b]] + " are " +
-                        short_number(e.gap) + " apart (" + ratio(e.gap, diagonal) +
+        throw MeshError(context + label[solids[e.a]] + " and " + label[solids[e.b]] + " are " + short_number(e.gap) +
+                        " apart (" + ratio(e.gap, diagonal) +
                         " of the bounding-box diagonal), above max_gap=" + format_param_value(max_gap) +
                         ": bridging objects that far apart changes the shape too much; use policy largest (or raise "
                         "max_gap)");
@@ -394,8 +394,8 @@ PolygonSoup merge_components_soup(PolygonSoup soup, const std::vector<std::size_
       // A hull glued to both sides adds no handle; one that spans a loop of the surface (between
       // two fingers, across a cup's handle) does, or fills one: say so, the size functions see it.
       if (const long genus = genus_of(parts[solids[kept]].mesh); genus != genus_sides)
-        report.notes.push_back("the bridge between " + what + " changed the genus from " +
-                               std::to_string(genus_sides) + " to " + std::to_string(genus) +
+        report.notes.push_back("the bridge between " + what + " changed the genus from " + std::to_string(genus_sides) +
+                               " to " + std::to_string(genus) +
                                " (the hull spans a loop of the surface; a smaller bridge_radius may avoid it)");
     }
   }

@@ -150,7 +150,7 @@ FacesRemoved remove_bad_faces(PolygonSoup& soup, const Params& params) {
 
 struct Orientation {
   bool manifold = true;
-  std::size_t duplicated = 0;   // vertices CGAL added to separate non-manifold edges or vertices
+  std::size_t duplicated = 0;    // vertices CGAL added to separate non-manifold edges or vertices
   std::vector<VertexId> origin;  // per vertex after orienting: the vertex it was copied from (or itself)
 };
 

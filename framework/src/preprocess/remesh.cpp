@@ -38,7 +38,8 @@ PolygonSoup remesh_soup(PolygonSoup soup, const Params& params, StepReport& repo
   const double expected_faces = PMP::area(mesh) / (std::sqrt(3.0) / 4 * length * length);
   if (!(expected_faces <= static_cast<double>(kMaxRemeshFaces))) {
     char numbers[96];
-    std::snprintf(numbers, sizeof numbers, "an edge length of %.3g would give about %.3g faces", length, expected_faces);
+    std::snprintf(numbers, sizeof numbers, "an edge length of %.3g would give about %.3g faces", length,
+                  expected_faces);
     throw ConfigError(context + numbers + ", more than the " + std::to_string(kMaxRemeshFaces) +
                       " allowed; choose a longer target_edge_length or a smaller target_faces");
   }

@@ -32,12 +32,12 @@ PolygonSoup fill_holes_soup(PolygonSoup soup, const Params& params, StepReport& 
 PolygonSoup keep_components_soup(PolygonSoup soup, const Params& params, StepReport& report);  // components.cpp
 // components' policy merge-by-hull (merge_components.cpp): face f belongs to component
 // face_component[f] < count; the result is one closed, outward-oriented component.
-PolygonSoup merge_components_soup(PolygonSoup soup, const std::vector<std::size_t>& face_component,
-                                  std::size_t count, const Params& params, StepReport& report);
+PolygonSoup merge_components_soup(PolygonSoup soup, const std::vector<std::size_t>& face_component, std::size_t count,
+                                  const Params& params, StepReport& report);
 // The most faces remesh will make (also the maximum of its target_faces in catalogue.cpp).
 constexpr std::size_t kMaxRemeshFaces = 10000000;
-PolygonSoup remesh_soup(PolygonSoup soup, const Params& params, StepReport& report);           // remesh.cpp
-PolygonSoup simplify_soup(PolygonSoup soup, const Params& params, StepReport& report);         // simplify.cpp
-PolygonSoup points_to_surface(PolygonSoup soup, const Params& params, StepReport& report);     // poisson.cpp
+PolygonSoup remesh_soup(PolygonSoup soup, const Params& params, StepReport& report);        // remesh.cpp
+PolygonSoup simplify_soup(PolygonSoup soup, const Params& params, StepReport& report);      // simplify.cpp
+PolygonSoup points_to_surface(PolygonSoup soup, const Params& params, StepReport& report);  // poisson.cpp
 
 }  // namespace sfx::detail

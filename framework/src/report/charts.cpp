@@ -24,10 +24,8 @@ const ojson* member(const ojson* obj, const char* key) {
 }
 
 ojson unit_axis(const char* field, const char* title) {
-  return {{"field", field},
-          {"type", "quantitative"},
-          {"scale", {{"domain", {0, 1}}, {"nice", false}}},
-          {"title", title}};
+  return {
+      {"field", field}, {"type", "quantitative"}, {"scale", {{"domain", {0, 1}}, {"nice", false}}}, {"title", title}};
 }
 
 ojson title_of(const std::string& text, const std::string& subtitle) {
@@ -68,33 +66,33 @@ ojson pr_chart(const std::string& title, const std::string& subtitle, const std:
     if (!curve || !curve->is_array()) continue;
     for (const auto& pt : *curve)
       if (pt.is_array() && pt.size() == 2 && is_number(pt[0]) && is_number(pt[1]))
-        values.push_back({{"descriptor", s.label}, {"recall", pt[0]}, {"precision", pt[1]}, {"highlight", s.highlight}});
+        values.push_back(
+            {{"descriptor", s.label}, {"recall", pt[0]}, {"precision", pt[1]}, {"highlight", s.highlight}});
   }
   const bool faded = any_highlight(series);
-  return {
-      {"title", title_of(title, subtitle)},
-      {"width", 460},
-      {"height", 340},
-      {"data", {{"values", values}}},
-      // Not clipped: a curve at precision 1 runs along the top edge and must stay visible.
-      {"mark", {{"type", "line"}, {"point", {{"filled", true}, {"size", 16}}}, {"clip", false}}},
-      {"encoding",
-       {{"x", unit_axis("recall", "recall")},
-        {"y", unit_axis("precision", "precision")},
-        {"color",
-         {{"field", "descriptor"},
-          {"type", "nominal"},
-          {"scale", palette.scale(series)},
-          {"legend", {{"title", "descriptor"}, {"labelLimit", 320}, {"symbolLimit", 400}}}}},
-        {"strokeWidth", {{"condition", {{"test", "datum.highlight"}, {"value", 3.5}}}, {"value", 1.5}}},
-        {"opacity", {{"condition", {{"test", "datum.highlight"}, {"value", 1}}}, {"value", faded ? 0.45 : 0.9}}},
-        // Dashed, so a descriptor the combination coincides with shows through it.
-        {"strokeDash",
-         {{"condition", {{"test", "datum.descriptor === 'combined'"}, {"value", {7, 4}}}}, {"value", {1, 0}}}},
-        {"tooltip",
-         {{{"field", "descriptor"}},
-          {{"field", "recall"}, {"format", ".3f"}},
-          {{"field", "precision"}, {"format", ".3f"}}}}}}};
+  return {{"title", title_of(title, subtitle)},
+          {"width", 460},
+          {"height", 340},
+          {"data", {{"values", values}}},
+          // Not clipped: a curve at precision 1 runs along the top edge and must stay visible.
+          {"mark", {{"type", "line"}, {"point", {{"filled", true}, {"size", 16}}}, {"clip", false}}},
+          {"encoding",
+           {{"x", unit_axis("recall", "recall")},
+            {"y", unit_axis("precision", "precision")},
+            {"color",
+             {{"field", "descriptor"},
+              {"type", "nominal"},
+              {"scale", palette.scale(series)},
+              {"legend", {{"title", "descriptor"}, {"labelLimit", 320}, {"symbolLimit", 400}}}}},
+            {"strokeWidth", {{"condition", {{"test", "datum.highlight"}, {"value", 3.5}}}, {"value", 1.5}}},
+            {"opacity", {{"condition", {{"test", "datum.highlight"}, {"value", 1}}}, {"value", faded ? 0.45 : 0.9}}},
+            // Dashed, so a descriptor the combination coincides with shows through it.
+            {"strokeDash",
+             {{"condition", {{"test", "datum.descriptor === 'combined'"}, {"value", {7, 4}}}}, {"value", {1, 0}}}},
+            {"tooltip",
+             {{{"field", "descriptor"}},
+              {{"field", "recall"}, {"format", ".3f"}},
+              {{"field", "precision"}, {"format", ".3f"}}}}}}};
 }
 
 ojson recall_chart(const std::vector<ChartSeries>& series, const Palette& palette, std::size_t max_ranks,
@@ -111,8 +109,10 @@ ojson recall_chart(const std::vector<ChartSeries>& series, const Palette& palett
   }
   ojson order = ojson::array();
   for (const auto& s : series) order.push_back(s.label);
-  return {{"title", title_of("Percentage recall at N", "share of the query's class retrieved within the first N "
-                                                       "items, averaged over the queries (paper Fig. 14; " + scope + ")")},
+  return {{"title", title_of("Percentage recall at N",
+                             "share of the query's class retrieved within the first N "
+                             "items, averaged over the queries (paper Fig. 14; " +
+                                 scope + ")")},
           {"width", 720},
           {"height", 300},
           {"data", {{"values", values}}},
@@ -131,7 +131,9 @@ ojson recall_chart(const std::vector<ChartSeries>& series, const Palette& palett
               {"scale", palette.scale(series)},
               {"legend", {{"title", "descriptor"}, {"labelLimit", 320}, {"symbolLimit", 400}}}}},
             {"tooltip",
-             {{{"field", "descriptor"}}, {{"field", "N"}}, {{"field", "recall"}, {"format", ".1f"}, {"title", "recall %"}}}}}}};
+             {{{"field", "descriptor"}},
+              {{"field", "N"}},
+              {{"field", "recall"}, {"format", ".1f"}, {"title", "recall %"}}}}}}};
 }
 
 ojson score_bar_chart(const std::string& title, const std::string& subtitle, const std::string& key,
@@ -145,12 +147,16 @@ ojson score_bar_chart(const std::string& title, const std::string& subtitle, con
   for (const auto& s : series) order.push_back(s.label);
   ojson x = {{"field", "value"}, {"type", "quantitative"}, {"title", axis_title}};
   if (key == "last_place") x["scale"] = {{"domain", {0, 1}}};
-  const ojson y = {{"field", "descriptor"}, {"type", "nominal"}, {"sort", order}, {"title", nullptr},
+  const ojson y = {{"field", "descriptor"},
+                   {"type", "nominal"},
+                   {"sort", order},
+                   {"title", nullptr},
                    {"axis", {{"labelLimit", 260}}}};
   const ojson bars = {
       {"mark", {{"type", "bar"}}},
       {"encoding",
-       {{"color", {{"field", "descriptor"}, {"type", "nominal"}, {"scale", palette.scale(series)}, {"legend", nullptr}}},
+       {{"color",
+         {{"field", "descriptor"}, {"type", "nominal"}, {"scale", palette.scale(series)}, {"legend", nullptr}}},
         {"tooltip", {{{"field", "descriptor"}}, {{"field", "value"}, {"format", ".3f"}, {"title", axis_title}}}}}}};
   const ojson labels = {
       {"mark", {{"type", "text"}, {"align", "left"}, {"dx", 3}, {"fontSize", 10}}},
@@ -187,11 +193,15 @@ ojson class_pr_chart(const std::string& title, const ojson& per_class) {
           {"spec",
            {{"width", 150},
             {"height", 110},
-            {"mark", {{"type", "line"}, {"point", {{"filled", true}, {"size", 10}}}, {"color", "#4c78a8"}, {"clip", false}}},
+            {"mark",
+             {{"type", "line"}, {"point", {{"filled", true}, {"size", 10}}}, {"color", "#4c78a8"}, {"clip", false}}},
             {"encoding",
              {{"x", unit_axis("recall", "recall")},
               {"y", unit_axis("precision", "precision")},
-              {"tooltip", {{{"field", "class"}}, {{"field", "recall"}, {"format", ".3f"}}, {{"field", "precision"}, {"format", ".3f"}}}}}}}}};
+              {"tooltip",
+               {{{"field", "class"}},
+                {{"field", "recall"}, {"format", ".3f"}},
+                {{"field", "precision"}, {"format", ".3f"}}}}}}}}};
 }
 
 ojson heatmap_chart(const std::string& title, const std::string& subtitle, std::size_t n,
@@ -214,8 +224,8 @@ ojson heatmap_chart(const std::string& title, const std::string& subtitle, std::
   ojson yscale = scale;
   yscale["reverse"] = true;  // row 0 at the top, as a matrix is read
   auto axis = [&](double angle) {
-    return ojson{{"values", centers}, {"labelExpr", label_expr}, {"title", nullptr}, {"grid", false},
-                 {"ticks", false}, {"domain", false}, {"labelAngle", angle}, {"labelOverlap", true},
+    return ojson{{"values", centers}, {"labelExpr", label_expr}, {"title", nullptr},    {"grid", false},
+                 {"ticks", false},    {"domain", false},         {"labelAngle", angle}, {"labelOverlap", true},
                  {"labelLimit", 140}, {"labelFontSize", 10}};
   };
   auto rule = [&](const char* channel, const ojson& sc) {
@@ -269,15 +279,15 @@ ojson size_function_chart(const std::string& title, const std::string& subtitle,
   if (!sf.cornerlines.empty()) {
     ojson lines = ojson::array();
     for (const auto& l : sf.cornerlines) lines.push_back({{"a", l.x}, {"top", hi}, {"multiplicity", l.multiplicity}});
-    layers.push_back({{"data", {{"values", lines}}},
-                      {"mark", {{"type", "rule"}, {"color", "#e45756"}, {"strokeWidth", 2}}},
-                      {"encoding",
-                       {{"x", axis("a", "x")},
-                        {"y", axis("a", "y")},
-                        {"y2", {{"field", "top"}}},
-                        {"tooltip",
-                         {{{"field", "a"}, {"title", "cornerline x ="}, {"format", ".4g"}},
-                          {{"field", "multiplicity"}}}}}}});
+    layers.push_back(
+        {{"data", {{"values", lines}}},
+         {"mark", {{"type", "rule"}, {"color", "#e45756"}, {"strokeWidth", 2}}},
+         {"encoding",
+          {{"x", axis("a", "x")},
+           {"y", axis("a", "y")},
+           {"y2", {{"field", "top"}}},
+           {"tooltip",
+            {{{"field", "a"}, {"title", "cornerline x ="}, {"format", ".4g"}}, {{"field", "multiplicity"}}}}}}});
   }
   if (!sf.cornerpoints.empty()) {
     ojson points = ojson::array();

@@ -135,7 +135,8 @@ void PageBuilder::header() {
   const ojson* cache = member(results_, "cache");
   const double total = number_of(member(results_, "timings"), "total");
   body_ << "<header><h1>" << html_escape(name.empty() ? std::string("sfx run") : name) << "</h1>\n<p class=\"meta\">";
-  if (ex && !text_of(*ex, "file").empty()) body_ << "experiment <code>" << html_escape(text_of(*ex, "file")) << "</code> · ";
+  if (ex && !text_of(*ex, "file").empty())
+    body_ << "experiment <code>" << html_escape(text_of(*ex, "file")) << "</code> · ";
   body_ << "sfx " << html_escape(text_of(results_, "sfx_version", "?")) << " · "
         << html_escape(text_of(results_, "schema", "?")) << "</p>\n<div class=\"cards\">";
   auto card = [&](const std::string& value, const std::string& label, bool warn = false) {
@@ -146,12 +147,14 @@ void PageBuilder::header() {
   card(std::to_string(run_.dataset.class_names.size()), "classes");
   card(std::to_string(descriptors_->size()), "descriptors");
   card(std::to_string(failed), failed == 1 ? "model failed" : "models failed", failed > 0);
-  if (cache) card(text_of(*cache, "cached", "0") + " / " + text_of(*cache, "computed", "0"), "size functions cached / computed");
+  if (cache)
+    card(text_of(*cache, "cached", "0") + " / " + text_of(*cache, "computed", "0"), "size functions cached / computed");
   if (std::isfinite(total)) card(fixed(total, 1) + " s", "total time");
   body_ << "</div>\n<nav>";
-  const char* sections[][2] = {{"retrieval", "Retrieval"}, {"sweep", "Sweep"},         {"metrics", "Metrics"},
-                               {"distances", "Distances"}, {"diagrams", "Size functions"}, {"robustness", "Robustness"},
-                               {"failures", "Failures"}, {"run", "Run"}};
+  const char* sections[][2] = {{"retrieval", "Retrieval"},     {"sweep", "Sweep"},
+                               {"metrics", "Metrics"},         {"distances", "Distances"},
+                               {"diagrams", "Size functions"}, {"robustness", "Robustness"},
+                               {"failures", "Failures"},       {"run", "Run"}};
   for (const auto& s : sections) {
     if (std::string(s[0]) == "sweep" && !sweep_) continue;
     if (std::string(s[0]) == "robustness" && !member(results_, "robustness")) continue;
@@ -159,7 +162,8 @@ void PageBuilder::header() {
   }
   body_ << "</nav>\n<p id=\"sfx-status\" class=\"status\">Drawing the charts…</p>\n"
         << "<pre id=\"sfx-problems\" class=\"problems\" hidden></pre>\n"
-        << "<noscript><p class=\"status\">The charts need JavaScript; the tables below are complete without it.</p></noscript>\n"
+        << "<noscript><p class=\"status\">The charts need JavaScript; the tables below are complete without "
+           "it.</p></noscript>\n"
         << "</header>\n";
 }
 
@@ -180,12 +184,13 @@ void PageBuilder::retrieval_section() {
   body_ << "</p>\n<div class=\"row\">\n";
   if (sweep_ && !test_.empty()) {
     const std::string n = text_of(*sweep_, "test_models", "?");
-    add_chart("chart-pr-test", detail::pr_chart("Precision–recall on the test set",
-                                                n + " test models; the descriptors ranked by the sweep", test_, palette_));
+    add_chart("chart-pr-test",
+              detail::pr_chart("Precision–recall on the test set",
+                               n + " test models; the descriptors ranked by the sweep", test_, palette_));
   }
-  add_chart("chart-pr-all", detail::pr_chart("Precision–recall, all models",
-                                             "each descriptor over every model it has a size function for", all_,
-                                             palette_));
+  add_chart("chart-pr-all",
+            detail::pr_chart("Precision–recall, all models",
+                             "each descriptor over every model it has a size function for", all_, palette_));
   body_ << "</div>\n";
   std::string scope = sweep_ ? "test set" : "all models";
   if (!sweep_ && all_.size() > featured_.size())
@@ -193,13 +198,16 @@ void PageBuilder::retrieval_section() {
   add_chart("chart-recall", detail::recall_chart(featured_, palette_, kMaxRecallRanks, scope));
   body_ << "<div class=\"row\">\n";
   add_chart("chart-average-rank",
-            detail::score_bar_chart("Average rank", "mean rank of the query's class members; lower is better (paper "
-                                                    "Fig. 15a; " + scope + ")",
+            detail::score_bar_chart("Average rank",
+                                    "mean rank of the query's class members; lower is better (paper "
+                                    "Fig. 15a; " +
+                                        scope + ")",
                                     "average_rank", "average rank", featured_, palette_));
-  add_chart("chart-last-place",
-            detail::score_bar_chart("Last-place ranking", "1 − (rank of the last relevant − R) / (N − R); higher is "
-                                                          "better (paper Fig. 15b; " + scope + ")",
-                                    "last_place", "last place", featured_, palette_));
+  add_chart("chart-last-place", detail::score_bar_chart("Last-place ranking",
+                                                        "1 − (rank of the last relevant − R) / (N − R); higher is "
+                                                        "better (paper Fig. 15b; " +
+                                                            scope + ")",
+                                                        "last_place", "last place", featured_, palette_));
   body_ << "</div>\n";
   for (const auto& d : *descriptors_) {
     if (text_of(d, "id") != selected_) continue;
@@ -240,8 +248,9 @@ void PageBuilder::sweep_section() {
     for (const auto& e : *ranking) {
       const bool first = text_of(e, "rank") == "1";
       body_ << "<tr" << (first ? " class=\"selected\"" : "") << "><td class=\"num\">" << html_escape(text_of(e, "rank"))
-            << "</td><td>" << html_escape(text_of(e, "descriptor")) << "</td>" << cell(number_of(&e, "training_score"), 4)
-            << cell(number_of(member(e, "training"), "pr_area"), 3) << score_cells(member(e, "test")) << "</tr>\n";
+            << "</td><td>" << html_escape(text_of(e, "descriptor")) << "</td>"
+            << cell(number_of(&e, "training_score"), 4) << cell(number_of(member(e, "training"), "pr_area"), 3)
+            << score_cells(member(e, "test")) << "</tr>\n";
     }
   // Fused descriptors (`fusion:`): scored on the same test set.
   if (const ojson* fusions = member(results_, "fusions"); fusions && fusions->is_array())
@@ -272,10 +281,10 @@ void PageBuilder::metrics_section() {
   for (const auto& d : *descriptors_) {
     const std::string id = text_of(d, "id");
     body_ << "<tr" << (sweep_ && id == selected_ ? " class=\"selected\"" : "") << "><td>" << html_escape(id)
-          << "</td><td class=\"num\">" << html_escape(text_of(d, "models")) << "</td>" << score_cells(member(d, "metrics"))
-          << cell(number_of(&d, "mean_cornerpoints"), 1) << cell(number_of(&d, "mean_cornerlines"), 1)
-          << cell(number_of(&d, "mean_descriptor_bytes"), 0) << cell(number_of(&d, "max_compact_descriptor_bytes"), 0)
-          << "</tr>\n";
+          << "</td><td class=\"num\">" << html_escape(text_of(d, "models")) << "</td>"
+          << score_cells(member(d, "metrics")) << cell(number_of(&d, "mean_cornerpoints"), 1)
+          << cell(number_of(&d, "mean_cornerlines"), 1) << cell(number_of(&d, "mean_descriptor_bytes"), 0)
+          << cell(number_of(&d, "max_compact_descriptor_bytes"), 0) << "</tr>\n";
   }
   body_ << "</tbody></table>\n";
   for (const auto& d : *descriptors_) {
@@ -341,8 +350,9 @@ void PageBuilder::heatmap_section() {
   }
   matrix_ = {{"descriptor", d.descriptor.id()}, {"names", names}, {"classes", classes}, {"rows", rows}};
   std::string subtitle = d.descriptor.id() + "; models grouped by class";
-  if (n < total) subtitle += "; every " + fixed(static_cast<double>(total) / n, 1) + "th of " + std::to_string(total) +
-                             " models shown";
+  if (n < total)
+    subtitle +=
+        "; every " + fixed(static_cast<double>(total) / n, 1) + "th of " + std::to_string(total) + " models shown";
   body_ << "<p class=\"note\">Distance between every two models under the " << (sweep_ ? "selected" : "first")
         << " descriptor; dark is close. The colour scale stops at the 98th percentile (" << fixed(color_max, 4)
         << "); grey cells are +∞ (size functions with a different number of cornerlines). Hover a cell for the "
@@ -386,7 +396,8 @@ void PageBuilder::diagrams_section() {
   lo -= pad, hi += pad;
   body_ << "<p class=\"note\">" << html_escape(d.descriptor.id())
         << ": cornerpoints (x, y) are circles sized by multiplicity, cornerlines x = a are red vertical lines, the "
-           "dashed line is the diagonal x = y (paper Fig. 8, 9). All diagrams share their axes.</p>\n<div class=\"grid\">\n";
+           "dashed line is the diagonal x = y (paper Fig. 8, 9). All diagrams share their axes.</p>\n<div "
+           "class=\"grid\">\n";
   for (std::size_t j = 0; j < picked.size(); ++j) {
     const std::size_t k = picked[j];
     const SizeFunction& sf = d.size_functions[k];
@@ -425,8 +436,9 @@ void PageBuilder::robustness_section() {
       std::size_t copies = 0, failed = 0;
       if (const ojson* ms = member(v, "models"))
         for (const auto& m : *ms) ++copies, failed += m.value("ok", false) ? 0 : 1;
-      body_ << "<tr><td>" << html_escape(text_of(v, "name")) << "</td><td>" << html_escape(steps_text(member(v, "degrade")))
-            << "</td><td>" << html_escape(steps_text(member(v, "preprocess"))) << "</td><td class=\"num\">" << copies
+      body_ << "<tr><td>" << html_escape(text_of(v, "name")) << "</td><td>"
+            << html_escape(steps_text(member(v, "degrade"))) << "</td><td>"
+            << html_escape(steps_text(member(v, "preprocess"))) << "</td><td class=\"num\">" << copies
             << "</td><td class=\"num\">" << failed << "</td></tr>\n";
     }
     body_ << "</tbody></table>\n";
@@ -457,7 +469,8 @@ void PageBuilder::failures_section() {
   }
   body_ << "<p class=\"note\">" << failures->size() << (failures->size() == 1 ? " model" : " models")
         << " failed; a failed model is left out of every descriptor that needs it.</p>\n"
-        << "<table><thead><tr><th>model</th><th>stage</th><th>instance (plugin)</th><th>reason</th></tr></thead><tbody>\n";
+        << "<table><thead><tr><th>model</th><th>stage</th><th>instance "
+           "(plugin)</th><th>reason</th></tr></thead><tbody>\n";
   for (const auto& f : *failures) {
     // "area (area) on f1": the instance, its plugin, and the mapping whose G^f it measured.
     std::string where = text_of(f, "instance");
@@ -477,7 +490,8 @@ void PageBuilder::run_section() {
     body_ << "<table class=\"small\"><thead><tr><th>stage</th><th>seconds</th></tr></thead><tbody>\n";
     for (const auto& [stage, v] : timings->items())
       if (stage != "total")
-        body_ << "<tr><td>" << html_escape(stage) << "</td>" << cell(v.is_number() ? v.get<double>() : NAN, 2) << "</tr>\n";
+        body_ << "<tr><td>" << html_escape(stage) << "</td>" << cell(v.is_number() ? v.get<double>() : NAN, 2)
+              << "</tr>\n";
     if (const ojson* t = member(*timings, "total"))
       body_ << "<tr class=\"total\"><td>total</td>" << cell(t->is_number() ? t->get<double>() : NAN, 2) << "</tr>\n";
     body_ << "</tbody></table>\n";
@@ -670,8 +684,7 @@ std::string PageBuilder::render() {
        << "<meta name=\"generator\" content=\"sfx " << html_escape(text_of(results_, "sfx_version", "")) << "\">\n"
        << "<title>" << html_escape(name.empty() ? std::string("sfx run") : name) << " · sfx report</title>\n"
        << "<style>" << kStyle << "</style>\n</head>\n<body>\n"
-       << body_.str()
-       << "<footer><p>Written by sfx from results.json; every number on this page is in that file. "
+       << body_.str() << "<footer><p>Written by sfx from results.json; every number on this page is in that file. "
        << "<span id=\"sfx-versions\"></span></p></footer>\n";
   ojson data = {{"charts", charts_}};
   if (!matrix_.is_null()) data["matrix"] = matrix_;

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include <sfx/error.hpp>
 #include <sfx/core/text.hpp>
+#include <sfx/error.hpp>
 
 namespace sfx {
 
@@ -53,8 +53,8 @@ const Metric& metric_named(const std::string& name) {
   for (const auto& m : retrieval_metrics())
     if (name == m.name) return m;
   const auto names = metric_names();
-  throw ConfigError("unknown measure '" + name + "'" + did_you_mean(name, names) + " (valid: " +
-                    join_alternatives(names, ", ") + ")");
+  throw ConfigError("unknown measure '" + name + "'" + did_you_mean(name, names) +
+                    " (valid: " + join_alternatives(names, ", ") + ")");
 }
 
 }  // namespace sfx

@@ -25,9 +25,7 @@ std::string number(double v) {
   return s.str();
 }
 
-double at(const RetrievalInput& in, std::size_t i, std::size_t j) {
-  return in.distances[i * in.n + j];
-}
+double at(const RetrievalInput& in, std::size_t i, std::size_t j) { return in.distances[i * in.n + j]; }
 
 bool is_query(const RetrievalInput& in, std::size_t i) {
   return in.labels[i] >= 0 && (in.is_query.empty() || in.is_query[i] != 0);
@@ -35,11 +33,11 @@ bool is_query(const RetrievalInput& in, std::size_t i) {
 
 void check_shape(const RetrievalInput& in) {
   if (in.labels.size() != in.n)
-    throw DataError("retrieval: " + std::to_string(in.labels.size()) + " labels for " +
-                    std::to_string(in.n) + " models; give one class index (or -1) per model");
+    throw DataError("retrieval: " + std::to_string(in.labels.size()) + " labels for " + std::to_string(in.n) +
+                    " models; give one class index (or -1) per model");
   if (!in.is_query.empty() && in.is_query.size() != in.n)
-    throw DataError("retrieval: " + std::to_string(in.is_query.size()) + " is_query flags for " +
-                    std::to_string(in.n) + " models; give one flag per model or none");
+    throw DataError("retrieval: " + std::to_string(in.is_query.size()) + " is_query flags for " + std::to_string(in.n) +
+                    " models; give one flag per model or none");
   if (in.n > 0 && in.distances == nullptr)
     throw DataError("retrieval: no distance matrix for " + std::to_string(in.n) +
                     " models; pass n x n row-major distances");
@@ -47,9 +45,9 @@ void check_shape(const RetrievalInput& in) {
     const int label = in.labels[i];
     // Labels index per_class, so they must be dense: a huge id would allocate a huge vector.
     if (label < -1 || (label >= 0 && static_cast<std::size_t>(label) >= in.n))
-      throw DataError("retrieval: model " + std::to_string(i) + " has class " +
-                      std::to_string(label) + "; classes are numbered 0.." +
-                      std::to_string(in.n == 0 ? 0 : in.n - 1) + ", or -1 for a distractor");
+      throw DataError("retrieval: model " + std::to_string(i) + " has class " + std::to_string(label) +
+                      "; classes are numbered 0.." + std::to_string(in.n == 0 ? 0 : in.n - 1) +
+                      ", or -1 for a distractor");
     if (label == -1 && !in.is_query.empty() && in.is_query[i] != 0)
       throw DataError("retrieval: model " + std::to_string(i) +
                       " is marked as a query but has no class (-1); a distractor has no relevant "
@@ -62,8 +60,7 @@ void check_row(const RetrievalInput& in, std::size_t i) {
     if (j == i) continue;
     const double d = at(in, i, j);
     if (std::isnan(d))
-      throw DataError(entry_name(i, j) +
-                      " is NaN; every pair of models needs a distance >= 0 or +inf (incomparable)");
+      throw DataError(entry_name(i, j) + " is NaN; every pair of models needs a distance >= 0 or +inf (incomparable)");
     if (d < 0)
       throw DataError(entry_name(i, j) + " is " + number(d) +
                       "; distances must be >= 0 (use +inf for incomparable models)");
@@ -83,8 +80,8 @@ void check_matrix(const RetrievalInput& in) {
       const double a = at(in, i, j), b = at(in, j, i);
       const bool same = std::isinf(a) || std::isinf(b) ? a == b : std::abs(a - b) <= tolerance;
       if (!same)
-        throw DataError(entry_name(i, j) + " is " + number(a) + " but entry (" + std::to_string(j) +
-                        ", " + std::to_string(i) + ") is " + number(b) +
+        throw DataError(entry_name(i, j) + " is " + number(a) + " but entry (" + std::to_string(j) + ", " +
+                        std::to_string(i) + ") is " + number(b) +
                         "; the matrix must be symmetric (compute one triangle and mirror it)");
     }
 }
@@ -93,8 +90,7 @@ std::vector<std::size_t> checked_ranks(const std::vector<std::size_t>& ranks) {
   if (ranks.empty()) return default_recall_ranks();
   for (std::size_t i = 0; i < ranks.size(); ++i)
     if (ranks[i] == 0)
-      throw ConfigError("retrieval: recall rank #" + std::to_string(i + 1) +
-                        " is 0; recall at N needs N >= 1");
+      throw ConfigError("retrieval: recall rank #" + std::to_string(i + 1) + " is 0; recall at N needs N >= 1");
   return ranks;
 }
 
@@ -106,9 +102,8 @@ std::vector<std::size_t> ranking_unchecked(const RetrievalInput& in, std::size_t
   const double* row = in.distances + q * in.n;
   // +inf compares greater than every finite value and equal to itself, so it sorts last and
   // ties among incomparable models fall back to the index like any other tie.
-  std::sort(order.begin(), order.end(), [row](std::size_t a, std::size_t b) {
-    return row[a] < row[b] || (row[a] == row[b] && a < b);
-  });
+  std::sort(order.begin(), order.end(),
+            [row](std::size_t a, std::size_t b) { return row[a] < row[b] || (row[a] == row[b] && a < b); });
   return order;
 }
 
@@ -151,8 +146,10 @@ double hits_within(const std::vector<Group>& groups, std::size_t depth) {
   double hits = 0;
   for (const Group& g : groups) {
     if (g.start >= depth) break;
-    if (g.start + g.size <= depth) hits += static_cast<double>(g.relevant);
-    else hits += static_cast<double>(g.relevant) * static_cast<double>(depth - g.start) / static_cast<double>(g.size);
+    if (g.start + g.size <= depth)
+      hits += static_cast<double>(g.relevant);
+    else
+      hits += static_cast<double>(g.relevant) * static_cast<double>(depth - g.start) / static_cast<double>(g.size);
   }
   return hits;
 }
@@ -208,8 +205,10 @@ QueryMetrics score_query(const RetrievalInput& in, std::size_t q, std::size_t re
         precision += (in_logs ? std::exp(log_p) : p) * static_cast<double>(k) / static_cast<double>(g.start + t);
         if (t == g.size - g.relevant + j) break;
         const double ratio = t_ / (t_ - j_ + 1) * (g_ - t_ - r_ + j_) / (g_ - t_);
-        if (in_logs) log_p += std::log(ratio);
-        else p *= ratio;
+        if (in_logs)
+          log_p += std::log(ratio);
+        else
+          p *= ratio;
       }
       m.precision.push_back(precision);
     }
@@ -277,18 +276,28 @@ RetrievalScores average(const std::vector<const QueryMetrics*>& qs, std::size_t 
 
   std::vector<double> scratch;
   scratch.reserve(qs.size());
-  s.nn = mean_of(qs, [](const QueryMetrics& q) { return q.nn; }, scratch);
-  s.first_tier = mean_of(qs, [](const QueryMetrics& q) { return q.first_tier; }, scratch);
-  s.second_tier = mean_of(qs, [](const QueryMetrics& q) { return q.second_tier; }, scratch);
-  s.e_measure = mean_of(qs, [](const QueryMetrics& q) { return q.e_measure; }, scratch);
-  s.dcg = mean_of(qs, [](const QueryMetrics& q) { return q.dcg; }, scratch);
-  s.pr_area = mean_of(qs, [](const QueryMetrics& q) { return q.pr_area; }, scratch);
-  s.average_rank = mean_of(qs, [](const QueryMetrics& q) { return q.average_rank; }, scratch);
-  s.last_place = mean_of(qs, [](const QueryMetrics& q) { return q.last_place; }, scratch);
+  s.nn = mean_of(
+      qs, [](const QueryMetrics& q) { return q.nn; }, scratch);
+  s.first_tier = mean_of(
+      qs, [](const QueryMetrics& q) { return q.first_tier; }, scratch);
+  s.second_tier = mean_of(
+      qs, [](const QueryMetrics& q) { return q.second_tier; }, scratch);
+  s.e_measure = mean_of(
+      qs, [](const QueryMetrics& q) { return q.e_measure; }, scratch);
+  s.dcg = mean_of(
+      qs, [](const QueryMetrics& q) { return q.dcg; }, scratch);
+  s.pr_area = mean_of(
+      qs, [](const QueryMetrics& q) { return q.pr_area; }, scratch);
+  s.average_rank = mean_of(
+      qs, [](const QueryMetrics& q) { return q.average_rank; }, scratch);
+  s.last_place = mean_of(
+      qs, [](const QueryMetrics& q) { return q.last_place; }, scratch);
   for (std::size_t j = 0; j < 11; ++j)
-    s.precision_11[j] = mean_of(qs, [j](const QueryMetrics& q) { return q.precision_11[j]; }, scratch);
+    s.precision_11[j] = mean_of(
+        qs, [j](const QueryMetrics& q) { return q.precision_11[j]; }, scratch);
   for (std::size_t i = 0; i < recall_ranks.size(); ++i)
-    s.recall_at[i] = mean_of(qs, [i](const QueryMetrics& q) { return q.recall_at[i]; }, scratch);
+    s.recall_at[i] = mean_of(
+        qs, [i](const QueryMetrics& q) { return q.recall_at[i]; }, scratch);
 
   std::vector<Level> levels;
   for (const QueryMetrics* q : qs)
@@ -296,18 +305,19 @@ RetrievalScores average(const std::vector<const QueryMetrics*>& qs, std::size_t 
       const std::size_t g = std::gcd(k, q->relevant);
       levels.push_back({k / g, q->relevant / g});
     }
-  std::sort(levels.begin(), levels.end(),
-            [](const Level& a, const Level& b) { return a.num * b.den < b.num * a.den; });
-  levels.erase(
-      std::unique(levels.begin(), levels.end(),
-                  [](const Level& a, const Level& b) { return a.num == b.num && a.den == b.den; }),
-      levels.end());
+  std::sort(levels.begin(), levels.end(), [](const Level& a, const Level& b) { return a.num * b.den < b.num * a.den; });
+  levels.erase(std::unique(levels.begin(), levels.end(),
+                           [](const Level& a, const Level& b) { return a.num == b.num && a.den == b.den; }),
+               levels.end());
   s.pr_curve.reserve(levels.size());
   for (const Level& level : levels) {
-    const double mean = mean_of(qs, [&](const QueryMetrics& q) {
-      const std::size_t k = (level.num * q.relevant + level.den - 1) / level.den;  // ceil
-      return q.precision[k - 1];
-    }, scratch);
+    const double mean = mean_of(
+        qs,
+        [&](const QueryMetrics& q) {
+          const std::size_t k = (level.num * q.relevant + level.den - 1) / level.den;  // ceil
+          return q.precision[k - 1];
+        },
+        scratch);
     s.pr_curve.emplace_back(static_cast<double>(level.num) / static_cast<double>(level.den), mean);
   }
   return s;
@@ -324,8 +334,8 @@ std::vector<std::size_t> default_recall_ranks() {
 std::vector<std::size_t> ranking(const RetrievalInput& input, std::size_t query) {
   check_shape(input);
   if (query >= input.n)
-    throw DataError("retrieval: query " + std::to_string(query) +
-                    " is out of range; the collection has " + std::to_string(input.n) + " models");
+    throw DataError("retrieval: query " + std::to_string(query) + " is out of range; the collection has " +
+                    std::to_string(input.n) + " models");
   check_row(input, query);
   return ranking_unchecked(input, query);
 }
@@ -335,12 +345,11 @@ QueryMetrics evaluate_query(const RetrievalInput& input, std::size_t query,
   check_shape(input);
   const auto ranks = checked_ranks(recall_ranks);
   if (query >= input.n)
-    throw DataError("retrieval: query " + std::to_string(query) +
-                    " is out of range; the collection has " + std::to_string(input.n) + " models");
+    throw DataError("retrieval: query " + std::to_string(query) + " is out of range; the collection has " +
+                    std::to_string(input.n) + " models");
   const int label = input.labels[query];
   if (label < 0)
-    throw DataError("retrieval: model " + std::to_string(query) +
-                    " is a distractor (class -1) and cannot be a query");
+    throw DataError("retrieval: model " + std::to_string(query) + " is a distractor (class -1) and cannot be a query");
   check_row(input, query);
   const std::size_t size = class_sizes(input, class_count(input))[static_cast<std::size_t>(label)];
   if (size < 2)
@@ -349,8 +358,7 @@ QueryMetrics evaluate_query(const RetrievalInput& input, std::size_t query,
   return score_query(input, query, size - 1, ranks);
 }
 
-RetrievalMetrics evaluate_retrieval(const RetrievalInput& input,
-                                    const std::vector<std::size_t>& recall_ranks) {
+RetrievalMetrics evaluate_retrieval(const RetrievalInput& input, const std::vector<std::size_t>& recall_ranks) {
   check_shape(input);
   const auto ranks = checked_ranks(recall_ranks);
   check_matrix(input);
@@ -371,8 +379,7 @@ RetrievalMetrics evaluate_retrieval(const RetrievalInput& input,
   const std::size_t skipped = std::accumulate(skipped_in.begin(), skipped_in.end(), std::size_t{0});
   if (scored.empty())
     throw DataError("retrieval: none of the " + std::to_string(input.n) +
-                    " models is a query with another member of its class (" +
-                    std::to_string(skipped) +
+                    " models is a query with another member of its class (" + std::to_string(skipped) +
                     " single-member queries skipped); label at least two models alike");
 
   std::vector<const QueryMetrics*> all;
@@ -384,12 +391,11 @@ RetrievalMetrics evaluate_retrieval(const RetrievalInput& input,
   RetrievalMetrics metrics;
   static_cast<RetrievalScores&>(metrics) = average(all, skipped, ranks);
   metrics.per_class.reserve(classes);
-  for (std::size_t c = 0; c < classes; ++c)
-    metrics.per_class.push_back(average(by_class[c], skipped_in[c], ranks));
+  for (std::size_t c = 0; c < classes; ++c) metrics.per_class.push_back(average(by_class[c], skipped_in[c], ranks));
   metrics.per_query.reserve(scored.size());
   for (const QueryMetrics& q : scored)
-    metrics.per_query.push_back({q.query, q.nn, q.first_tier, q.second_tier, q.e_measure, q.dcg, q.pr_area,
-                                 q.average_rank, q.last_place});
+    metrics.per_query.push_back(
+        {q.query, q.nn, q.first_tier, q.second_tier, q.e_measure, q.dcg, q.pr_area, q.average_rank, q.last_place});
   return metrics;
 }
 

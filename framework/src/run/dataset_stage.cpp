@@ -7,8 +7,8 @@
 #include <boost/filesystem.hpp>
 
 #include <sfx/core/files.hpp>
-#include <sfx/synth/synth.hpp>
 #include <sfx/core/text.hpp>
+#include <sfx/synth/synth.hpp>
 #include <sfx/version.hpp>
 
 #include "stages.hpp"

@@ -9,23 +9,23 @@
 #include <cstring>
 #include <mutex>
 
-#include <boost/filesystem.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <boost/filesystem.hpp>
 
 #include <sfx/cache/cache.hpp>
-#include <sfx/preprocess/degrade.hpp>
-#include <sfx/persistence/diagram_io.hpp>
 #include <sfx/cache/graph_codec.hpp>
 #include <sfx/geometry/mesh_context.hpp>
 #include <sfx/mesh/mesh_io.hpp>
+#include <sfx/persistence/diagram_io.hpp>
 #include <sfx/persistence/persistence.hpp>
+#include <sfx/preprocess/degrade.hpp>
 #include <sfx/preprocess/preprocess.hpp>
 
+#include "experiment/steps.hpp"
 #include "progress.hpp"
 #include "stages.hpp"
-#include "experiment/steps.hpp"
 
 namespace sfx::detail {
 
@@ -93,8 +93,8 @@ void check_values(const std::vector<double>& v, std::size_t expected, const std:
   for (std::size_t i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i]))
       throw PluginError(what + " returned a non-finite value (" + std::to_string(v[i]) + ") at " +
-                        (unit == "vertices" ? std::string("vertex") : unit.substr(0, unit.size() - 1)) +
-                        " " + std::to_string(i));
+                        (unit == "vertices" ? std::string("vertex") : unit.substr(0, unit.size() - 1)) + " " +
+                        std::to_string(i));
 }
 
 // Calls a plugin; whatever it throws becomes a PluginError that names the plugin, so every
@@ -149,8 +149,8 @@ ModelFailure skeleton_failure(const std::string& item, const PluginInstance& map
   return f;
 }
 
-ModelFailure measuring_failure(const std::string& item, const PluginInstance& measuring,
-                               const PluginInstance& mapping, const std::string& message) {
+ModelFailure measuring_failure(const std::string& item, const PluginInstance& measuring, const PluginInstance& mapping,
+                               const std::string& message) {
   ModelFailure f;
   f.model = item;
   f.stage = "measuring";
@@ -164,10 +164,10 @@ ModelFailure measuring_failure(const std::string& item, const PluginInstance& me
 
 // The cache keys of one item.
 struct ItemKeys {
-  std::string model;                     // content hash, with what was done to the model
-  std::vector<std::string> pairs;        // size function per pair ("" = not needed)
-  std::vector<std::string> graphs;       // G^f per mapping ("" = not needed)
-  std::vector<std::string> shapes;       // feature vector per shape descriptor ("" = not needed)
+  std::string model;                // content hash, with what was done to the model
+  std::vector<std::string> pairs;   // size function per pair ("" = not needed)
+  std::vector<std::string> graphs;  // G^f per mapping ("" = not needed)
+  std::vector<std::string> shapes;  // feature vector per shape descriptor ("" = not needed)
 };
 
 // Cache entries made while computing one item, stored together once it is done.
@@ -258,8 +258,8 @@ class DescriptorStage {
     const VariantConfig* variant = variant_of(i);
     if (!plan_.preprocess_key.empty()) keys.model = cache_key({"preprocessed/1", keys.model, plan_.preprocess_key});
     if (variant)
-      keys.model = cache_key(
-          {"variant/1", keys.model, canonical_steps(variant->degrade), canonical_steps(variant->preprocess)});
+      keys.model =
+          cache_key({"variant/1", keys.model, canonical_steps(variant->degrade), canonical_steps(variant->preprocess)});
     keys.pairs.assign(plan_.pairs.size(), "");
     keys.graphs.assign(ex_.mappings.size(), "");
     for (std::size_t p = 0; p < plan_.pairs.size(); ++p) {
@@ -312,8 +312,7 @@ class DescriptorStage {
     // mesh's face count is cached with them (an older cache without it reloads).
     const auto faces = cache_->get("mesh-faces", keys.model);
     std::size_t count = 0;
-    if (!faces || std::from_chars(faces->data(), faces->data() + faces->size(), count).ec != std::errc())
-      return false;
+    if (!faces || std::from_chars(faces->data(), faces->data() + faces->size(), count).ec != std::errc()) return false;
     try {
       check_face_limit(ds_.models[plan_.items[i].model].path, count, ex_.dataset.max_faces);
     } catch (const MeshError& e) {
@@ -471,7 +470,8 @@ class DescriptorStage {
                      const ItemKeys& keys, NewEntries& entries) {
     const auto& si = ex_.shapes[k];
     try {
-      std::vector<double> v = call_plugin("descriptor", si.plugin, [&] { return plan_.shapes[k]->evaluate(mesh, context); });
+      std::vector<double> v =
+          call_plugin("descriptor", si.plugin, [&] { return plan_.shapes[k]->evaluate(mesh, context); });
       if (v.empty()) throw PluginError("descriptor plugin '" + si.plugin + "' returned an empty feature vector");
       check_values(v, v.size(), "descriptor plugin '" + si.plugin + "'", "entries");
       if (cache_) entries.features.emplace_back(keys.shapes[k], encode_values(v));

@@ -20,8 +20,8 @@ RetrievalMetrics evaluate_subset(const DistanceMatrix& full, const std::vector<i
   std::vector<int> labels(n);
   for (std::size_t a = 0; a < n; ++a) {
     const int label = labels_full[subset[a]];
-    labels[a] = label < 0 ? label
-                          : static_cast<int>(std::lower_bound(present.begin(), present.end(), label) - present.begin());
+    labels[a] =
+        label < 0 ? label : static_cast<int>(std::lower_bound(present.begin(), present.end(), label) - present.begin());
     for (std::size_t b = 0; b < n; ++b) d[a * n + b] = full(subset[a], subset[b]);
   }
   RetrievalInput in;
@@ -47,7 +47,8 @@ std::vector<int> labels_of(const DescriptorResult& res, const Dataset& ds) {
 std::vector<std::size_t> positions_in(const DescriptorResult& res, const std::vector<std::size_t>& models) {
   std::vector<std::size_t> pos;
   for (std::size_t m : models)
-    pos.push_back(static_cast<std::size_t>(std::lower_bound(res.models.begin(), res.models.end(), m) - res.models.begin()));
+    pos.push_back(
+        static_cast<std::size_t>(std::lower_bound(res.models.begin(), res.models.end(), m) - res.models.begin()));
   return pos;
 }
 

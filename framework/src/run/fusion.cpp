@@ -13,8 +13,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include <sfx/retrieval/metrics.hpp>
 #include <sfx/core/text.hpp>
+#include <sfx/retrieval/metrics.hpp>
 
 #include "stages.hpp"
 
@@ -164,7 +164,8 @@ std::vector<double> training_values(const Experiment& ex, const Fuser& fuser, co
                                     const std::vector<std::size_t>& train, const Metric& criterion) {
   const RetrievalMetrics m = evaluate_subset(fuser.mix(w), fuser.labels, train, ex.evaluation);
   std::vector<double> out;
-  for (const auto& q : m.per_query) out.push_back(criterion.lower_is_better ? -(q.*criterion.query) : q.*criterion.query);
+  for (const auto& q : m.per_query)
+    out.push_back(criterion.lower_is_better ? -(q.*criterion.query) : q.*criterion.query);
   return out;
 }
 
@@ -222,8 +223,9 @@ Choice learn_weights(const Experiment& ex, const Fuser& fuser, const std::vector
 }
 
 // Fuses and scores one fusion; false when it has fewer than two members (warned).
-bool fuse(const Experiment& ex, const Dataset& ds, const FusionConfig& f, const std::vector<DescriptorResult>& descriptors,
-          const SweepResult& sweep, int threads, const RunLog& log, FusionResult& out, DescriptorResult& res) {
+bool fuse(const Experiment& ex, const Dataset& ds, const FusionConfig& f,
+          const std::vector<DescriptorResult>& descriptors, const SweepResult& sweep, int threads, const RunLog& log,
+          FusionResult& out, DescriptorResult& res) {
   const std::vector<std::size_t> members = fusion_members(f, descriptors, sweep);
   if (members.size() < 2) {
     log.warn("sfx: warning: fusion '" + f.name + "' has " + std::to_string(members.size()) +
@@ -249,9 +251,15 @@ bool fuse(const Experiment& ex, const Dataset& ds, const FusionConfig& f, const 
       for (std::size_t a = 0; a < c; ++a)
         for (std::size_t b = 0; b < c; ++b) d[a * c + b] = part.matrix(pos[a], pos[b]);
       switch (f.normalize) {
-        case FusionConfig::Normalize::rank: fuser.normalized[j] = rank_normalized(d, c); break;
-        case FusionConfig::Normalize::zscore: fuser.normalized[j] = zscore_normalized(d, c); break;
-        case FusionConfig::Normalize::mean: fuser.normalized[j] = mean_normalized(d, c, scale_rows); break;
+        case FusionConfig::Normalize::rank:
+          fuser.normalized[j] = rank_normalized(d, c);
+          break;
+        case FusionConfig::Normalize::zscore:
+          fuser.normalized[j] = zscore_normalized(d, c);
+          break;
+        case FusionConfig::Normalize::mean:
+          fuser.normalized[j] = mean_normalized(d, c, scale_rows);
+          break;
       }
     });
   });

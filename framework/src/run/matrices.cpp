@@ -177,7 +177,8 @@ EvaluatedDescriptors evaluate_descriptors(const Experiment& ex, const Dataset& d
   const std::size_t n = ds.models.size();
   const auto loaded_end = items.loaded.begin() + static_cast<std::ptrdiff_t>(n);
   if (n > 0 && std::none_of(items.loaded.begin(), loaded_end, [](char ok) { return ok != 0; }))
-    throw DataError("every one of the " + std::to_string(n) + " models failed to load (each is listed above); "
+    throw DataError("every one of the " + std::to_string(n) +
+                    " models failed to load (each is listed above); "
                     "nothing is left to compare: fix the meshes, or the dataset and preprocess settings");
   const auto loaded_models =
       static_cast<std::size_t>(std::count_if(items.loaded.begin(), loaded_end, [](char ok) { return ok != 0; }));
@@ -197,7 +198,8 @@ EvaluatedDescriptors evaluate_descriptors(const Experiment& ex, const Dataset& d
       // One descriptor whose plugin failed on (nearly) every model costs that descriptor only.
       res.evaluated = false;
       const std::string reason = "only " + std::to_string(res.models.size()) + " of the " + std::to_string(n) +
-                                 " models have its " + (res.descriptor.is_size_function() ? "size function" : "feature vector") +
+                                 " models have its " +
+                                 (res.descriptor.is_size_function() ? "size function" : "feature vector") +
                                  " (its failures are listed above), too few to "
                                  "score any query";
       out.skipped.push_back({res.descriptor.id(), res.models.size(), reason, e.what()});

@@ -11,14 +11,14 @@
 #include <set>
 #include <sstream>
 
-#include <boost/filesystem.hpp>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <boost/filesystem.hpp>
 
-#include <sfx/persistence/diagram_io.hpp>
-#include <sfx/retrieval/metrics.hpp>
 #include <sfx/core/registry.hpp>
+#include <sfx/persistence/diagram_io.hpp>
 #include <sfx/report/report.hpp>
+#include <sfx/retrieval/metrics.hpp>
 
 namespace sfx::detail {
 
@@ -294,7 +294,8 @@ void write_robustness_tables(const RunResult& r, const fs::path& out, Written& w
       rob << std::string(3 + 2 * headline_metrics().size(), ',');  // no copy scored: empty, not zeros
     } else {
       rob << "," << fmt(e.identified) << "," << fmt(e.closer_than_class) << "," << fmt(e.mean_original_rank);
-      for (const Metric* m : headline_metrics()) rob << "," << fmt(m->value(e.clean)) << "," << fmt(m->value(e.degraded));
+      for (const Metric* m : headline_metrics())
+        rob << "," << fmt(m->value(e.clean)) << "," << fmt(m->value(e.degraded));
     }
     rob << "\n";
     for (const auto& m : e.models)

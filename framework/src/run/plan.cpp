@@ -11,8 +11,8 @@
 #include <sfx/cache/cache.hpp>
 #include <sfx/core/registry.hpp>
 
-#include "stages.hpp"
 #include "experiment/steps.hpp"
+#include "stages.hpp"
 
 namespace sfx::detail {
 
@@ -32,7 +32,8 @@ std::string framework_code_hash() {
 }
 
 std::string library_code_hash(const RegisteredPlugin& plugin) {
-  if (plugin.library_path.empty() || plugin.library_path[0] == '<') return "static";  // linked in: the framework's hash covers it
+  if (plugin.library_path.empty() || plugin.library_path[0] == '<')
+    return "static";  // linked in: the framework's hash covers it
   try {
     return file_content_hash(plugin.library_path);
   } catch (const std::exception&) {
@@ -60,7 +61,8 @@ auto located(const PluginInstance& inst, Make make) {
 }
 
 void make_plugin_objects(const Experiment& ex, RunPlan& plan) {
-  for (const auto& m : ex.mappings) plan.mappings.push_back(located(m, [&] { return make_mapping(*m.resolved, m.params); }));
+  for (const auto& m : ex.mappings)
+    plan.mappings.push_back(located(m, [&] { return make_mapping(*m.resolved, m.params); }));
   for (const auto& m : ex.measurings)
     plan.measurings.push_back(located(m, [&] { return make_measuring(*m.resolved, m.params); }));
   for (const auto& m : ex.distances)
@@ -121,7 +123,7 @@ void make_items(const Experiment& ex, const Dataset& ds, RunPlan& plan) {
     if (!ex.descriptors[d].is_size_function()) {
       continue;  // variants are retrieved by size functions
     } else if (rob.descriptors.empty() ||
-        std::count(rob.descriptors.begin(), rob.descriptors.end(), ex.descriptors[d].id())) {
+               std::count(rob.descriptors.begin(), rob.descriptors.end(), ex.descriptors[d].id())) {
       plan.variant_pair[plan.pair_of_descriptor[d]] = 1;
       plan.robustness_descriptor[d] = 1;
     }

@@ -7,8 +7,13 @@
 namespace sfx::detail {
 
 Progress::Progress(std::string stage, std::size_t total, bool enabled, std::function<void(const std::string&)> log)
-    : stage_(std::move(stage)), total_(total), enabled_(enabled && total > 0), tty_(::isatty(2) == 1),
-      log_(std::move(log)), start_(std::chrono::steady_clock::now()), last_print_(start_) {}
+    : stage_(std::move(stage)),
+      total_(total),
+      enabled_(enabled && total > 0),
+      tty_(::isatty(2) == 1),
+      log_(std::move(log)),
+      start_(std::chrono::steady_clock::now()),
+      last_print_(start_) {}
 
 Progress::~Progress() { finish(); }
 

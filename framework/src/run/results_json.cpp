@@ -3,9 +3,9 @@
 
 #include <boost/filesystem.hpp>
 
+#include <sfx/core/registry.hpp>
 #include <sfx/persistence/diagram_io.hpp>
 #include <sfx/retrieval/metrics.hpp>
-#include <sfx/core/registry.hpp>
 #include <sfx/version.hpp>
 
 #include "outputs.hpp"
@@ -104,9 +104,10 @@ ojson dataset_json(const Experiment& ex, const RunResult& r,
     if (i < r.preprocess.size() && !r.preprocess[i].steps.empty()) mj["preprocess"] = report_json(r.preprocess[i]);
     models.push_back(mj);
   }
-  return {{"root", ds.root}, {"classes", ds.class_names}, {"models", models},
-                  {"identical_models", r.identical_models}};  // groups of byte-identical files
-
+  return {{"root", ds.root},
+          {"classes", ds.class_names},
+          {"models", models},
+          {"identical_models", r.identical_models}};  // groups of byte-identical files
 }
 
 // Failures and the descriptors they left out.
@@ -124,7 +125,6 @@ void failures_json(const RunResult& r, ojson& j) {
   for (const auto& d : r.skipped)
     skipped.push_back({{"descriptor", d.descriptor}, {"models", d.models}, {"reason", d.reason}});
   j["skipped_descriptors"] = skipped;
-
 }
 
 ojson descriptors_json(const RunResult& r) {
@@ -158,7 +158,6 @@ ojson descriptors_json(const RunResult& r) {
                            {"metrics", metrics_json(d.metrics, ds)}});
   }
   return descriptors;
-
 }
 
 ojson sweep_json(const Experiment& ex, const RunResult& r) {
@@ -259,7 +258,8 @@ ojson robustness_json(const Experiment& ex, const RunResult& r) {
 }
 }  // namespace
 
-ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<std::vector<nlohmann::json>>& graph_info) {
+ojson results_json(const Experiment& ex, const RunResult& r,
+                   const std::vector<std::vector<nlohmann::json>>& graph_info) {
   ojson j;
   j["sfx_version"] = SFX_VERSION_STRING;
   j["schema"] = "sfx-results/1";
@@ -283,6 +283,5 @@ ojson results_json(const Experiment& ex, const RunResult& r, const std::vector<s
   j["timings"] = timings;  // the only part that differs between identical runs
   return j;
 }
-
 
 }  // namespace sfx::detail

@@ -20,8 +20,10 @@ void nearest_of_original(const DescriptorResult& res, const std::vector<int>& la
   for (std::size_t j = 0; j < res.models.size(); ++j) {
     if (j == q) continue;
     const double dq = res.matrix(q, j);
-    if (labels[j] == labels[q]) rm.nearest_same = std::min(rm.nearest_same, dq);
-    else rm.nearest_other = std::min(rm.nearest_other, dq);
+    if (labels[j] == labels[q])
+      rm.nearest_same = std::min(rm.nearest_same, dq);
+    else
+      rm.nearest_other = std::min(rm.nearest_other, dq);
   }
 }
 

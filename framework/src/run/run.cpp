@@ -6,8 +6,8 @@
 #include <chrono>
 #include <iostream>
 
-#include <boost/filesystem.hpp>
 #include <tbb/info.h>
+#include <boost/filesystem.hpp>
 
 #include <sfx/cache/cache.hpp>
 
@@ -28,7 +28,8 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 // -j 70000: more than the cores is taken as all of them.
 RunOptions checked_options(const RunOptions& requested) {
   if (requested.threads < 0)
-    throw ConfigError("run: threads = " + std::to_string(requested.threads) + ", expected 0 (all cores) or a positive count");
+    throw ConfigError("run: threads = " + std::to_string(requested.threads) +
+                      ", expected 0 (all cores) or a positive count");
   RunOptions options = requested;
   options.threads = std::min(options.threads, tbb::info::default_concurrency());
   return options;
@@ -40,7 +41,8 @@ void prepare_output_folder(const std::string& dir, const detail::RunLog& log) {
     throw ConfigError(dir + ": the output folder is an existing file; choose another output.dir (or --out)");
   fs::create_directories(dir, ec);
   if (ec)
-    throw Error(dir + ": cannot create the output folder (" + ec.message() + "); choose a writable output.dir (or --out)");
+    throw Error(dir + ": cannot create the output folder (" + ec.message() +
+                "); choose a writable output.dir (or --out)");
   if (const std::size_t stale = remove_stale_temporaries(dir))
     log.info("sfx: removed " + std::to_string(stale) + " unfinished output file(s) of an interrupted run");
 }
@@ -69,8 +71,8 @@ void take_counts(const detail::ItemResults& items, RunResult& r) {
 void log_counts(const RunResult& r, const detail::RunLog& log) {
   log.info("sfx: size functions: " + std::to_string(r.cached) + " cached, " + std::to_string(r.computed) +
            " computed; skeletal graphs: " + std::to_string(r.graphs_cached) + " cached, " +
-           std::to_string(r.graphs_built) + " built; mapping fields: " + std::to_string(r.fields_cached) +
-           " cached, " + std::to_string(r.fields_computed) + " computed");
+           std::to_string(r.graphs_built) + " built; mapping fields: " + std::to_string(r.fields_cached) + " cached, " +
+           std::to_string(r.fields_computed) + " computed");
 }
 
 }  // namespace
@@ -91,7 +93,8 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
   const detail::RunPlan plan = detail::make_plan(ex, ds);
   prepare_output_folder(r.out_dir, log);
   std::unique_ptr<DescriptorCache> cache;
-  if (options.use_cache) cache = std::make_unique<DescriptorCache>((fs::path(r.out_dir) / "cache.sqlite").string(), log.sink);
+  if (options.use_cache)
+    cache = std::make_unique<DescriptorCache>((fs::path(r.out_dir) / "cache.sqlite").string(), log.sink);
 
   t = Clock::now();
   detail::ItemResults items = detail::compute_descriptors(ex, ds, plan, cache.get(), options, log);
@@ -108,7 +111,8 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
   log_counts(r, log);
 
   t = Clock::now();
-  detail::EvaluatedDescriptors evaluated = detail::evaluate_descriptors(ex, ds, plan, items, cache.get(), options.threads, log);
+  detail::EvaluatedDescriptors evaluated =
+      detail::evaluate_descriptors(ex, ds, plan, items, cache.get(), options.threads, log);
   r.descriptors = std::move(evaluated.descriptors);
   r.skipped = std::move(evaluated.skipped);
   r.stage_seconds["distances"] = seconds_since(t) - evaluated.evaluation_seconds;
@@ -136,7 +140,8 @@ RunResult run_experiment(const Experiment& ex, const PluginRegistry& registry, c
   r.exit_code = r.failures.empty() && r.skipped.empty() ? 0 : 3;
   r.stage_seconds["total"] = seconds_since(t_start);
   if (const std::size_t removed = detail::write_outputs(ex, r, items.graph_info, options.threads))
-    log.info("sfx: removed " + std::to_string(removed) + " output file(s) of an earlier run that this run does not produce");
+    log.info("sfx: removed " + std::to_string(removed) +
+             " output file(s) of an earlier run that this run does not produce");
   r.stage_seconds["outputs"] = seconds_since(t);
   log.info("sfx: results in " + r.out_dir);
   return r;

@@ -21,11 +21,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include <sfx/run/pipeline.hpp>
 #include <sfx/plugin.hpp>
+#include <sfx/run/pipeline.hpp>
 
-#include "experiment/sampling.hpp"
 #include <sfx/graph/skeleton.hpp>
+#include "experiment/sampling.hpp"
 
 namespace sfx {
 class DescriptorCache;
@@ -75,7 +75,7 @@ struct RunPlan {
   // The distinct (mapping, measuring) pairs behind the descriptors: size functions do not depend
   // on the distance.
   std::vector<Pair> pairs;
-  std::vector<std::size_t> pair_of_descriptor;  // per experiment descriptor (npos: not a size function)
+  std::vector<std::size_t> pair_of_descriptor;   // per experiment descriptor (npos: not a size function)
   std::vector<std::size_t> shape_of_descriptor;  // per experiment descriptor: index into ex.shapes, or npos
   // Cache keys of the instances, with the code they run (plugin library and libsfx hashes).
   std::vector<std::string> mapping_keys, measuring_keys, shape_keys, distance_keys;
@@ -99,32 +99,31 @@ RunPlan make_plan(const Experiment& ex, const Dataset& ds);
 // ---- per-model descriptors (descriptors.cpp)
 
 struct ItemResults {
-  std::vector<std::vector<std::optional<SizeFunction>>> size_functions;  // [item][pair]
+  std::vector<std::vector<std::optional<SizeFunction>>> size_functions;   // [item][pair]
   std::vector<std::vector<std::optional<std::vector<double>>>> features;  // [item][shape descriptor]
-  std::vector<std::vector<nlohmann::json>> graph_info;                   // [item][mapping]: G^f summary
-  std::vector<PreprocessReport> reports;                                 // [item]
-  std::vector<char> loaded;                                              // [item]
-  std::vector<std::string> content_hash;                                 // [item]: of the file
+  std::vector<std::vector<nlohmann::json>> graph_info;                    // [item][mapping]: G^f summary
+  std::vector<PreprocessReport> reports;                                  // [item]
+  std::vector<char> loaded;                                               // [item]
+  std::vector<std::string> content_hash;                                  // [item]: of the file
   // The cache keys of what was computed from each item, which the matrices' keys are made of.
-  std::vector<std::vector<std::string>> pair_keys;                       // [item][pair]
-  std::vector<std::vector<std::string>> shape_keys;                      // [item][shape descriptor]
-  std::vector<ModelFailure> failures;  // sorted by (model, stage, what)
-  std::size_t cached = 0, computed = 0, graphs_cached = 0, graphs_built = 0, fields_cached = 0,
-              fields_computed = 0;
+  std::vector<std::vector<std::string>> pair_keys;   // [item][pair]
+  std::vector<std::vector<std::string>> shape_keys;  // [item][shape descriptor]
+  std::vector<ModelFailure> failures;                // sorted by (model, stage, what)
+  std::size_t cached = 0, computed = 0, graphs_cached = 0, graphs_built = 0, fields_cached = 0, fields_computed = 0;
 };
 
 // Load (and repair, or damage and repair), f per mapping, G^f once per mapping, φ and the size
 // function per pair, for every item; taken from `cache` where it has them (may be null). A
 // failure costs its item (or its pair) and is recorded; with options.strict the first one stops.
-ItemResults compute_descriptors(const Experiment& ex, const Dataset& ds, const RunPlan& plan,
-                                DescriptorCache* cache, const RunOptions& options, const RunLog& log);
+ItemResults compute_descriptors(const Experiment& ex, const Dataset& ds, const RunPlan& plan, DescriptorCache* cache,
+                                const RunOptions& options, const RunLog& log);
 
 // ---- distance matrices and evaluation (matrices.cpp)
 
 struct EvaluatedDescriptors {
   std::vector<DescriptorResult> descriptors;  // every experiment descriptor, in order
   std::vector<SkippedDescriptor> skipped;
-  double evaluation_seconds = 0;              // of the time, spent scoring (the rest: distances)
+  double evaluation_seconds = 0;  // of the time, spent scoring (the rest: distances)
 };
 
 // Matrices come from `cache` (may be null) when it holds them for exactly these models' size
@@ -166,8 +165,7 @@ const DescriptorResult& descriptor_result(const std::vector<DescriptorResult>& d
 
 // ---- robustness (robustness.cpp)
 
-RobustnessResult run_robustness(const Experiment& ex, const Dataset& ds, const RunPlan& plan,
-                                const ItemResults& items, const std::vector<DescriptorResult>& descriptors,
-                                int threads);
+RobustnessResult run_robustness(const Experiment& ex, const Dataset& ds, const RunPlan& plan, const ItemResults& items,
+                                const std::vector<DescriptorResult>& descriptors, int threads);
 
 }  // namespace sfx::detail

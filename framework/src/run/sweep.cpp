@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <iterator>
 
-#include "stages.hpp"
 #include <sfx/retrieval/metrics.hpp>
+#include "stages.hpp"
 
 namespace sfx::detail {
 
@@ -23,12 +23,14 @@ std::vector<std::size_t> sweep_descriptors(const Experiment& ex, const std::vect
   const SweepConfig& sw = ex.sweep;
   for (std::size_t d = 0; d < ex.descriptors.size(); ++d) {
     const auto& de = ex.descriptors[d];
-    const bool in_sweep = de.is_size_function() ? listed(sw.distances, de.distance) && listed(sw.mappings, de.mapping) &&
-                                                      listed(sw.measurings, de.measuring)
-                                                : !de.shape.empty() && listed(sw.shapes, de.shape);
+    const bool in_sweep = de.is_size_function()
+                              ? listed(sw.distances, de.distance) && listed(sw.mappings, de.mapping) &&
+                                    listed(sw.measurings, de.measuring)
+                              : !de.shape.empty() && listed(sw.shapes, de.shape);
     if (in_sweep && descriptors[d].evaluated) out.push_back(d);
   }
-  if (out.empty()) throw DataError("sweep: every descriptor of the sweep was left out (see above); nothing is left to rank");
+  if (out.empty())
+    throw DataError("sweep: every descriptor of the sweep was left out (see above); nothing is left to rank");
   return out;
 }
 

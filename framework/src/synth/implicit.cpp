@@ -23,9 +23,7 @@ void extend(Vec3& lo, Vec3& hi, const Vec3& c, double r) {
 }
 
 // Ramanujan's approximation of an ellipse's perimeter.
-double ellipse_perimeter(double a, double b) {
-  return kPi * (3 * (a + b) - std::sqrt((3 * a + b) * (a + 3 * b)));
-}
+double ellipse_perimeter(double a, double b) { return kPi * (3 * (a + b) - std::sqrt((3 * a + b) * (a + 3 * b))); }
 
 }  // namespace
 
@@ -213,8 +211,7 @@ Primitive rounded_box(const Frame& frame, const Vec3& half_extents, double round
   return p;
 }
 
-Primitive rounded_cylinder(const Frame& frame, double radius, double half_height, double rounding,
-                           double blend) {
+Primitive rounded_cylinder(const Frame& frame, double radius, double half_height, double rounding, double blend) {
   Primitive p;
   p.kind = PrimitiveKind::cylinder;
   p.frame = frame;

@@ -29,14 +29,14 @@ enum class PrimitiveKind { capsule, ellipsoid, torus, box, cylinder };
 
 struct Primitive {
   PrimitiveKind kind = PrimitiveKind::capsule;
-  Frame frame;              // all kinds except capsule
-  Vec3 a, b;                // capsule: segment ends
-  double ra = 0, rb = 0;    // capsule: radii at a and b
-  Vec3 size;                // ellipsoid: semi-axes; box: half extents; torus: ring semi-axes along
-                            // u and v, tube radius; cylinder: radius, half height along w, unused
-  double rounding = 0;      // box, cylinder: edge radius (inside `size`)
+  Frame frame;                          // all kinds except capsule
+  Vec3 a, b;                            // capsule: segment ends
+  double ra = 0, rb = 0;                // capsule: radii at a and b
+  Vec3 size;                            // ellipsoid: semi-axes; box: half extents; torus: ring semi-axes along
+                                        // u and v, tube radius; cylinder: radius, half height along w, unused
+  double rounding = 0;                  // box, cylinder: edge radius (inside `size`)
   double arc = 3.14159265358979323846;  // torus: half-angle of the arc around +u (pi = closed ring)
-  double blend = 0;         // radius of the smooth union (or cut) with what came before
+  double blend = 0;                     // radius of the smooth union (or cut) with what came before
 
   double value(const Vec3& p) const;
   double area() const;  // rough surface area (sets the mesh resolution)
@@ -53,8 +53,7 @@ Primitive sphere(const Vec3& center, double radius, double blend);
 Primitive torus(const Frame& frame, double ring_u, double ring_v, double tube, double arc, double blend);
 Primitive rounded_box(const Frame& frame, const Vec3& half_extents, double rounding, double blend);
 // Axis w, centred on the frame's origin.
-Primitive rounded_cylinder(const Frame& frame, double radius, double half_height, double rounding,
-                           double blend);
+Primitive rounded_cylinder(const Frame& frame, double radius, double half_height, double rounding, double blend);
 
 struct Field {
   std::vector<Primitive> solids;  // smooth union, in order

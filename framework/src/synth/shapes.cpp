@@ -264,8 +264,8 @@ void build_cup(Random& rnd, ShapeSpec& spec) {
   Field& f = spec.field;
   const double radius = rnd.uniform(0.35, 0.5), height = rnd.uniform(0.65, 1.15);
   const double wall = rnd.uniform(0.09, 0.12), base = rnd.uniform(0.08, 0.12);
-  f.solids.push_back(rounded_cylinder(Frame::oriented({0, 0.5 * height, 0}, kY), radius, 0.5 * height,
-                                      rnd.uniform(0.03, 0.06), 0));
+  f.solids.push_back(
+      rounded_cylinder(Frame::oriented({0, 0.5 * height, 0}, kY), radius, 0.5 * height, rnd.uniform(0.03, 0.06), 0));
   // Some cups have a thick rounded lip or a foot ring (both merged into the wall: no new handle).
   if (rnd.coin(0.4)) {
     Frame lip = Frame::oriented({0, height - 0.5 * wall, 0}, kY);
@@ -358,7 +358,8 @@ void build_part(Random& rnd, ShapeSpec& spec) {
     f.solids.push_back(rounded_box(frame_at({0, 0.5 * up_len, 0}), {t, 0.5 * up_len + t, w}, round, 0.08));
     const double hole = rnd.uniform(0.1, std::min(0.17, w - 0.15));
     spec.feature = std::min(hole, t);
-    f.cuts.push_back(rounded_cylinder(Frame::oriented({0.5 * (t + base_len) + 0.05, 0, 0}, kY), hole, t + 0.3, 0, 0.03));
+    f.cuts.push_back(
+        rounded_cylinder(Frame::oriented({0.5 * (t + base_len) + 0.05, 0, 0}, kY), hole, t + 0.3, 0, 0.03));
     f.cuts.push_back(rounded_cylinder(Frame::oriented({0, 0.5 * (t + up_len) + 0.05, 0}, kX), hole, t + 0.3, 0, 0.03));
   } else {
     // A flanged cylinder: a boss on a round flange with two bolt holes.
@@ -386,8 +387,8 @@ ShapeSpec posed(const char* name, Random& rnd, double gap, Build build) {
     build(rnd, spec, sk);
     if (sk.clear(gap)) return spec;
   }
-  throw Error(std::string("synth: no ") + name + " pose without self-contact found in " +
-              std::to_string(kAttempts) + " draws; this is a bug in the shape generator");
+  throw Error(std::string("synth: no ") + name + " pose without self-contact found in " + std::to_string(kAttempts) +
+              " draws; this is a bug in the shape generator");
 }
 
 struct ClassInfo {
@@ -419,12 +420,18 @@ std::size_t class_genus(const std::string& class_name) {
 ShapeSpec build_shape(const std::string& class_name, Random& rnd) {
   const std::size_t genus = class_genus(class_name);  // throws for unknown classes
   ShapeSpec spec;
-  if (class_name == "biped") spec = posed("biped", rnd, 0.07, build_biped);
-  else if (class_name == "fourleg") spec = posed("fourleg", rnd, 0.07, build_fourleg);
-  else if (class_name == "teddy") spec = posed("teddy", rnd, 0.08, build_teddy);
-  else if (class_name == "cup") build_cup(rnd, spec);
-  else if (class_name == "glasses") build_glasses(rnd, spec);
-  else build_part(rnd, spec);
+  if (class_name == "biped")
+    spec = posed("biped", rnd, 0.07, build_biped);
+  else if (class_name == "fourleg")
+    spec = posed("fourleg", rnd, 0.07, build_fourleg);
+  else if (class_name == "teddy")
+    spec = posed("teddy", rnd, 0.08, build_teddy);
+  else if (class_name == "cup")
+    build_cup(rnd, spec);
+  else if (class_name == "glasses")
+    build_glasses(rnd, spec);
+  else
+    build_part(rnd, spec);
   spec.genus = genus;
   return spec;
 }

@@ -8,9 +8,9 @@
 // sequential one (Sequential_tag), so thread counts do not matter either.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Labeled_mesh_domain_3.h>
+#include <CGAL/Mesh_3/Mesher_3.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_criteria_3.h>
-#include <CGAL/Mesh_3/Mesher_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/Random.h>
 #include <CGAL/refine_mesh_3.h>  // parameters::manifold()
@@ -50,9 +50,9 @@ TriangleMesh mesh_implicit_surface(const Field& field, const std::vector<Vec3>& 
   const std::function<FT(const Point&)> function = [&field](const Point& p) {
     return field.value({p.x(), p.y(), p.z()});
   };
-  const Domain domain = Domain::create_implicit_mesh_domain(
-      function, K::Sphere_3(Point(center.x, center.y, center.z), radius * radius),
-      params::relative_error_bound = settings.relative_error, params::p_rng = &rng);
+  const Domain domain =
+      Domain::create_implicit_mesh_domain(function, K::Sphere_3(Point(center.x, center.y, center.z), radius * radius),
+                                          params::relative_error_bound = settings.relative_error, params::p_rng = &rng);
   // Facet criteria only: the tetrahedra are never refined, the surface is what we keep.
   const Criteria criteria(params::facet_angle = settings.angle_bound, params::facet_size = settings.radius_bound,
                           params::facet_distance = settings.distance_bound,
@@ -74,8 +74,7 @@ TriangleMesh mesh_implicit_surface(const Field& field, const std::vector<Vec3>& 
   //                 no_reset_c3t3(), manifold())
   // runs (the same meshes, byte for byte), but refine_mesh_3 also instantiates the four
   // optimizers, which made this file compile in 24 s instead of 15.
-  CGAL::Mesh_3::Mesher_3<C3t3, Criteria, Domain> mesher(c3t3, domain, criteria,
-                                                         params::manifold().mesh_topology);
+  CGAL::Mesh_3::Mesher_3<C3t3, Criteria, Domain> mesher(c3t3, domain, criteria, params::manifold().mesh_topology);
   mesher.refine_mesh();
 
   // Vertices numbered in order of first use; the complex's facet order is deterministic. Each
@@ -95,8 +94,7 @@ TriangleMesh mesh_implicit_surface(const Field& field, const std::vector<Vec3>& 
   for (auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f) {
     const Tr::Cell_handle c = f->first;
     const int i = f->second;
-    Triangle t{vertex_id(c->vertex((i + 1) & 3)), vertex_id(c->vertex((i + 2) & 3)),
-               vertex_id(c->vertex((i + 3) & 3))};
+    Triangle t{vertex_id(c->vertex((i + 1) & 3)), vertex_id(c->vertex((i + 2) & 3)), vertex_id(c->vertex((i + 3) & 3))};
     // The normal of (i+1, i+2, i+3) points into cell c for odd i, out of it for even i.
     const bool c_inside = c3t3.subdomain_index(c) == kInside;
     if (c_inside == (i % 2 == 1)) std::swap(t[0], t[1]);

@@ -51,15 +51,12 @@ void orient(TriangleMesh& mesh) {
   };
   std::vector<Side> sides;
   sides.reserve(3 * n);
-  auto key = [](VertexId a, VertexId b) {
-    return static_cast<std::uint64_t>(std::min(a, b)) << 32 | std::max(a, b);
-  };
+  auto key = [](VertexId a, VertexId b) { return static_cast<std::uint64_t>(std::min(a, b)) << 32 | std::max(a, b); };
   for (std::size_t f = 0; f < n; ++f)
     for (int i = 0; i < 3; ++i)
       sides.push_back({key(mesh.triangles[f][i], mesh.triangles[f][(i + 1) % 3]), static_cast<std::uint32_t>(f)});
-  std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) {
-    return x.key != y.key ? x.key < y.key : x.face < y.face;
-  });
+  std::sort(sides.begin(), sides.end(),
+            [](const Side& x, const Side& y) { return x.key != y.key ? x.key < y.key : x.face < y.face; });
   auto neighbour = [&](std::uint32_t f, VertexId a, VertexId b) -> std::int64_t {
     const std::uint64_t k = key(a, b);
     auto it = std::lower_bound(sides.begin(), sides.end(), k, [](const Side& s, std::uint64_t v) { return s.key < v; });
@@ -122,8 +119,7 @@ Attempt mesh_once(const synth::ShapeSpec& spec, const Vec3& center, double radiu
   settings.distance_bound = std::min(kDistanceRatio * radius_bound, kFeatureDistance * spec.feature);
   // Seeds closer than the mesh spacing would only add vertices (and faces) of their own; thin
   // parts still need a few.
-  const std::vector<Vec3> seeds =
-      field.surface_seeds(1e-9 * radius, std::min(1.5 * radius_bound, 2 * spec.feature));
+  const std::vector<Vec3> seeds = field.surface_seeds(1e-9 * radius, std::min(1.5 * radius_bound, 2 * spec.feature));
   Attempt a;
   try {
     a.mesh = synth::mesh_implicit_surface(field, seeds, center, radius, settings);
@@ -189,9 +185,9 @@ TriangleMesh mesh_shape(const synth::ShapeSpec& spec, std::size_t target, const 
     r = next;
   }
   if (!have_best)
-    throw Error("synth: could not mesh a " + class_name + " (seed " + seed_text(seed) + ", " +
-                std::to_string(target) + " faces) as a valid closed surface of genus " + std::to_string(spec.genus) +
-                " in " + std::to_string(kMaxAttempts) + " attempts; last problem: " + last_problem +
+    throw Error("synth: could not mesh a " + class_name + " (seed " + seed_text(seed) + ", " + std::to_string(target) +
+                " faces) as a valid closed surface of genus " + std::to_string(spec.genus) + " in " +
+                std::to_string(kMaxAttempts) + " attempts; last problem: " + last_problem +
                 ". This is a bug in the shape generator; try another seed or a larger target");
   return std::move(best.mesh);
 }
@@ -215,7 +211,9 @@ void place(TriangleMesh& mesh, Random& rnd) {
   for (Vec3& p : mesh.vertices) {
     const Vec3 d = p - centroid;
     p = Vec3{m[0][0] * d.x + m[0][1] * d.y + m[0][2] * d.z, m[1][0] * d.x + m[1][1] * d.y + m[1][2] * d.z,
-             m[2][0] * d.x + m[2][1] * d.y + m[2][2] * d.z} * scale + shift;
+             m[2][0] * d.x + m[2][1] * d.y + m[2][2] * d.z} *
+            scale +
+        shift;
   }
 }
 
@@ -257,7 +255,8 @@ std::vector<SynthModel> generate_dataset(const std::string& out_dir, const Synth
   {
     std::error_code ec;
     if (fs::exists(root, ec) && !fs::is_directory(root, ec))
-      throw ConfigError(out_dir + ": is a file, not a folder; the generated dataset needs a folder of its own "
+      throw ConfigError(out_dir +
+                        ": is a file, not a folder; the generated dataset needs a folder of its own "
                         "(sfx synth --out, or dataset.root with dataset.generate)");
   }
   const std::vector<std::string> classes = synth_classes();

@@ -16,9 +16,7 @@ using namespace sfx;
 
 // A double in [0, 1) from the top 53 bits of one draw. Our own mapping, not
 // std::uniform_real_distribution, whose sequence differs between standard libraries.
-double uniform01(std::mt19937_64& generator) {
-  return static_cast<double>(generator() >> 11) * 0x1.0p-53;
-}
+double uniform01(std::mt19937_64& generator) { return static_cast<double>(generator() >> 11) * 0x1.0p-53; }
 
 // Area-weighted random points on a triangle mesh: a triangle by binary search in the cumulative
 // area table, then a point in it by the square-root barycentric formula (uniform in area).
@@ -53,8 +51,7 @@ class SurfaceSampler {
     const std::size_t n = cumulative_.size();
     const std::size_t bucket = std::min(n - 1, static_cast<std::size_t>(r * static_cast<double>(n)));
     std::size_t face = first_above(u, guide_[bucket], std::min(n, guide_[bucket + 1] + 1));
-    if (!(face < n && cumulative_[face] > u && (face == 0 || cumulative_[face - 1] <= u)))
-      face = first_above(u, 0, n);
+    if (!(face < n && cumulative_[face] > u && (face == 0 || cumulative_[face - 1] <= u))) face = first_above(u, 0, n);
     face = std::min(face, n - 1);  // u rounded up to the total
     const Triangle& t = mesh_.triangles[face];
     const double r1 = std::sqrt(uniform01(generator));
@@ -68,8 +65,8 @@ class SurfaceSampler {
  private:
   // The first index in [first, last) whose cumulative area exceeds u, or last.
   std::size_t first_above(double u, std::size_t first, std::size_t last) const {
-    return static_cast<std::size_t>(
-        std::upper_bound(cumulative_.begin() + first, cumulative_.begin() + last, u) - cumulative_.begin());
+    return static_cast<std::size_t>(std::upper_bound(cumulative_.begin() + first, cumulative_.begin() + last, u) -
+                                    cumulative_.begin());
   }
 
   const TriangleMesh& mesh_;
@@ -121,8 +118,7 @@ class D2 final : public ShapeDescriptor {
       ++counts[bin];
     }
     std::vector<double> histogram(bins_);
-    for (std::size_t i = 0; i < bins_; ++i)
-      histogram[i] = static_cast<double>(counts[i]) / static_cast<double>(pairs_);
+    for (std::size_t i = 0; i < bins_; ++i) histogram[i] = static_cast<double>(counts[i]) / static_cast<double>(pairs_);
     return histogram;
   }
 
@@ -168,28 +164,29 @@ class D2 final : public ShapeDescriptor {
 }  // namespace
 
 SFX_PLUGIN_LIBRARY(d2, "1.0.0") {
-  registrar.add(sfx::make_descriptor_plugin<D2>({
-      "d2", library_version,
-      "D2 shape distribution: histogram of distances between random surface points (Osada et al. 2002)",
-      "The D2 shape distribution of R. Osada, T. Funkhouser, B. Chazelle, D. Dobkin, \"Shape distributions\", "
-      "ACM Transactions on Graphics 21(4), 2002. `pairs` pairs of points are drawn uniformly by area on the "
-      "surface (a triangle by binary search in the cumulative area table, a point in it by the square-root "
-      "barycentric formula); the distances |p - q| are divided by their mean and binned into `bins` equal bins "
-      "on [0, `range`] (larger ratios count in the last bin); the histogram is normalised to sum 1. The draws "
-      "come from one std::mt19937_64 stream seeded with `seed`, mapped to [0, 1) by sfx itself, so a mesh "
-      "always gives the same histogram, on any standard library and thread count. Distance between histograms "
-      "a, b: l1 = sum |a_i - b_i| (the paper's choice, default); l2 = sqrt(sum (a_i - b_i)^2); chi2 = "
-      "sum (a_i - b_i)^2 / (a_i + b_i) over bins where a_i + b_i > 0; emd1 = the 1-D earth mover's distance, "
-      "sum |A_i - B_i| * range / bins with A, B the cumulative histograms. Invariances: rotation, reflection "
-      "and translation (distances between surface points), uniform scale (distances over their mean); "
-      "independent of the tessellation up to sampling error (about sqrt(h_i / pairs) per bin).",
-      {ParamSpec::integer("pairs", 200000, 1000, 10000000,
-                          "number of random point pairs (time and memory, 8 bytes a pair, are linear in it; "
-                          "the sampling error goes as 1/sqrt(pairs))"),
-       ParamSpec::integer("bins", 64, 2, 4096, "number of histogram bins on [0, range]"),
-       ParamSpec::real("range", 4.0, 0.5, 64.0,
-                       "upper end of the histogram, in units of the mean distance (farther pairs go in the last bin)"),
-       ParamSpec::integer("seed", 1, 0, 9007199254740992.0, "seed of the random generator (std::mt19937_64)"),
-       ParamSpec::choice("distance", "l1", {"l1", "l2", "chi2", "emd1"},
-                         "distance between histograms: l1, l2, chi2 or emd1 (1-D earth mover's)")}}));
+  registrar.add(sfx::make_descriptor_plugin<D2>(
+      {"d2",
+       library_version,
+       "D2 shape distribution: histogram of distances between random surface points (Osada et al. 2002)",
+       "The D2 shape distribution of R. Osada, T. Funkhouser, B. Chazelle, D. Dobkin, \"Shape distributions\", "
+       "ACM Transactions on Graphics 21(4), 2002. `pairs` pairs of points are drawn uniformly by area on the "
+       "surface (a triangle by binary search in the cumulative area table, a point in it by the square-root "
+       "barycentric formula); the distances |p - q| are divided by their mean and binned into `bins` equal bins "
+       "on [0, `range`] (larger ratios count in the last bin); the histogram is normalised to sum 1. The draws "
+       "come from one std::mt19937_64 stream seeded with `seed`, mapped to [0, 1) by sfx itself, so a mesh "
+       "always gives the same histogram, on any standard library and thread count. Distance between histograms "
+       "a, b: l1 = sum |a_i - b_i| (the paper's choice, default); l2 = sqrt(sum (a_i - b_i)^2); chi2 = "
+       "sum (a_i - b_i)^2 / (a_i + b_i) over bins where a_i + b_i > 0; emd1 = the 1-D earth mover's distance, "
+       "sum |A_i - B_i| * range / bins with A, B the cumulative histograms. Invariances: rotation, reflection "
+       "and translation (distances between surface points), uniform scale (distances over their mean); "
+       "independent of the tessellation up to sampling error (about sqrt(h_i / pairs) per bin).",
+       {ParamSpec::integer("pairs", 200000, 1000, 10000000,
+                           "number of random point pairs (time and memory, 8 bytes a pair, are linear in it; "
+                           "the sampling error goes as 1/sqrt(pairs))"),
+        ParamSpec::integer("bins", 64, 2, 4096, "number of histogram bins on [0, range]"),
+        ParamSpec::real("range", 4.0, 0.5, 64.0,
+                        "upper end of the histogram, in units of the mean distance (farther pairs go in the last bin)"),
+        ParamSpec::integer("seed", 1, 0, 9007199254740992.0, "seed of the random generator (std::mt19937_64)"),
+        ParamSpec::choice("distance", "l1", {"l1", "l2", "chi2", "emd1"},
+                          "distance between histograms: l1, l2, chi2 or emd1 (1-D earth mover's)")}}));
 }

@@ -204,17 +204,17 @@ class SphericalHarmonics final : public ShapeDescriptor {
       centroid += (a + b + c) * (ta / 3);
     }
     if (mesh.triangles.empty() || !(area > 0) || !std::isfinite(area))
-      throw PluginError("spherical-harmonics: mesh '" + mesh.source + "' has " +
-                        std::to_string(mesh.triangles.size()) + " triangles and surface area " +
-                        std::to_string(area) + "; the descriptor needs a surface of positive, finite area");
+      throw PluginError("spherical-harmonics: mesh '" + mesh.source + "' has " + std::to_string(mesh.triangles.size()) +
+                        " triangles and surface area " + std::to_string(area) +
+                        "; the descriptor needs a surface of positive, finite area");
     centroid = centroid / area;
     // Mean of |x - centroid|^2 over the surface, exact per triangle: (|a|^2+|b|^2+|c|^2+a.b+b.c+c.a)/6.
     double second_moment = 0;
     for (const Triangle& t : mesh.triangles) {
       const Vec3 a = mesh.vertices[t[0]] - centroid, b = mesh.vertices[t[1]] - centroid,
                  c = mesh.vertices[t[2]] - centroid;
-      second_moment += triangle_area(a, b, c) *
-                       (dot(a, a) + dot(b, b) + dot(c, c) + dot(a, b) + dot(b, c) + dot(c, a)) / 6;
+      second_moment +=
+          triangle_area(a, b, c) * (dot(a, a) + dot(b, b) + dot(c, c) + dot(a, b) + dot(b, c) + dot(c, a)) / 6;
     }
     const double rms = std::sqrt(second_moment / area);
     if (!(rms > 0) || !std::isfinite(rms))
@@ -293,39 +293,40 @@ class SphericalHarmonics final : public ShapeDescriptor {
   int grid_, shells_, bands_;
   double width_;
   int theta_count_ = 0, phi_count_ = 0;
-  std::vector<double> theta_weights_;           // Gauss-Legendre weight times 2 pi / phi_count_
-  std::vector<std::vector<double>> legendre_;   // per theta node: normalized_legendre(bands_, cos theta)
-  std::vector<Vec3> directions_;                // unit vectors, theta-major
-  std::vector<double> cos_, sin_;               // cos(m phi_i), sin(m phi_i) at [m * phi_count_ + i]
+  std::vector<double> theta_weights_;          // Gauss-Legendre weight times 2 pi / phi_count_
+  std::vector<std::vector<double>> legendre_;  // per theta node: normalized_legendre(bands_, cos theta)
+  std::vector<Vec3> directions_;               // unit vectors, theta-major
+  std::vector<double> cos_, sin_;              // cos(m phi_i), sin(m phi_i) at [m * phi_count_ + i]
 };
 
 }  // namespace
 
 SFX_PLUGIN_LIBRARY(spherical_harmonics, "1.0.0") {
-  registrar.add(sfx::make_descriptor_plugin<SphericalHarmonics>({
-      "spherical-harmonics", library_version,
-      "rotation-invariant spherical harmonic descriptor (Kazhdan, Funkhouser, Rusinkiewicz 2003)",
-      "The rotation-invariant spherical harmonic representation of M. Kazhdan, T. Funkhouser, S. Rusinkiewicz, "
-      "\"Rotation invariant spherical harmonic representation of 3D shape descriptors\", Symposium on Geometry "
-      "Processing 2003. The surface is translated to its area-weighted centroid and scaled so that the RMS "
-      "distance of its points to the centroid is 1 (the paper scales the mean distance of occupied voxels to "
-      "R/2; the RMS has an exact closed form per triangle). It is rasterised into a grid of `grid`^3 voxels "
-      "spanning the ball of radius R = 2 (twice the RMS radius, as the paper's R is twice its mean radius) as a "
-      "smooth indicator of the surface: g(d) = (1 - d^2/b^2)^2 at each voxel centre, d its exact distance to "
-      "the nearest triangle, b = `width` voxels (about the paper's 'within one voxel width of a polygon'). "
-      "The grid, trilinearly interpolated, is restricted to `shells` concentric spheres of radii R k / shells, "
-      "k = 1..shells (surface beyond R is ignored, as in the paper); on each sphere the coefficients of the "
-      "real orthonormal spherical harmonics of degrees l = 0..bands-1 are computed by quadrature "
-      "(max(grid, 2 bands) Gauss-Legendre nodes in cos(theta) times twice as many uniform nodes in phi; "
-      "normalised associated Legendre functions by their stable three-term recurrences), and the L2 norm of "
-      "each degree's 2l+1 coefficients is kept. The descriptor is the shells x bands vector of these norms "
-      "(shell-major); distance: Euclidean (L2). Invariances: rotation and reflection by construction (the norm "
-      "of each band is invariant; in practice up to the voxel grid's resolution), translation (centroid), "
-      "uniform scale (RMS radius). Deterministic and independent of triangle order.",
-      {ParamSpec::integer("grid", 64, 8, 128, "voxels along the diameter of the outermost sphere (the paper: 64)"),
-       ParamSpec::integer("shells", 32, 1, 128, "number of concentric spheres (the paper: 32)"),
-       ParamSpec::integer("bands", 16, 1, 64, "number of frequencies l = 0..bands-1 per sphere (the paper: 16)"),
-       ParamSpec::real("width", 2.0, 0.5, 8.0,
-                       "half-width b of the smooth surface indicator, in voxels (wider: smoother and more robust, "
-                       "but each triangle visits ~(2 width + 1)^3 voxels)")}}));
+  registrar.add(sfx::make_descriptor_plugin<SphericalHarmonics>(
+      {"spherical-harmonics",
+       library_version,
+       "rotation-invariant spherical harmonic descriptor (Kazhdan, Funkhouser, Rusinkiewicz 2003)",
+       "The rotation-invariant spherical harmonic representation of M. Kazhdan, T. Funkhouser, S. Rusinkiewicz, "
+       "\"Rotation invariant spherical harmonic representation of 3D shape descriptors\", Symposium on Geometry "
+       "Processing 2003. The surface is translated to its area-weighted centroid and scaled so that the RMS "
+       "distance of its points to the centroid is 1 (the paper scales the mean distance of occupied voxels to "
+       "R/2; the RMS has an exact closed form per triangle). It is rasterised into a grid of `grid`^3 voxels "
+       "spanning the ball of radius R = 2 (twice the RMS radius, as the paper's R is twice its mean radius) as a "
+       "smooth indicator of the surface: g(d) = (1 - d^2/b^2)^2 at each voxel centre, d its exact distance to "
+       "the nearest triangle, b = `width` voxels (about the paper's 'within one voxel width of a polygon'). "
+       "The grid, trilinearly interpolated, is restricted to `shells` concentric spheres of radii R k / shells, "
+       "k = 1..shells (surface beyond R is ignored, as in the paper); on each sphere the coefficients of the "
+       "real orthonormal spherical harmonics of degrees l = 0..bands-1 are computed by quadrature "
+       "(max(grid, 2 bands) Gauss-Legendre nodes in cos(theta) times twice as many uniform nodes in phi; "
+       "normalised associated Legendre functions by their stable three-term recurrences), and the L2 norm of "
+       "each degree's 2l+1 coefficients is kept. The descriptor is the shells x bands vector of these norms "
+       "(shell-major); distance: Euclidean (L2). Invariances: rotation and reflection by construction (the norm "
+       "of each band is invariant; in practice up to the voxel grid's resolution), translation (centroid), "
+       "uniform scale (RMS radius). Deterministic and independent of triangle order.",
+       {ParamSpec::integer("grid", 64, 8, 128, "voxels along the diameter of the outermost sphere (the paper: 64)"),
+        ParamSpec::integer("shells", 32, 1, 128, "number of concentric spheres (the paper: 32)"),
+        ParamSpec::integer("bands", 16, 1, 64, "number of frequencies l = 0..bands-1 per sphere (the paper: 16)"),
+        ParamSpec::real("width", 2.0, 0.5, 8.0,
+                        "half-width b of the smooth surface indicator, in voxels (wider: smoother and more robust, "
+                        "but each triangle visits ~(2 width + 1)^3 voxels)")}}));
 }

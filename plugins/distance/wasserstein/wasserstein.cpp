@@ -4,8 +4,8 @@
 #include <limits>
 #include <string>
 
-#include <sfx/persistence/distances.hpp>
 #include <sfx/error.hpp>
+#include <sfx/persistence/distances.hpp>
 #include <sfx/plugin.hpp>
 
 namespace {

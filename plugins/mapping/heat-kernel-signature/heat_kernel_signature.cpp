@@ -44,33 +44,35 @@ class HeatKernelSignature final : public MappingFunction {
 }  // namespace
 
 SFX_PLUGIN_LIBRARY(heat_kernel_signature, "1.0.0") {
-  registrar.add(sfx::make_mapping_plugin<HeatKernelSignature>({
-      "heat-kernel-signature", library_version,
-      "heat kernel signature of Sun et al. 2009 at a time normalized by the surface area",
-      "HKS_t(v) = k_t(v, v) = sum_{i=0}^{K-1} exp(-lambda_i t A / (4 pi)) phi_i(v)^2 (Sun, Ovsjanikov, "
-      "Guibas: A concise and provably informative multi-scale signature based on heat diffusion, SGP "
-      "2009), where (lambda_i, phi_i) are the K = `eigenpairs` smallest eigenpairs of the "
-      "Laplace-Beltrami operator (cotangent stiffness L, lumped mass M: L phi = lambda M phi, phi_i "
-      "M-orthonormal), A the surface area and t = `t`: the time of the surface scaled to the area of "
-      "the unit sphere (4 pi), on which lambda_i = l (l + 1) and, by Weyl's law, lambda_i A / (4 pi) ~ "
-      "i on any surface. The i = 0 term is the constant 1/A; it is part of the definition but cancels "
-      "in the normalization, so it is left out of the sum (and of the constancy test). Normalized to "
-      "[0, 1] as (f - min) / (max - min), or 0 everywhere when max - min is below 2% of max |f| (a "
-      "sphere, up to discretization). Unlike auto-diffusion, whose time is in units of 1/lambda_1 "
-      "and so adapts to each shape's first mode, the time here is the same for all shapes of equal "
-      "area: a long thin shape and a compact one are seen at the same scale. Small t is local (the "
-      "HKS then grows with the Gaussian curvature), large t global. The sum is "
-      "truncated at K: the first dropped term weighs about exp(-t K) (t = 0.25, K = 40: 5e-5), so "
-      "small t needs more eigenpairs. Invariances: the eigenpairs and the area are intrinsic, so HKS is invariant under "
-      "rotations, reflections, translations and isometric bending (nearly so for the pose changes "
-      "of articulated shapes); the area-normalized time makes it scale invariant on its own (the "
-      "mesh is also normalized into the unit sphere first, but that normalization depends on the "
-      "pose, the area does not); it does not depend on the sign or basis chosen for repeated "
-      "eigenvalues. Degenerate triangles have their cotangents bounded (sfx/laplace_spectrum.hpp). "
-      "An eigensolver failure is an error for that model, never a crash. The eigenpairs are "
-      "computed once per mesh and shared by every spectral mapping with the same `eigenpairs`.",
-      {ParamSpec::real("t", 0.25, 1e-3, 1e3, "diffusion time on the surface scaled to area 4 pi"),
-       ParamSpec::integer("eigenpairs", 40, 3, 500,
-                          "number K of smallest Laplace eigenpairs computed, the constant one included; "
-                          "the cost grows about linearly with K")}}));
+  registrar.add(sfx::make_mapping_plugin<HeatKernelSignature>(
+      {"heat-kernel-signature",
+       library_version,
+       "heat kernel signature of Sun et al. 2009 at a time normalized by the surface area",
+       "HKS_t(v) = k_t(v, v) = sum_{i=0}^{K-1} exp(-lambda_i t A / (4 pi)) phi_i(v)^2 (Sun, Ovsjanikov, "
+       "Guibas: A concise and provably informative multi-scale signature based on heat diffusion, SGP "
+       "2009), where (lambda_i, phi_i) are the K = `eigenpairs` smallest eigenpairs of the "
+       "Laplace-Beltrami operator (cotangent stiffness L, lumped mass M: L phi = lambda M phi, phi_i "
+       "M-orthonormal), A the surface area and t = `t`: the time of the surface scaled to the area of "
+       "the unit sphere (4 pi), on which lambda_i = l (l + 1) and, by Weyl's law, lambda_i A / (4 pi) ~ "
+       "i on any surface. The i = 0 term is the constant 1/A; it is part of the definition but cancels "
+       "in the normalization, so it is left out of the sum (and of the constancy test). Normalized to "
+       "[0, 1] as (f - min) / (max - min), or 0 everywhere when max - min is below 2% of max |f| (a "
+       "sphere, up to discretization). Unlike auto-diffusion, whose time is in units of 1/lambda_1 "
+       "and so adapts to each shape's first mode, the time here is the same for all shapes of equal "
+       "area: a long thin shape and a compact one are seen at the same scale. Small t is local (the "
+       "HKS then grows with the Gaussian curvature), large t global. The sum is "
+       "truncated at K: the first dropped term weighs about exp(-t K) (t = 0.25, K = 40: 5e-5), so "
+       "small t needs more eigenpairs. Invariances: the eigenpairs and the area are intrinsic, so HKS is invariant "
+       "under "
+       "rotations, reflections, translations and isometric bending (nearly so for the pose changes "
+       "of articulated shapes); the area-normalized time makes it scale invariant on its own (the "
+       "mesh is also normalized into the unit sphere first, but that normalization depends on the "
+       "pose, the area does not); it does not depend on the sign or basis chosen for repeated "
+       "eigenvalues. Degenerate triangles have their cotangents bounded (sfx/laplace_spectrum.hpp). "
+       "An eigensolver failure is an error for that model, never a crash. The eigenpairs are "
+       "computed once per mesh and shared by every spectral mapping with the same `eigenpairs`.",
+       {ParamSpec::real("t", 0.25, 1e-3, 1e3, "diffusion time on the surface scaled to area 4 pi"),
+        ParamSpec::integer("eigenpairs", 40, 3, 500,
+                           "number K of smallest Laplace eigenpairs computed, the constant one included; "
+                           "the cost grows about linearly with K")}}));
 }

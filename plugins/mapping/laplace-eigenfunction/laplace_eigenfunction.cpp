@@ -56,35 +56,37 @@ class LaplaceEigenfunction final : public MappingFunction {
 }  // namespace
 
 SFX_PLUGIN_LIBRARY(laplace_eigenfunction, "1.0.0") {
-  registrar.add(sfx::make_mapping_plugin<LaplaceEigenfunction>({
-      "laplace-eigenfunction", library_version,
-      "squared k-th Laplace-Beltrami eigenfunction, summed over the eigenspace of lambda_k",
-      "f(v) = sum_{j in E_k} phi_j(v)^2, where (lambda_j, phi_j) are the smallest eigenpairs of the "
-      "Laplace-Beltrami operator (cotangent stiffness L, lumped mass M: L phi = lambda M phi, phi_j "
-      "M-orthonormal, lambda_0 = 0 the constant), k = `k` >= 1, and E_k the indices of the eigenspace "
-      "of lambda_k: the run of consecutive eigenvalues around lambda_k whose relative gaps "
-      "(lambda_{j+1} - lambda_j) / lambda_{j+1} are at most `tolerance`. An eigenfunction is defined "
-      "only up to its sign, and only when its eigenvalue is simple: for a simple lambda_k, f = "
-      "phi_k^2, which does not depend on the sign; for a repeated one (symmetric shapes: a sphere's "
-      "lambda = l (l + 1) has 2l + 1 eigenfunctions) the solver's basis of the eigenspace is "
-      "arbitrary, but the sum of squares over an orthonormal basis is the same for every basis, and "
-      "nearly repeated eigenvalues (nearly symmetric shapes, whose eigenfunctions swap under small "
-      "deformations) are grouped the same way. On a sphere, where that sum is constant, f is 0. "
-      "Normalized to [0, 1] as (f - min) / (max - min), or 0 everywhere when max - min is below 2% "
-      "of max |f|. phi_1^2 (the Fiedler vector squared) is large at the two ends of a shape's longest "
-      "extent and 0 on the nodal line between them. Invariances: eigenpairs of the Laplace-Beltrami "
-      "operator are intrinsic, so f is invariant under rotations, reflections, translations and "
-      "isometric bending (nearly so for pose changes, as long as the order of the eigenvalues does "
-      "not change), and scale invariant (eigenfunctions of a scaled surface are scaled copies, and the "
-      "normalization removes the factor; the mesh is also normalized into the unit sphere first). An error for that model if the eigenspace reaches the "
-      "last eigenpair computed (raise `eigenpairs`) or the eigensolver fails, never a crash. The "
-      "eigenpairs are computed once per mesh and shared by every spectral mapping with the same "
-      "`eigenpairs`.",
-      {ParamSpec::integer("k", 1, 1, 498, "index of the eigenvalue (1 = the first non-zero one)"),
-       ParamSpec::integer("eigenpairs", 40, 3, 500,
-                          "number of smallest Laplace eigenpairs computed, the constant one included; at "
-                          "least k + 2"),
-       ParamSpec::real("tolerance", 0.01, 0.0, 0.5,
-                       "relative gap at or below which consecutive eigenvalues count as one repeated "
-                       "eigenvalue")}}));
+  registrar.add(sfx::make_mapping_plugin<LaplaceEigenfunction>(
+      {"laplace-eigenfunction",
+       library_version,
+       "squared k-th Laplace-Beltrami eigenfunction, summed over the eigenspace of lambda_k",
+       "f(v) = sum_{j in E_k} phi_j(v)^2, where (lambda_j, phi_j) are the smallest eigenpairs of the "
+       "Laplace-Beltrami operator (cotangent stiffness L, lumped mass M: L phi = lambda M phi, phi_j "
+       "M-orthonormal, lambda_0 = 0 the constant), k = `k` >= 1, and E_k the indices of the eigenspace "
+       "of lambda_k: the run of consecutive eigenvalues around lambda_k whose relative gaps "
+       "(lambda_{j+1} - lambda_j) / lambda_{j+1} are at most `tolerance`. An eigenfunction is defined "
+       "only up to its sign, and only when its eigenvalue is simple: for a simple lambda_k, f = "
+       "phi_k^2, which does not depend on the sign; for a repeated one (symmetric shapes: a sphere's "
+       "lambda = l (l + 1) has 2l + 1 eigenfunctions) the solver's basis of the eigenspace is "
+       "arbitrary, but the sum of squares over an orthonormal basis is the same for every basis, and "
+       "nearly repeated eigenvalues (nearly symmetric shapes, whose eigenfunctions swap under small "
+       "deformations) are grouped the same way. On a sphere, where that sum is constant, f is 0. "
+       "Normalized to [0, 1] as (f - min) / (max - min), or 0 everywhere when max - min is below 2% "
+       "of max |f|. phi_1^2 (the Fiedler vector squared) is large at the two ends of a shape's longest "
+       "extent and 0 on the nodal line between them. Invariances: eigenpairs of the Laplace-Beltrami "
+       "operator are intrinsic, so f is invariant under rotations, reflections, translations and "
+       "isometric bending (nearly so for pose changes, as long as the order of the eigenvalues does "
+       "not change), and scale invariant (eigenfunctions of a scaled surface are scaled copies, and the "
+       "normalization removes the factor; the mesh is also normalized into the unit sphere first). An error for that "
+       "model if the eigenspace reaches the "
+       "last eigenpair computed (raise `eigenpairs`) or the eigensolver fails, never a crash. The "
+       "eigenpairs are computed once per mesh and shared by every spectral mapping with the same "
+       "`eigenpairs`.",
+       {ParamSpec::integer("k", 1, 1, 498, "index of the eigenvalue (1 = the first non-zero one)"),
+        ParamSpec::integer("eigenpairs", 40, 3, 500,
+                           "number of smallest Laplace eigenpairs computed, the constant one included; at "
+                           "least k + 2"),
+        ParamSpec::real("tolerance", 0.01, 0.0, 0.5,
+                        "relative gap at or below which consecutive eigenvalues count as one repeated "
+                        "eigenvalue")}}));
 }

@@ -21,12 +21,13 @@ class MappingValue final : public MeasuringFunction {
 }  // namespace
 
 SFX_PLUGIN_LIBRARY(mapping_value, "1.0.0") {
-  registrar.add(sfx::make_measuring_plugin<MappingValue>({
-      "mapping-value", library_version,
-      "mean of the mapping function over the region (Reeb-graph persistence; not in the paper)",
-      "phi(v_R) = the area-weighted mean of f over R (Region::f_mean). Not one of the paper's "
-      "measuring functions: with it the size function of (G^f, phi) is the classic 0-dimensional "
-      "persistence of f on its Reeb graph. It has exactly the invariances of the mapping function"
-      " f.",
-      {}}));
+  registrar.add(sfx::make_measuring_plugin<MappingValue>(
+      {"mapping-value",
+       library_version,
+       "mean of the mapping function over the region (Reeb-graph persistence; not in the paper)",
+       "phi(v_R) = the area-weighted mean of f over R (Region::f_mean). Not one of the paper's "
+       "measuring functions: with it the size function of (G^f, phi) is the classic 0-dimensional "
+       "persistence of f on its Reeb graph. It has exactly the invariances of the mapping function"
+       " f.",
+       {}}));
 }

@@ -54,6 +54,6 @@ std::unique_ptr<GeodesicSolver> make_geodesic_solver(const TriangleMesh& mesh,
 // and its values equal those of make_geodesic_solver(mesh, method). `context` must be the
 // context of `mesh`.
 std::shared_ptr<const GeodesicSolver> shared_geodesic_solver(const MeshContext& context, const TriangleMesh& mesh,
-                                                            GeodesicMethod method);
+                                                             GeodesicMethod method);
 
 }  // namespace sfx

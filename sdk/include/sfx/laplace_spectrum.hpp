@@ -17,11 +17,11 @@
 #include <string>
 #include <vector>
 
+#include <Spectra/SymEigsSolver.h>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
-#include <Spectra/SymEigsSolver.h>
 
 #include <sfx/error.hpp>
 #include <sfx/geometry.hpp>
@@ -206,7 +206,8 @@ inline LaplaceSpectrum laplace_spectrum(const TriangleMesh& mesh, std::size_t co
     constexpr double kPi = 3.14159265358979323846;
     const double sigma = -1e-3 * 4 * kPi / op.area;
     const auto fail = [&](const std::string& what) {
-      return PluginError("Laplace spectrum: " + what + " on " + where + "; try fewer `eigenpairs`, or repair or "
+      return PluginError("Laplace spectrum: " + what + " on " + where +
+                         "; try fewer `eigenpairs`, or repair or "
                          "remesh the mesh (needle triangles, nearly disconnected parts)");
     };
     try {
@@ -225,9 +226,8 @@ inline LaplaceSpectrum laplace_spectrum(const TriangleMesh& mesh, std::size_t co
         const Eigen::Index converged = solver.compute(Spectra::SortRule::LargestMagn, options.max_iterations,
                                                       options.tolerance, Spectra::SortRule::LargestAlge);
         if (solver.info() != Spectra::CompInfo::Successful || converged < nev)
-          throw fail("the eigensolver did not converge (" + std::to_string(converged) + " of " +
-                     std::to_string(nev) + " eigenpairs after " + std::to_string(solver.num_iterations()) +
-                     " restarts)");
+          throw fail("the eigensolver did not converge (" + std::to_string(converged) + " of " + std::to_string(nev) +
+                     " eigenpairs after " + std::to_string(solver.num_iterations()) + " restarts)");
         // nu = 1 / (lambda - sigma), largest first: lambda ascending.
         const Eigen::VectorXd nu = solver.eigenvalues();
         Eigen::MatrixXd vectors = solver.eigenvectors();
@@ -296,8 +296,8 @@ inline std::string laplace_spectrum_key(std::size_t count) {
 // asks for the same count (`mesh` must be the one `context` was made for).
 inline std::shared_ptr<const LaplaceSpectrum> shared_laplace_spectrum(const MeshContext& context,
                                                                       const TriangleMesh& mesh, std::size_t count) {
-  return context.shared<LaplaceSpectrum>(laplace_spectrum_key(count),
-                                         [&] { return std::make_shared<LaplaceSpectrum>(laplace_spectrum(mesh, count)); });
+  return context.shared<LaplaceSpectrum>(
+      laplace_spectrum_key(count), [&] { return std::make_shared<LaplaceSpectrum>(laplace_spectrum(mesh, count)); });
 }
 
 // f(x) = sum_{i in [first, last)} weights[i - first] * phi_i(x)^2.

@@ -27,12 +27,12 @@ struct ParamSpec {
 
   static ParamSpec integer(std::string name, std::int64_t default_value, std::optional<double> min,
                            std::optional<double> max, std::string doc);
-  static ParamSpec real(std::string name, double default_value, std::optional<double> min,
-                        std::optional<double> max, std::string doc);
+  static ParamSpec real(std::string name, double default_value, std::optional<double> min, std::optional<double> max,
+                        std::string doc);
   static ParamSpec boolean(std::string name, bool default_value, std::string doc);
   static ParamSpec string(std::string name, std::string default_value, std::string doc);
-  static ParamSpec choice(std::string name, std::string default_value,
-                          std::vector<std::string> choices, std::string doc);
+  static ParamSpec choice(std::string name, std::string default_value, std::vector<std::string> choices,
+                          std::string doc);
 };
 
 // Values for every parameter of a schema (defaults filled in). Lookups of an undeclared name or

@@ -150,38 +150,44 @@ struct PluginMetadata {
 
 template <class T>
 PluginDescriptor make_mapping_plugin(PluginMetadata meta) {
-  return {std::move(meta.name), std::move(meta.version), std::move(meta.summary), std::move(meta.doc),
+  return {std::move(meta.name),
+          std::move(meta.version),
+          std::move(meta.summary),
+          std::move(meta.doc),
           std::move(meta.params),
-          MappingFactory([](const Params& p) -> std::unique_ptr<MappingFunction> {
-            return std::make_unique<T>(p);
-          })};
+          MappingFactory([](const Params& p) -> std::unique_ptr<MappingFunction> { return std::make_unique<T>(p); })};
 }
 
 template <class T>
 PluginDescriptor make_measuring_plugin(PluginMetadata meta) {
-  return {std::move(meta.name), std::move(meta.version), std::move(meta.summary), std::move(meta.doc),
-          std::move(meta.params),
-          MeasuringFactory([](const Params& p) -> std::unique_ptr<MeasuringFunction> {
-            return std::make_unique<T>(p);
-          })};
+  return {
+      std::move(meta.name),
+      std::move(meta.version),
+      std::move(meta.summary),
+      std::move(meta.doc),
+      std::move(meta.params),
+      MeasuringFactory([](const Params& p) -> std::unique_ptr<MeasuringFunction> { return std::make_unique<T>(p); })};
 }
 
 template <class T>
 PluginDescriptor make_distance_plugin(PluginMetadata meta) {
-  return {std::move(meta.name), std::move(meta.version), std::move(meta.summary), std::move(meta.doc),
+  return {std::move(meta.name),
+          std::move(meta.version),
+          std::move(meta.summary),
+          std::move(meta.doc),
           std::move(meta.params),
-          DistanceFactory([](const Params& p) -> std::unique_ptr<Distance> {
-            return std::make_unique<T>(p);
-          })};
+          DistanceFactory([](const Params& p) -> std::unique_ptr<Distance> { return std::make_unique<T>(p); })};
 }
 
 template <class T>
 PluginDescriptor make_descriptor_plugin(PluginMetadata meta) {
-  return {std::move(meta.name), std::move(meta.version), std::move(meta.summary), std::move(meta.doc),
-          std::move(meta.params),
-          DescriptorFactory([](const Params& p) -> std::unique_ptr<ShapeDescriptor> {
-            return std::make_unique<T>(p);
-          })};
+  return {
+      std::move(meta.name),
+      std::move(meta.version),
+      std::move(meta.summary),
+      std::move(meta.doc),
+      std::move(meta.params),
+      DescriptorFactory([](const Params& p) -> std::unique_ptr<ShapeDescriptor> { return std::make_unique<T>(p); })};
 }
 
 // Receives a library's plugins. add() validates the descriptor (name, version, schema) and
@@ -213,14 +219,13 @@ using PluginInfoFunction = const PluginInfo*();
 
 #if defined(SFX_PLUGIN_SHARED_LIBRARY)
 #include <boost/dll/alias.hpp>
-#define SFX_DETAIL_PLUGIN_ENTRY(ID, VERSION)                                                   \
-  namespace {                                                                                  \
-  const ::sfx::PluginInfo* sfx_plugin_info_impl() {                                            \
-    static const ::sfx::PluginInfo info{SFX_PLUGIN_API_VERSION, SFX_ABI_TAG, #ID, VERSION,     \
-                                        &sfx_register_##ID};                                   \
-    return &info;                                                                              \
-  }                                                                                            \
-  }                                                                                            \
+#define SFX_DETAIL_PLUGIN_ENTRY(ID, VERSION)                                                                    \
+  namespace {                                                                                                   \
+  const ::sfx::PluginInfo* sfx_plugin_info_impl() {                                                             \
+    static const ::sfx::PluginInfo info{SFX_PLUGIN_API_VERSION, SFX_ABI_TAG, #ID, VERSION, &sfx_register_##ID}; \
+    return &info;                                                                                               \
+  }                                                                                                             \
+  }                                                                                                             \
   BOOST_DLL_ALIAS(sfx_plugin_info_impl, sfx_plugin_info)
 #else
 #define SFX_DETAIL_PLUGIN_ENTRY(ID, VERSION)
@@ -231,12 +236,11 @@ using PluginInfoFunction = const PluginInfo*();
 // `registrar` and `const char* library_version` (= VERSION).
 // (In-tree, sfx_add_plugin compiles the source once without the entry and adds the entry from a
 // generated unit that calls those two functions, so the tests' static bundle reuses the objects.)
-#define SFX_PLUGIN_LIBRARY(ID, VERSION)                                                           \
-  void sfx_register_##ID(::sfx::Registrar& registrar);                                           \
-  const char* sfx_library_version_##ID();                                                         \
-  const char* sfx_library_version_##ID() { return VERSION; }                                      \
-  SFX_DETAIL_PLUGIN_ENTRY(ID, VERSION)                                                            \
-  static void sfx_detail_register_##ID(::sfx::Registrar& registrar, const char* library_version); \
+#define SFX_PLUGIN_LIBRARY(ID, VERSION)                                                                 \
+  void sfx_register_##ID(::sfx::Registrar& registrar);                                                  \
+  const char* sfx_library_version_##ID();                                                               \
+  const char* sfx_library_version_##ID() { return VERSION; }                                            \
+  SFX_DETAIL_PLUGIN_ENTRY(ID, VERSION)                                                                  \
+  static void sfx_detail_register_##ID(::sfx::Registrar& registrar, const char* library_version);       \
   void sfx_register_##ID(::sfx::Registrar& registrar) { sfx_detail_register_##ID(registrar, VERSION); } \
-  static void sfx_detail_register_##ID(::sfx::Registrar& registrar,                               \
-                                       [[maybe_unused]] const char* library_version)
+  static void sfx_detail_register_##ID(::sfx::Registrar& registrar, [[maybe_unused]] const char* library_version)

@@ -42,12 +42,12 @@ enum class BoundarySide { ascending, descending };
 namespace detail {
 inline bool all_outgoing(const SkeletalGraph& graph, NodeId node, bool ascending) {
   if (node >= graph.nodes.size())
-    throw DataError(graph_node_name(node) + " does not exist; the graph has " +
-                    std::to_string(graph.nodes.size()) + " nodes");
+    throw DataError(graph_node_name(node) + " does not exist; the graph has " + std::to_string(graph.nodes.size()) +
+                    " nodes");
   for (ArcId a : graph.nodes[node].boundary) {
     if (a >= graph.arcs.size())
-      throw DataError(graph_node_name(node) + " lists boundary arc " + std::to_string(a) +
-                      ", but the graph has only " + std::to_string(graph.arcs.size()) + " arcs");
+      throw DataError(graph_node_name(node) + " lists boundary arc " + std::to_string(a) + ", but the graph has only " +
+                      std::to_string(graph.arcs.size()) + " arcs");
     if (graph.arcs[a].ascending_from(node) != ascending) return false;
   }
   return true;

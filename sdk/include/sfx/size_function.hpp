@@ -13,9 +13,7 @@ struct Cornerpoint {
   double y = 0;  // death: φ at which it merges into an older one
   std::uint32_t multiplicity = 1;
 
-  bool operator==(const Cornerpoint& o) const {
-    return x == o.x && y == o.y && multiplicity == o.multiplicity;
-  }
+  bool operator==(const Cornerpoint& o) const { return x == o.x && y == o.y && multiplicity == o.multiplicity; }
 };
 
 struct Cornerline {

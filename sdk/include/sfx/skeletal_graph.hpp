@@ -21,7 +21,7 @@ using ArcId = std::uint32_t;
 // Seen from `lower` its outgoing direction is ascending (f increases walking outward, so it
 // belongs to B+(lower)); seen from `upper` it is descending (B-(upper)).
 struct BoundaryComponent {
-  std::size_t level = 0;       // index into SkeletalGraph::levels
+  std::size_t level = 0;  // index into SkeletalGraph::levels
   NodeId lower = 0;
   NodeId upper = 0;
   double length = 0;           // polyline length
@@ -35,25 +35,25 @@ struct BoundaryComponent {
 // One region R: a maximal connected piece of surface whose f lies in one open interval
 // (levels[interval-1], levels[interval]) of the partition of [f_min, f_max].
 struct Region {
-  std::size_t interval = 0;          // 0 .. levels.size()
-  double area = 0;                   // sum of the areas of its (clipped) triangle pieces
-  Vec3 barycenter;                   // area-weighted centroid of its pieces: the node's embedding
-  double f_mean = 0;                 // area-weighted mean of f over the region
-  double f_min = 0, f_max = 0;       // range of f over the region (contour values included)
+  std::size_t interval = 0;             // 0 .. levels.size()
+  double area = 0;                      // sum of the areas of its (clipped) triangle pieces
+  Vec3 barycenter;                      // area-weighted centroid of its pieces: the node's embedding
+  double f_mean = 0;                    // area-weighted mean of f over the region
+  double f_min = 0, f_max = 0;          // range of f over the region (contour values included)
   std::vector<VertexId> mesh_vertices;  // original mesh vertices inside the region
-  std::vector<Vec3> vertices;        // all its vertices: original ones, then contour points
-  std::vector<ArcId> boundary;       // its boundary components (arcs), B(R) = B+(R) ∪ B-(R)
-  int euler_characteristic = 0;      // χ of the region as a surface with boundary
-  int genus = 0;                     // (2 - χ - b) / 2; > 0 means a handle (refinement failed)
+  std::vector<Vec3> vertices;           // all its vertices: original ones, then contour points
+  std::vector<ArcId> boundary;          // its boundary components (arcs), B(R) = B+(R) ∪ B-(R)
+  int euler_characteristic = 0;         // χ of the region as a surface with boundary
+  int genus = 0;                        // (2 - χ - b) / 2; > 0 means a handle (refinement failed)
 };
 
 struct SkeletalGraph {
   double f_min = 0, f_max = 0;
-  std::vector<double> levels;          // strictly increasing, inside (f_min, f_max)
+  std::vector<double> levels;  // strictly increasing, inside (f_min, f_max)
   std::vector<Region> nodes;
   std::vector<BoundaryComponent> arcs;
-  int refinement_rounds = 0;           // extra rounds of levels inserted for topological consistency
-  std::vector<std::string> warnings;   // e.g. constant field, refinement bound hit
+  int refinement_rounds = 0;          // extra rounds of levels inserted for topological consistency
+  std::vector<std::string> warnings;  // e.g. constant field, refinement bound hit
 
   std::size_t node_count() const { return nodes.size(); }
   std::size_t arc_count() const { return arcs.size(); }
@@ -74,9 +74,8 @@ inline void check_skeletal_graph(const SkeletalGraph& graph) {
   for (std::size_t a = 0; a < arcs; ++a) {
     const auto& arc = graph.arcs[a];
     if (arc.lower >= nodes || arc.upper >= nodes)
-      throw DataError(arc_name(a) + " joins nodes " + std::to_string(arc.lower) + " and " +
-                      std::to_string(arc.upper) + ", but the graph has only " + std::to_string(nodes) +
-                      " nodes");
+      throw DataError(arc_name(a) + " joins nodes " + std::to_string(arc.lower) + " and " + std::to_string(arc.upper) +
+                      ", but the graph has only " + std::to_string(nodes) + " nodes");
     if (arc.lower == arc.upper)
       throw DataError(arc_name(a) + " joins node " + std::to_string(arc.lower) +
                       " to itself; a contour separates two distinct regions");
@@ -86,26 +85,24 @@ inline void check_skeletal_graph(const SkeletalGraph& graph) {
   for (std::size_t n = 0; n < nodes; ++n) {
     for (ArcId a : graph.nodes[n].boundary) {
       if (a >= arcs)
-        throw DataError(node_name(n) + " lists boundary arc " + std::to_string(a) +
-                        ", but the graph has only " + std::to_string(arcs) + " arcs");
+        throw DataError(node_name(n) + " lists boundary arc " + std::to_string(a) + ", but the graph has only " +
+                        std::to_string(arcs) + " arcs");
       const auto& arc = graph.arcs[a];
       if (arc.lower == n)
         ++seen_lower[a];
       else if (arc.upper == n)
         ++seen_upper[a];
       else
-        throw DataError(node_name(n) + " lists boundary arc " + std::to_string(a) +
-                        ", which joins nodes " + std::to_string(arc.lower) + " and " +
-                        std::to_string(arc.upper) + " instead");
+        throw DataError(node_name(n) + " lists boundary arc " + std::to_string(a) + ", which joins nodes " +
+                        std::to_string(arc.lower) + " and " + std::to_string(arc.upper) + " instead");
     }
   }
   for (std::size_t a = 0; a < arcs; ++a) {
     if (seen_lower[a] != 1 || seen_upper[a] != 1)
       throw DataError(arc_name(a) + " appears " + std::to_string(seen_lower[a]) +
-                      " time(s) in the boundary of its lower node " +
-                      std::to_string(graph.arcs[a].lower) + " and " + std::to_string(seen_upper[a]) +
-                      " time(s) in that of its upper node " + std::to_string(graph.arcs[a].upper) +
-                      "; expected once in each");
+                      " time(s) in the boundary of its lower node " + std::to_string(graph.arcs[a].lower) + " and " +
+                      std::to_string(seen_upper[a]) + " time(s) in that of its upper node " +
+                      std::to_string(graph.arcs[a].upper) + "; expected once in each");
   }
 }
 

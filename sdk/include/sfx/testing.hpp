@@ -69,9 +69,12 @@ class CollectingRegistrar : public Registrar {
  private:
   template <class Interface>
   static const char* kind_name() {
-    if constexpr (std::is_same_v<Interface, MappingFunction>) return "mapping";
-    else if constexpr (std::is_same_v<Interface, MeasuringFunction>) return "measuring";
-    else return "distance";
+    if constexpr (std::is_same_v<Interface, MappingFunction>)
+      return "mapping";
+    else if constexpr (std::is_same_v<Interface, MeasuringFunction>)
+      return "measuring";
+    else
+      return "distance";
   }
 
   std::vector<PluginDescriptor> plugins_;

@@ -108,18 +108,22 @@ TEST_CASE("configuration errors name file:line:column and exit 2", "[cli]") {
   CHECK(nofile.status == 2);
   CHECK_THAT(nofile.err, Contains("/nonexistent/experiment.yaml: cannot open"));
 
-  const auto p = write("typo.yaml",
-                       "sfx: 1\ndataset: {root: /tmp, classes: c.csv}\nmappings:\n  f1: barycenter-distanse\n"
-                       "measurings: {a: area}\ndistances: {m: matching}\ndescriptors: [{mapping: f1, measuring: a, distance: m}]\n");
+  const auto p = write(
+      "typo.yaml",
+      "sfx: 1\ndataset: {root: /tmp, classes: c.csv}\nmappings:\n  f1: barycenter-distanse\n"
+      "measurings: {a: area}\ndistances: {m: matching}\ndescriptors: [{mapping: f1, measuring: a, distance: m}]\n");
   auto r = run_sfx("run " + p.string());
   CHECK(r.status == 2);
-  CHECK_THAT(r.err, Contains(p.string() + ":4:7: unknown mapping plugin 'barycenter-distanse'; did you mean barycenter-distance?"));
+  CHECK_THAT(r.err, Contains(p.string() +
+                             ":4:7: unknown mapping plugin 'barycenter-distanse'; did you mean barycenter-distance?"));
   // One line, no stack dump.
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
 
-  const auto q = write("param.yaml",
-                       "sfx: 1\ndataset: {root: /tmp, classes: c.csv}\nmappings:\n  f3: {plugin: integral-geodesic, params: {samples: 0}}\n"
-                       "measurings: {a: area}\ndistances: {m: matching}\ndescriptors: [{mapping: f3, measuring: a, distance: m}]\n");
+  const auto q = write(
+      "param.yaml",
+      "sfx: 1\ndataset: {root: /tmp, classes: c.csv}\nmappings:\n  f3: {plugin: integral-geodesic, params: {samples: "
+      "0}}\n"
+      "measurings: {a: area}\ndistances: {m: matching}\ndescriptors: [{mapping: f3, measuring: a, distance: m}]\n");
   auto rq = run_sfx("run " + q.string());
   CHECK(rq.status == 2);
   CHECK_THAT(rq.err, Contains(q.string() + ":4:"));
@@ -128,17 +132,22 @@ TEST_CASE("configuration errors name file:line:column and exit 2", "[cli]") {
 
 TEST_CASE("a missing class file is a clear run error", "[cli]") {
   const sfx::testing::TempDir dir("cli");
-  const std::string p = dir.write("noclasses.yaml",
-                                  "sfx: 1\ndataset: {root: /nonexistent, classes: c.csv}\nmappings: {f1: barycenter-distance}\n"
-                                  "measurings: {a: area}\ndistances: {m: matching}\ndescriptors: [{mapping: f1, measuring: a, "
-                                  "distance: m}]\noutput: {dir: " + dir.file("out") + "}\n");
+  const std::string p =
+      dir.write("noclasses.yaml",
+                "sfx: 1\ndataset: {root: /nonexistent, classes: c.csv}\nmappings: {f1: barycenter-distance}\n"
+                "measurings: {a: area}\ndistances: {m: matching}\ndescriptors: [{mapping: f1, measuring: a, "
+                "distance: m}]\noutput: {dir: " +
+                    dir.file("out") + "}\n");
   auto r = run_sfx("run --quiet " + p);
   CHECK(r.status == 2);  // a configuration error
   CHECK_THAT(r.err, Contains("/nonexistent: dataset folder not found (dataset.root"));
-  const std::string q = dir.write("noclasses2.yaml",
-                                  "sfx: 1\ndataset: {root: " + dir.path() + ", classes: c.csv}\nmappings: {f1: barycenter-distance}\n"
-                                  "measurings: {a: area}\ndistances: {m: matching}\ndescriptors: [{mapping: f1, measuring: a, "
-                                  "distance: m}]\noutput: {dir: " + dir.file("out") + "}\n");
+  const std::string q =
+      dir.write("noclasses2.yaml",
+                "sfx: 1\ndataset: {root: " + dir.path() +
+                    ", classes: c.csv}\nmappings: {f1: barycenter-distance}\n"
+                    "measurings: {a: area}\ndistances: {m: matching}\ndescriptors: [{mapping: f1, measuring: a, "
+                    "distance: m}]\noutput: {dir: " +
+                    dir.file("out") + "}\n");
   r = run_sfx("run --quiet " + q);
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Contains("/c.csv: class file not found (dataset.classes"));
@@ -164,7 +173,8 @@ std::string small_experiment(const sfx::testing::TempDir& dir, const std::string
   return dir.write("e.yaml", "sfx: 1\ndataset: {root: " + dir.path() + ", classes: c.csv" + extra +
                                  "}\nmappings: {f1: barycenter-distance}\nmeasurings: {a: area}\n"
                                  "distances: {m: matching}\ndescriptors: [{mapping: f1, measuring: a, distance: m}]\n"
-                                 "output: {dir: " + dir.file("out") + "}\n");
+                                 "output: {dir: " +
+                                 dir.file("out") + "}\n");
 }
 
 }  // namespace
@@ -189,8 +199,9 @@ TEST_CASE("absurd numbers on the command line are refused or tamed, and every co
   }
 }
 
-TEST_CASE("an output folder that is a file, a damaged cache, every model failing: clear and not fatal when it need not be",
-          "[cli]") {
+TEST_CASE(
+    "an output folder that is a file, a damaged cache, every model failing: clear and not fatal when it need not be",
+    "[cli]") {
   const sfx::testing::TempDir dir("cli-outputs");
   const std::string e = small_experiment(dir);
   auto onfile = run_sfx("run --quiet --out " + e + " " + e);
@@ -275,13 +286,13 @@ TEST_CASE("scores and the training sample do not depend on the order of the clas
   dir.write("backward.csv", "file,class\n" + backward);
   nlohmann::json results[2];
   for (int i = 0; i < 2; ++i) {
-    const std::string e = dir.write(
-        "e" + std::to_string(i) + ".yaml",
-        "sfx: 1\ndataset: {root: " + dir.path() + ", classes: " + (i ? "backward.csv" : "forward.csv") +
-            "}\nmappings: {f1: barycenter-distance}\nmeasurings: {a: area, r: radius-avg}\n"
-            "distances: {m: matching}\nsweep: {mappings: all, measurings: all, distance: m, "
-            "training: {per_class: 2, seed: 5}}\noutput: {dir: " + dir.file("out" + std::to_string(i)) +
-            ", report: false}\n");
+    const std::string e =
+        dir.write("e" + std::to_string(i) + ".yaml",
+                  "sfx: 1\ndataset: {root: " + dir.path() + ", classes: " + (i ? "backward.csv" : "forward.csv") +
+                      "}\nmappings: {f1: barycenter-distance}\nmeasurings: {a: area, r: radius-avg}\n"
+                      "distances: {m: matching}\nsweep: {mappings: all, measurings: all, distance: m, "
+                      "training: {per_class: 2, seed: 5}}\noutput: {dir: " +
+                      dir.file("out" + std::to_string(i)) + ", report: false}\n");
     auto r = run_sfx("run --quiet " + e);
     REQUIRE(r.status == 0);
     // The eight files are byte-identical: said, also under --quiet, and listed.
@@ -316,7 +327,8 @@ namespace {
 
 // `per_class` octahedra of growing size in each class (a1.off, a2.off, ...; the same k in two
 // classes gives byte-identical files), and their class-file rows (no header).
-std::string write_octahedra(const sfx::testing::TempDir& dir, std::initializer_list<const char*> classes, int per_class) {
+std::string write_octahedra(const sfx::testing::TempDir& dir, std::initializer_list<const char*> classes,
+                            int per_class) {
   std::string rows;
   for (const char* c : classes)
     for (int k = 1; k <= per_class; ++k) {
@@ -339,12 +351,13 @@ TEST_CASE("a class's training sample does not depend on the other classes", "[cl
   dir.write("three.csv", two + three);
   std::vector<std::string> samples[2];
   for (int i = 0; i < 2; ++i) {
-    const std::string e = dir.write(
-        "e" + std::to_string(i) + ".yaml",
-        "sfx: 1\ndataset: {root: " + dir.path() + ", classes: " + (i ? "three.csv" : "two.csv") +
-            "}\nmappings: {f1: barycenter-distance}\nmeasurings: {a: area}\ndistances: {m: matching}\n"
-            "sweep: {mappings: all, measurings: all, distance: m, training: {per_class: 3, seed: 11}}\n"
-            "output: {dir: " + dir.file("out" + std::to_string(i)) + ", report: false}\n");
+    const std::string e =
+        dir.write("e" + std::to_string(i) + ".yaml",
+                  "sfx: 1\ndataset: {root: " + dir.path() + ", classes: " + (i ? "three.csv" : "two.csv") +
+                      "}\nmappings: {f1: barycenter-distance}\nmeasurings: {a: area}\ndistances: {m: matching}\n"
+                      "sweep: {mappings: all, measurings: all, distance: m, training: {per_class: 3, seed: 11}}\n"
+                      "output: {dir: " +
+                      dir.file("out" + std::to_string(i)) + ", report: false}\n");
     auto r = run_sfx("run --quiet " + e);
     REQUIRE(r.status == 0);
     std::ifstream in(dir.file("out" + std::to_string(i)) + "/results.json");
@@ -363,13 +376,15 @@ TEST_CASE("a sweep reports only its top_k on the test set", "[cli]") {
   const sfx::testing::TempDir dir("cli-topk");
   const std::string csv = "file,class\n" + write_octahedra(dir, {"a", "b"}, 4);
   dir.write("classes.csv", csv);
-  const std::string e = dir.write("e.yaml", "sfx: 1\ndataset: {root: " + dir.path() + ", classes: classes.csv}\n"
-                                            "mappings: {f1: barycenter-distance}\n"
-                                            "measurings: {a: area, r: radius-avg, m: radius-max}\n"
-                                            "distances: {m: matching}\nsweep: {mappings: all, measurings: all, "
-                                            "distance: m, training: {per_class: 2}, top_k: 2}\n"
-                                            "fusion: {top2: {members: {top: 2}, weights: learned}}\noutput: {dir: " +
-                                            dir.file("out") + "}\n");
+  const std::string e =
+      dir.write("e.yaml", "sfx: 1\ndataset: {root: " + dir.path() +
+                              ", classes: classes.csv}\n"
+                              "mappings: {f1: barycenter-distance}\n"
+                              "measurings: {a: area, r: radius-avg, m: radius-max}\n"
+                              "distances: {m: matching}\nsweep: {mappings: all, measurings: all, "
+                              "distance: m, training: {per_class: 2}, top_k: 2}\n"
+                              "fusion: {top2: {members: {top: 2}, weights: learned}}\noutput: {dir: " +
+                              dir.file("out") + "}\n");
   REQUIRE(run_sfx("run --quiet " + e).status == 0);
   std::ifstream in(dir.file("out") + "/results.json");
   const nlohmann::json results = nlohmann::json::parse(in);
@@ -433,15 +448,17 @@ TEST_CASE("robustness covers the named descriptors only, and a variant without c
   dir.write("classes.csv", csv);
   // Two descriptors share (f1, area); only the matching one is named. The soup copies are not
   // repaired, so every one of them fails validation.
-  const std::string e = dir.write(
-      "e.yaml", "sfx: 1\ndataset: {root: " + dir.path() + ", classes: classes.csv}\n"
-                "mappings: {f1: barycenter-distance}\nmeasurings: {area: area}\n"
-                "distances: {match: matching, haus: hausdorff}\n"
-                "descriptors: [{mapping: f1, measuring: area, distance: [match, haus]}]\n"
-                "robustness:\n  descriptors: [f1/area/match]\n  variants:\n"
-                "    jitter: {degrade: [{noise: {amplitude: 1.0e-7}}]}\n"
-                "    soup: {degrade: [{flip-faces: {fraction: 0.5}}, to-soup]}\n"
-                "output: {dir: " + dir.file("out") + "}\n");
+  const std::string e =
+      dir.write("e.yaml", "sfx: 1\ndataset: {root: " + dir.path() +
+                              ", classes: classes.csv}\n"
+                              "mappings: {f1: barycenter-distance}\nmeasurings: {area: area}\n"
+                              "distances: {match: matching, haus: hausdorff}\n"
+                              "descriptors: [{mapping: f1, measuring: area, distance: [match, haus]}]\n"
+                              "robustness:\n  descriptors: [f1/area/match]\n  variants:\n"
+                              "    jitter: {degrade: [{noise: {amplitude: 1.0e-7}}]}\n"
+                              "    soup: {degrade: [{flip-faces: {fraction: 0.5}}, to-soup]}\n"
+                              "output: {dir: " +
+                              dir.file("out") + "}\n");
   const auto r = run_sfx("run --quiet " + e);
   CHECK(r.status == 3);  // the soup copies failed
   std::ifstream in(dir.file("out") + "/results.json");
@@ -465,11 +482,12 @@ TEST_CASE("contradictory training and class lists are refused before any work", 
   dir.write("x1.off", octahedron(2.0));
   dir.write("classes.csv", csv + "x1.off,\n");
   auto run = [&](const std::string& dataset_extra, const std::string& training) {
-    const std::string e = dir.write("e.yaml", "sfx: 1\ndataset: {root: " + dir.path() + ", classes: classes.csv" +
-                                                  dataset_extra + "}\nmappings: {f1: barycenter-distance}\n"
-                                                  "measurings: {a: area}\ndistances: {m: matching}\n"
-                                                  "sweep: {mappings: all, measurings: all, distance: m, training: " +
-                                                  training + "}\noutput: {dir: " + dir.file("out") + "}\n");
+    const std::string e =
+        dir.write("e.yaml", "sfx: 1\ndataset: {root: " + dir.path() + ", classes: classes.csv" + dataset_extra +
+                                "}\nmappings: {f1: barycenter-distance}\n"
+                                "measurings: {a: area}\ndistances: {m: matching}\n"
+                                "sweep: {mappings: all, measurings: all, distance: m, training: " +
+                                training + "}\noutput: {dir: " + dir.file("out") + "}\n");
     return run_sfx("run --quiet " + e);
   };
   const auto twice = run("", "{models: [a1.off, b1.off, a1.off, b2.off]}");
@@ -491,8 +509,8 @@ TEST_CASE("contradictory training and class lists are refused before any work", 
 TEST_CASE("sfx skeleton writes the embedded graph and the coloured regions of a real mesh", "[cli]") {
   const sfx::testing::TempDir dir("cli-skeleton");
   const fs::path prefix = dir.file("skel");
-  auto r = run_sfx("skeleton " + std::string(SFX_DATASET_DIR) + "/meshes/21.off.gz --mapping barycenter-distance --levels 10 --out " +
-               prefix.string());
+  auto r = run_sfx("skeleton " + std::string(SFX_DATASET_DIR) +
+                   "/meshes/21.off.gz --mapping barycenter-distance --levels 10 --out " + prefix.string());
   REQUIRE(r.status == 0);
   CHECK_THAT(r.out, Contains("1 cycles"));  // a cup: genus 1
   const std::string obj = slurp(prefix.string() + ".graph.obj");
@@ -501,8 +519,8 @@ TEST_CASE("sfx skeleton writes the embedded graph and the coloured regions of a 
   CHECK_THAT(obj, Contains("\nl "));
   CHECK_THAT(ply, Contains("ply"));
   CHECK_THAT(ply, Contains("red"));
-  auto bad = run_sfx("skeleton " + std::string(SFX_DATASET_DIR) + "/meshes/21.off.gz --mapping integral-geodesic --param samples=x --out " +
-                 prefix.string());
+  auto bad = run_sfx("skeleton " + std::string(SFX_DATASET_DIR) +
+                     "/meshes/21.off.gz --mapping integral-geodesic --param samples=x --out " + prefix.string());
   CHECK(bad.status == 2);
   CHECK_THAT(bad.err, Contains("parameter 'samples': expected integer, found 'x'"));
   auto twice = run_sfx("skeleton " + std::string(SFX_DATASET_DIR) +
@@ -551,7 +569,8 @@ TEST_CASE("commands refuse stray arguments and a negative seed", "[cli]") {
 TEST_CASE("sfx diagram shows a size function and converts between text and the binary forms", "[cli]") {
   const sfx::testing::TempDir dir("cli-diagram");
   // 1/3 and 0.1 have no exact binary32 value: the compact form rounds them.
-  const std::string text = dir.write("d.txt", "# a size function\n0.1 0.3333333333333333\n0.1 0.3333333333333333\n0.5 2\n0 inf\n");
+  const std::string text =
+      dir.write("d.txt", "# a size function\n0.1 0.3333333333333333\n0.1 0.3333333333333333\n0.5 2\n0 inf\n");
   auto shown = run_sfx("diagram " + text);
   REQUIRE(shown.status == 0);
   CHECK(shown.out == "0.1 0.3333333333333333\n0.1 0.3333333333333333\n0.5 2\n0 inf\n");
@@ -563,7 +582,8 @@ TEST_CASE("sfx diagram shows a size function and converts between text and the b
   CHECK(run_sfx("diagram " + dir.file("d.sfxd")).out == shown.out);  // exact: the same text back
   auto compact = run_sfx("diagram " + dir.file("c.sfxd"));
   CHECK(compact.status == 0);
-  CHECK(compact.out == "0.10000000149011612 0.3333333432674408\n0.10000000149011612 0.3333333432674408\n0.5 2\n0 inf\n");
+  CHECK(compact.out ==
+        "0.10000000149011612 0.3333333432674408\n0.10000000149011612 0.3333333432674408\n0.5 2\n0 inf\n");
 
   auto info = run_sfx("diagram " + dir.file("c.sfxd") + " --info");
   CHECK(info.status == 0);
@@ -611,7 +631,8 @@ std::string collapsed(const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("every command's help is generated from its options: each option and operand is shown with its doc", "[cli]") {
+TEST_CASE("every command's help is generated from its options: each option and operand is shown with its doc",
+          "[cli]") {
   namespace po = boost::program_options;
   const auto overview = run_sfx("help");
   REQUIRE(overview.status == 0);

@@ -67,7 +67,8 @@ std::string integrity(const fs::path& cache) {
   std::string out = "cannot open";
   if (sqlite3_open_v2(cache.string().c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
     sqlite3_stmt* st = nullptr;
-    if (sqlite3_prepare_v2(db, "PRAGMA integrity_check", -1, &st, nullptr) == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW)
+    if (sqlite3_prepare_v2(db, "PRAGMA integrity_check", -1, &st, nullptr) == SQLITE_OK &&
+        sqlite3_step(st) == SQLITE_ROW)
       out = reinterpret_cast<const char*>(sqlite3_column_text(st, 0));
     sqlite3_finalize(st);
   }
@@ -215,7 +216,8 @@ fs::path make_dataset() {
   }
   std::ofstream((dir / "exp.yaml").string())
       << "sfx: 1\nname: interrupt\ndataset: {root: data, classes: classes.csv}\nskeleton: {levels: 12}\n"
-         "mappings:\n  f1: barycenter-distance\n  f3: {plugin: integral-geodesic, params: {samples: 1024, geodesic: dijkstra}}\n"
+         "mappings:\n  f1: barycenter-distance\n  f3: {plugin: integral-geodesic, params: {samples: 1024, geodesic: "
+         "dijkstra}}\n"
          "measurings: {area: area, rmin: radius-min, rmax: radius-max, value: mapping-value}\n"
          "distances: {match: matching}\n"
          "descriptors:\n  - {mapping: all, measuring: all, distance: match}\n"

@@ -2,7 +2,6 @@
 // invalidation, dataset faults, determinism.
 #include <catch2/catch.hpp>
 
-
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -16,12 +15,12 @@
 #include <boost/filesystem.hpp>
 #include <nlohmann/json.hpp>
 
-#include <sfx/persistence/diagram_io.hpp>
-#include <sfx/persistence/distances.hpp>
+#include <sfx/core/registry.hpp>
 #include <sfx/experiment/experiment.hpp>
 #include <sfx/mesh/mesh_io.hpp>
+#include <sfx/persistence/diagram_io.hpp>
+#include <sfx/persistence/distances.hpp>
 #include <sfx/run/pipeline.hpp>
-#include <sfx/core/registry.hpp>
 
 #include "support/shapes.hpp"
 #include "support/temp_dir.hpp"
@@ -49,13 +48,17 @@ std::string small_classes(const fs::path& dir, const std::vector<std::pair<std::
 }
 
 std::string experiment_text(const fs::path& dir, const std::string& samples = "8") {
-  return "sfx: 1\nname: t\ndataset: {root: " + dir.string() + ", classes: classes.csv}\n"
-         "mappings:\n  f1: barycenter-distance\n  f3: {plugin: integral-geodesic, params: {samples: " + samples + "}}\n"
+  return "sfx: 1\nname: t\ndataset: {root: " + dir.string() +
+         ", classes: classes.csv}\n"
+         "mappings:\n  f1: barycenter-distance\n  f3: {plugin: integral-geodesic, params: {samples: " +
+         samples +
+         "}}\n"
          "measurings:\n  area: area\n  rmin: radius-min\n"
          "distances:\n  match: matching\n"
          "sweep: {mappings: all, measurings: all, distance: match, training: {per_class: 2, seed: 3}}\n"
          "fusion: {top2: {members: {top: 2}, normalize: mean, weights: learned}}\n"
-         "output: {dir: " + (dir / "out").string() + ", report: false, binary_diagrams: compact}\n";
+         "output: {dir: " +
+         (dir / "out").string() + ", report: false, binary_diagrams: compact}\n";
 }
 
 // `text` with its first `from` replaced by `to` (which must be there).
@@ -227,7 +230,8 @@ TEST_CASE("a run writes every output, a rerun computes nothing, a changed parame
     const auto& d = descriptor(third.result, "f3/rmin/match");
     for (std::size_t k = 0; k < d.models.size(); ++k) {
       const std::string name = fs::path(third.result.dataset.models[d.models[k]].name).filename().string();
-      std::ifstream in((dir / "out" / "diagrams" / "f3__rmin__match" / (name.substr(0, name.find('.')) + ".txt")).string());
+      std::ifstream in(
+          (dir / "out" / "diagrams" / "f3__rmin__match" / (name.substr(0, name.find('.')) + ".txt")).string());
       const std::string text((std::istreambuf_iterator<char>(in)), {});
       CHECK(text == sfx::to_diagram_text(d.size_functions[k]));
     }
@@ -268,7 +272,8 @@ TEST_CASE("a dataset with broken models completes for the good ones, lists each 
   const fs::path dir = dir_scratch.path();
   std::ofstream((dir / "empty.off").string()) << "";
   std::ofstream((dir / "truncated.off").string()) << "OFF\n4 4 0\n0 0 0\n1 0 0\n";
-  std::ofstream((dir / "nan.off").string()) << "OFF\n4 4 0\n0 0 0\n1 0 0\n0 nan 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  std::ofstream((dir / "nan.off").string())
+      << "OFF\n4 4 0\n0 0 0\n1 0 0\n0 nan 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
   std::ofstream((dir / "open.off").string()) << "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n";
   small_classes(dir, {{(dir / "missing.off").string(), "cup"},
                       {(dir / "empty.off").string(), "cup"},
@@ -311,13 +316,16 @@ TEST_CASE("a rerun leaves no output of an earlier run that it does not produce, 
   const sfx::testing::TempDir dir_scratch("pipeline-leftovers");
   const fs::path dir = dir_scratch.path();
   fs::copy_file(real_mesh(2), dir / "h2.off.gz");
-  std::ofstream((dir / "classes.csv").string())
-      << "file,class\n" << real_mesh(1) << ",human\nh2.off.gz,human\n" << real_mesh(21) << ",cup\n" << real_mesh(22) << ",cup\n";
+  std::ofstream((dir / "classes.csv").string()) << "file,class\n"
+                                                << real_mesh(1) << ",human\nh2.off.gz,human\n"
+                                                << real_mesh(21) << ",cup\n"
+                                                << real_mesh(22) << ",cup\n";
   auto text = [&](const std::string& mappings) {
     return "sfx: 1\nname: t\ndataset: {root: " + dir.string() + ", classes: classes.csv}\nmappings: {" + mappings +
            "}\nmeasurings: {area: area}\ndistances: {match: matching}\n"
            "descriptors: [{mapping: all, measuring: area, distance: match}]\n"
-           "output: {dir: " + (dir / "out").string() + ", report: false, binary_diagrams: exact}\n";
+           "output: {dir: " +
+           (dir / "out").string() + ", report: false, binary_diagrams: exact}\n";
   };
   const fs::path out = dir / "out";
   REQUIRE(run(text("f1: barycenter-distance, f2: bounding-sphere-distance"), dir).result.exit_code == 0);
@@ -363,8 +371,7 @@ TEST_CASE("results do not depend on the thread count", "[pipeline][determinism]"
   fs::remove_all(dir2);
 }
 
-TEST_CASE("every experiment file shipped in configs/ parses and resolves against the built-in plugins",
-          "[pipeline]") {
+TEST_CASE("every experiment file shipped in configs/ parses and resolves against the built-in plugins", "[pipeline]") {
   // Resolution checks every plugin name and parameter, so a renamed plugin or parameter that a
   // shipped file still uses fails here rather than in a user's first run.
   std::vector<std::string> files;
@@ -491,14 +498,17 @@ TEST_CASE("models with the same file name in different folders keep their own di
   std::ofstream((dir / "classes.csv").string()) << "file,class\nround/m.off,round\nround/n.off,round\n"
                                                    "long/m.off,long\nlong/n.off,long\n";
   const std::string text =
-      "sfx: 1\nname: t\ndataset: {root: " + dir.string() + ", classes: classes.csv}\n"
+      "sfx: 1\nname: t\ndataset: {root: " + dir.string() +
+      ", classes: classes.csv}\n"
       "mappings: {f1: barycenter-distance}\nmeasurings: {area: area}\ndistances: {match: matching}\n"
       "descriptors: [{mapping: f1, measuring: area, distance: match}]\n"
-      "output: {dir: " + (dir / "out").string() + ", report: false, diagrams: true}\n";
+      "output: {dir: " +
+      (dir / "out").string() + ", report: false, diagrams: true}\n";
   const auto r = run(text, dir);
   REQUIRE(r.result.exit_code == 0);
   const fs::path diagrams = dir / "out" / "diagrams" / "f1__area__match";
-  for (const char* stem : {"round__m", "round__n", "long__m", "long__n"}) CHECK(fs::exists(diagrams / (std::string(stem) + ".txt")));
+  for (const char* stem : {"round__m", "round__n", "long__m", "long__n"})
+    CHECK(fs::exists(diagrams / (std::string(stem) + ".txt")));
   // Each file holds its own model's size function.
   const auto& d = descriptor(r.result, "f1/area/match");
   for (std::size_t k = 0; k < d.models.size(); ++k) {
@@ -513,9 +523,11 @@ TEST_CASE("a sweep whose test set would have no class of two models is refused b
   const sfx::testing::TempDir dir_scratch("pipeline-sweep-sizes");
   const fs::path dir = dir_scratch.path();
   small_classes(dir);  // four models per class
-  const std::string text = edited(experiment_text(dir), "training: {per_class: 2, seed: 3}", "training: {per_class: 3, seed: 3}");
-  CHECK_THROWS_WITH(run(text, dir), Catch::Contains("exp.yaml:12:") &&
-                                        Catch::Contains("the test set (3 models left after training) has no class with two models"));
+  const std::string text =
+      edited(experiment_text(dir), "training: {per_class: 2, seed: 3}", "training: {per_class: 3, seed: 3}");
+  CHECK_THROWS_WITH(run(text, dir),
+                    Catch::Contains("exp.yaml:12:") &&
+                        Catch::Contains("the test set (3 models left after training) has no class with two models"));
   CHECK_FALSE(fs::exists(dir / "out" / "diagrams"));  // nothing was computed
 }
 
@@ -550,14 +562,16 @@ std::vector<double> expected_rank_fusion(const std::vector<const sfx::DistanceMa
 
 }  // namespace
 
-TEST_CASE("fusion: a fused matrix is the mean of its members' symmetrised per-query ranks, evaluated like any descriptor",
-          "[pipeline][fusion]") {
+TEST_CASE(
+    "fusion: a fused matrix is the mean of its members' symmetrised per-query ranks, evaluated like any descriptor",
+    "[pipeline][fusion]") {
   const sfx::testing::TempDir dir_scratch("pipeline-fusion");
   const fs::path dir = dir_scratch.path();
   small_classes(dir);
-  const std::string text = edited(experiment_text(dir), "fusion: {top2: {members: {top: 2}, normalize: mean, weights: learned}}",
-                                  "fusion:\n  pair: {members: [f1/area/match, \"f3/*/match\"], normalize: rank}\n"
-                                  "  everything: {members: all, normalize: zscore, weights: learned}");
+  const std::string text =
+      edited(experiment_text(dir), "fusion: {top2: {members: {top: 2}, normalize: mean, weights: learned}}",
+             "fusion:\n  pair: {members: [f1/area/match, \"f3/*/match\"], normalize: rank}\n"
+             "  everything: {members: all, normalize: zscore, weights: learned}");
   auto r = run(text, dir);
   REQUIRE(r.result.exit_code == 0);
   REQUIRE(r.result.fusions.size() == 2);

@@ -2,7 +2,6 @@
 // (paper §7.2, Table 1) are retrieved against the clean collection.
 #include <catch2/catch.hpp>
 
-
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -10,11 +9,11 @@
 #include <boost/filesystem.hpp>
 #include <nlohmann/json.hpp>
 
-#include <sfx/preprocess/degrade.hpp>
+#include <sfx/core/registry.hpp>
 #include <sfx/experiment/experiment.hpp>
 #include <sfx/mesh/mesh_io.hpp>
+#include <sfx/preprocess/degrade.hpp>
 #include <sfx/run/pipeline.hpp>
-#include <sfx/core/registry.hpp>
 
 #include "support/temp_dir.hpp"
 
@@ -98,12 +97,14 @@ std::string damaged_dataset(const fs::path& dir) {
 
 const std::string kHead = "sfx: 1\nname: t\n";
 std::string body(const fs::path& dir) {
-  return "dataset: {root: " + dir.string() + ", classes: classes.csv}\n"
+  return "dataset: {root: " + dir.string() +
+         ", classes: classes.csv}\n"
          "mappings:\n  f1: barycenter-distance\n"
          "measurings:\n  area: area\n  rmin: radius-min\n"
          "distances:\n  match: matching\n"
          "descriptors:\n  - {mapping: f1, measuring: all, distance: match}\n"
-         "output: {dir: " + (dir / "out").string() + ", report: false, diagrams: false}\n";
+         "output: {dir: " +
+         (dir / "out").string() + ", report: false, diagrams: false}\n";
 }
 
 }  // namespace
@@ -118,9 +119,9 @@ TEST_CASE("a preprocess block repairs holes, extra shells and soups, without it 
   CHECK(strict.result.exit_code == 3);
   REQUIRE(strict.result.failures.size() == 3);
   for (const auto& f : strict.result.failures) CHECK_THAT(f.model, Contains("broken-"));
-  CHECK_THAT(strict.result.failures[0].message, Contains("fill-holes"));   // broken-1: holes
-  CHECK_THAT(strict.result.failures[2].message, Contains("components"));   // broken-21: extra shell
-  CHECK_THAT(strict.result.failures[1].message, Contains("orient"));       // broken-121: flipped soup
+  CHECK_THAT(strict.result.failures[0].message, Contains("fill-holes"));  // broken-1: holes
+  CHECK_THAT(strict.result.failures[2].message, Contains("components"));  // broken-21: extra shell
+  CHECK_THAT(strict.result.failures[1].message, Contains("orient"));      // broken-121: flipped soup
 
   fs::remove_all(dir / "out");
   const std::string prep = "preprocess:\n  - orient\n  - fill-holes\n  - components\n";
@@ -173,12 +174,14 @@ TEST_CASE("robustness variants query the clean collection in place of their orig
   std::ostringstream csv;
   csv << "file,class\n";
   for (int base : {1, 21, 121})
-    for (int k = 0; k < 4; ++k) csv << real_mesh(base + k) << "," << (base == 1 ? "human" : base == 21 ? "cup" : "octopus") << "\n";
+    for (int k = 0; k < 4; ++k)
+      csv << real_mesh(base + k) << "," << (base == 1 ? "human" : base == 21 ? "cup" : "octopus") << "\n";
   std::ofstream((dir / "classes.csv").string()) << csv.str();
-  const std::string rob = "robustness:\n  variants:\n"
-                          "    jitter: {degrade: [{noise: {amplitude: 1.0e-7}}]}\n"
-                          "    simplified: {degrade: [{simplify: {vertex_fraction: 0.1}}]}\n"
-                          "    holes: {degrade: [{punch-holes: {count: 2, max_radius: 0.02}}], preprocess: [fill-holes]}\n";
+  const std::string rob =
+      "robustness:\n  variants:\n"
+      "    jitter: {degrade: [{noise: {amplitude: 1.0e-7}}]}\n"
+      "    simplified: {degrade: [{simplify: {vertex_fraction: 0.1}}]}\n"
+      "    holes: {degrade: [{punch-holes: {count: 2, max_radius: 0.02}}], preprocess: [fill-holes]}\n";
   auto r = run(kHead + body(dir) + rob, dir);
   REQUIRE(r.result.exit_code == 0);
   const auto& rr = r.result.robustness;

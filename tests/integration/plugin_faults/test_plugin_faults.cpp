@@ -47,7 +47,8 @@ std::string slurp(const fs::path& p) {
 // folder next to the executable).
 Result sfx_run(const fs::path& dir, const std::string& args) {
   const std::string cmd = "SFX_PLUGIN_PATH=" + std::string(SFX_FAULT_PLUGIN_DIR) + " " + SFX_EXECUTABLE + " run " +
-                          args + " > " + (dir / "stdout").string() + " 2> " + (dir / "stderr").string() + " < /dev/null";
+                          args + " > " + (dir / "stdout").string() + " 2> " + (dir / "stderr").string() +
+                          " < /dev/null";
   const auto t0 = std::chrono::steady_clock::now();
   const int raw = std::system(cmd.c_str());
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -63,8 +64,8 @@ struct ModelSpec {
   double stretch;
   int vertices;
 };
-const ModelSpec kModels[] = {{"round-a", 8, 5, 0.6, 34},  {"round-b", 9, 5, 0.6, 38},  {"round-c", 10, 5, 0.6, 42},
-                             {"long-a", 8, 7, 2.0, 50},   {"long-b", 9, 7, 2.0, 56},   {"long-c", 11, 7, 2.0, 68}};
+const ModelSpec kModels[] = {{"round-a", 8, 5, 0.6, 34}, {"round-b", 9, 5, 0.6, 38}, {"round-c", 10, 5, 0.6, 42},
+                             {"long-a", 8, 7, 2.0, 50},  {"long-b", 9, 7, 2.0, 56},  {"long-c", 11, 7, 2.0, 68}};
 
 fs::path make_dataset(const std::string& tag) {
   const fs::path dir = fs::temp_directory_path() / ("sfx-plugin-faults-" + tag + "-" + std::to_string(::getpid()));
@@ -90,12 +91,10 @@ struct Fault {
   const char* model;
   int vertices;
 };
-const Fault kFaults[] = {{"fthrow", "mapping", "fault-throw", "round-a", 34},
-                         {"fint", "mapping", "fault-throw-int", "round-b", 38},
-                         {"fnan", "mapping", "fault-nan", "long-a", 50},
-                         {"fsize", "mapping", "fault-size", "long-b", 56},
-                         {"mnodes", "measuring", "fault-nodes", "round-c", 42},
-                         {"mnan", "measuring", "fault-nan-measure", "long-c", 68}};
+const Fault kFaults[] = {
+    {"fthrow", "mapping", "fault-throw", "round-a", 34},   {"fint", "mapping", "fault-throw-int", "round-b", 38},
+    {"fnan", "mapping", "fault-nan", "long-a", 50},        {"fsize", "mapping", "fault-size", "long-b", 56},
+    {"mnodes", "measuring", "fault-nodes", "round-c", 42}, {"mnan", "measuring", "fault-nan-measure", "long-c", 68}};
 
 std::string experiment(bool healthy, bool with_faulty = true) {
   auto inst = [&](const Fault& f) {
@@ -107,8 +106,9 @@ std::string experiment(bool healthy, bool with_faulty = true) {
     for (const auto& f : kFaults) (std::string(f.kind) == "mapping" ? maps : meas) += inst(f);
   std::string desc = "descriptors:\n  - {mapping: bary, measuring: area, distance: match}\n";
   if (with_faulty)
-    desc += "  - {mapping: [fthrow, fint, fnan, fsize], measuring: area, distance: match}\n"
-            "  - {mapping: bary, measuring: [mnodes, mnan], distance: match}\n";
+    desc +=
+        "  - {mapping: [fthrow, fint, fnan, fsize], measuring: area, distance: match}\n"
+        "  - {mapping: bary, measuring: [mnodes, mnan], distance: match}\n";
   return "sfx: 1\nname: faults\ndataset: {root: data, classes: classes.csv}\nskeleton: {levels: 6}\n" + maps + meas +
          "distances:\n  match: matching\n" + desc + "output: {dir: out, report: false}\n";
 }
@@ -163,7 +163,8 @@ TEST_CASE("faulty plugins are reported with plugin and model, the rest is comput
     INFO("fault " << f.plugin << " on " << f.model);
     bool named = false;
     for (const auto& line : lines)
-      named |= line.find(f.model) != std::string::npos && line.find(std::string("'") + f.plugin + "'") != std::string::npos;
+      named |=
+          line.find(f.model) != std::string::npos && line.find(std::string("'") + f.plugin + "'") != std::string::npos;
     CHECK(named);
     bool in_json = false;
     for (const auto& j : json["failures"]) {
@@ -174,8 +175,10 @@ TEST_CASE("faulty plugins are reported with plugin and model, the rest is comput
       // Instance, plugin and (for a measuring function) the mapping under it, each in its field.
       CHECK(j["instance"] == f.instance);
       CHECK(j["plugin"] == f.plugin);
-      if (std::string(f.kind) == "measuring") CHECK(j["mapping"] == "bary");
-      else CHECK(j["mapping"].is_null());
+      if (std::string(f.kind) == "measuring")
+        CHECK(j["mapping"] == "bary");
+      else
+        CHECK(j["mapping"].is_null());
       CHECK_THAT(message, Contains(std::string("'") + f.plugin + "'"));
     }
     CHECK(in_json);
@@ -256,7 +259,8 @@ TEST_CASE("a plugin that fails on every model costs its descriptors only, also i
       "output: {dir: out-all}\n");
   const Result a = sfx_run(dir, all.string() + " --quiet");
   CHECK(a.status == 1);
-  CHECK_THAT(a.err, Contains("every descriptor failed on every model (6 failures") && Contains("refusing this mesh on purpose"));
+  CHECK_THAT(a.err, Contains("every descriptor failed on every model (6 failures") &&
+                        Contains("refusing this mesh on purpose"));
   fs::remove_all(dir);
 }
 
@@ -269,7 +273,8 @@ TEST_CASE("under --strict the first plugin fault stops the run with exit 1", "[p
   CHECK(r.seconds < 20);
   bool named = false;
   for (const auto& f : kFaults)
-    named |= r.err.find(f.model) != std::string::npos && r.err.find(std::string("'") + f.plugin + "'") != std::string::npos;
+    named |=
+        r.err.find(f.model) != std::string::npos && r.err.find(std::string("'") + f.plugin + "'") != std::string::npos;
   CHECK(named);
   CHECK(!fs::exists(dir / "out" / "results.json"));  // nothing written as if it had succeeded
   fs::remove_all(dir);
@@ -279,11 +284,14 @@ TEST_CASE("a distance plugin returning NaN, a negative value or throwing stops t
   for (const char* plugin : {"fault-nan-distance", "fault-negative-distance", "fault-throw-distance"}) {
     INFO(plugin);
     const fs::path dir = make_dataset(std::string("distance-") + plugin);
-    const std::string text = "sfx: 1\nname: d\ndataset: {root: data, classes: classes.csv}\nskeleton: {levels: 6}\n"
-                             "mappings:\n  bary: barycenter-distance\nmeasurings:\n  area: area\n"
-                             "distances:\n  bad: " + std::string(plugin) + "\n"
-                             "descriptors:\n  - {mapping: bary, measuring: area, distance: bad}\n"
-                             "output: {dir: out, report: false}\n";
+    const std::string text =
+        "sfx: 1\nname: d\ndataset: {root: data, classes: classes.csv}\nskeleton: {levels: 6}\n"
+        "mappings:\n  bary: barycenter-distance\nmeasurings:\n  area: area\n"
+        "distances:\n  bad: " +
+        std::string(plugin) +
+        "\n"
+        "descriptors:\n  - {mapping: bary, measuring: area, distance: bad}\n"
+        "output: {dir: out, report: false}\n";
     const auto file = write_experiment(dir, "d.yaml", text);
     const Result r = sfx_run(dir, file.string() + " --out " + (dir / "out").string() + " --quiet -j 2");
     INFO("stderr:\n" << r.err);
@@ -369,8 +377,8 @@ TEST_CASE("sfx plugins and sfx skeleton load the folders an experiment would", "
   // sfx skeleton finds the plugin through --plugin-path (fault-throw throws only on on_vertices).
   const fs::path mesh = dir / "data" / "round-a.off";
   REQUIRE(fs::exists(mesh));
-  const std::string skeleton = "skeleton " + mesh.string() + " --mapping fault-throw --levels 4 --out " +
-                               (dir / "sk").string();
+  const std::string skeleton =
+      "skeleton " + mesh.string() + " --mapping fault-throw --levels 4 --out " + (dir / "sk").string();
   CHECK_THAT(sfx(skeleton).err, Contains("unknown mapping") && Contains("fault-throw"));
   const auto found = sfx(skeleton + " --plugin-path " + (dir / "plugins").string() + " --param on_vertices=1");
   CHECK(found.status == 0);

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
-#include <sfx/preprocess/degrade.hpp>
 #include <sfx/persistence/distances.hpp>
+#include <sfx/preprocess/degrade.hpp>
 #include <sfx/preprocess/preprocess.hpp>
 
 #include "support/shapes.hpp"

@@ -43,7 +43,7 @@ std::map<std::string, ojson> charts_by_id(const ojson& data) {
 
 // Chart values grouped by series label: label -> list of [x, y].
 std::map<std::string, std::vector<std::pair<double, double>>> series_points(const ojson& values, const char* x,
-                                                                             const char* y) {
+                                                                            const char* y) {
   std::map<std::string, std::vector<std::pair<double, double>>> out;
   for (const auto& v : values) out[v.at("descriptor").get<std::string>()].push_back({v.at(x), v.at(y)});
   return out;
@@ -91,7 +91,8 @@ TEST_CASE("report: the page is self-contained and inlines the vendored libraries
   for (auto at = own.find("<script data-asset="); at != std::string::npos; at = own.find("<script data-asset="))
     own.erase(at, own.find("</script>", at) + 9 - at);
   CHECK(own.size() < 400000);
-  for (const char* bad : {"<script src", "<link", "<img", "<iframe", "url(", "http://", "https://", "sourceMappingURL"}) {
+  for (const char* bad :
+       {"<script src", "<link", "<img", "<iframe", "url(", "http://", "https://", "sourceMappingURL"}) {
     INFO(bad);
     CHECK(own.find(bad) == std::string::npos);
   }
@@ -110,7 +111,8 @@ TEST_CASE("report: header, tables and failures are escaped HTML with the run's f
   CHECK(html.find("<title>report sample &lt;demo&gt; &amp; friends · sfx report</title>") != std::string::npos);
   CHECK(html.find("<td>hand&lt;/script&gt;&lt;b&gt;</td>") != std::string::npos);  // per-class table
   CHECK(html.find("<td>chair &amp; table</td>") != std::string::npos);
-  CHECK(html.find("<b>" + std::to_string(s.run.dataset.models.size()) + "</b><span>models</span>") != std::string::npos);
+  CHECK(html.find("<b>" + std::to_string(s.run.dataset.models.size()) + "</b><span>models</span>") !=
+        std::string::npos);
   // Failures: the model, the stage and the reason.
   CHECK(html.find("<td>extra/broken.off</td><td>load</td>") != std::string::npos);
   CHECK(html.find("face 12 refers to vertex 99 of 40") != std::string::npos);
@@ -337,7 +339,8 @@ TEST_CASE("report: a run without sweep or failures", "[report]") {
   CHECK(html.find("id=\"sweep\"") == std::string::npos);
   CHECK(html.find("No model failed.") != std::string::npos);
   // No highlight without a sweep; the heatmap shows the first descriptor.
-  for (const auto& v : charts.at("chart-pr-all").at("spec").at("data").at("values")) CHECK(!v.at("highlight").get<bool>());
+  for (const auto& v : charts.at("chart-pr-all").at("spec").at("data").at("values"))
+    CHECK(!v.at("highlight").get<bool>());
   CHECK(page_data(html).at("matrix").at("descriptor") == s.results.at("descriptors").at(0).at("id"));
   // Bars: descriptors by decreasing PR area.
   std::vector<double> areas;
@@ -374,7 +377,8 @@ TEST_CASE("report: large collections are sampled in the heatmap", "[report]") {
   }
   d.matrix.count = n;
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j) d.matrix.values.push_back(std::abs(static_cast<double>(i) - static_cast<double>(j)));
+    for (std::size_t j = 0; j < n; ++j)
+      d.matrix.values.push_back(std::abs(static_cast<double>(i) - static_cast<double>(j)));
   run.descriptors.push_back(d);
   const ojson results = {{"descriptors", {{{"id", "m/p/dist"}, {"metrics", ojson::object()}}}}};
   const auto data = page_data(sfx::render_report(results, run));
@@ -394,7 +398,8 @@ TEST_CASE("report: large collections are sampled in the heatmap", "[report]") {
 
 TEST_CASE("report: inputs that are not a run are refused with a clear error", "[report]") {
   const auto s = make_sample_run();
-  CHECK_THROWS_WITH(sfx::render_report(ojson::array(), s.run), Catch::Contains("expected the object written by results_json"));
+  CHECK_THROWS_WITH(sfx::render_report(ojson::array(), s.run),
+                    Catch::Contains("expected the object written by results_json"));
   ojson no_desc = s.results;
   no_desc.erase("descriptors");
   CHECK_THROWS_WITH(sfx::render_report(no_desc, s.run), Catch::Contains("no 'descriptors' array"));

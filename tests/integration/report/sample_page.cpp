@@ -17,9 +17,12 @@ int main(int argc, char** argv) {
   try {
     for (int k = 1; k < argc; ++k) {
       const std::string arg = argv[k];
-      if (arg == "--broken") broken = true;
-      else if (out_path.empty()) out_path = arg;
-      else per_class = std::stoul(arg);
+      if (arg == "--broken")
+        broken = true;
+      else if (out_path.empty())
+        out_path = arg;
+      else
+        per_class = std::stoul(arg);
     }
     if (out_path.empty()) {
       std::cerr << "usage: " << argv[0] << " OUTPUT.html [PER_CLASS] [--broken]\n";

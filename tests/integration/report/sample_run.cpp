@@ -26,7 +26,8 @@ SizeFunction pattern(int label, std::size_t model, std::size_t descriptor, doubl
   const std::size_t points = label < 0 ? 3 : static_cast<std::size_t>(label) + 2;
   for (std::size_t p = 0; p < points; ++p) {
     const double x = 0.1 * static_cast<double>(p) + 0.05 * label + noise * 0.04 * wobble(model, descriptor, p);
-    const double gap = (0.15 + 0.12 * static_cast<double>(label + 1)) * std::exp(0.1 * noise * wobble(descriptor, model, p + 7));
+    const double gap =
+        (0.15 + 0.12 * static_cast<double>(label + 1)) * std::exp(0.1 * noise * wobble(descriptor, model, p + 7));
     const double y = x + gap;
     sf.cornerpoints.push_back({x, y, static_cast<std::uint32_t>(label == 1 && p == 0 ? 2 : 1)});
   }
@@ -36,8 +37,8 @@ SizeFunction pattern(int label, std::size_t model, std::size_t descriptor, doubl
   return sf;
 }
 
-RetrievalMetrics evaluate_on(const DistanceMatrix& m, const std::vector<int>& labels, const std::vector<std::size_t>& subset,
-                             const std::vector<std::size_t>& ranks) {
+RetrievalMetrics evaluate_on(const DistanceMatrix& m, const std::vector<int>& labels,
+                             const std::vector<std::size_t>& subset, const std::vector<std::size_t>& ranks) {
   const std::size_t n = subset.size();
   std::vector<double> d(n * n);
   RetrievalInput in;
@@ -67,7 +68,8 @@ SampleRun make_sample_run(bool sweep, std::size_t per_class) {
   ds.models.push_back({"extra/distractor.off", "", -1, "chair"});
   ds.models.push_back({"extra/broken.off", "", 0, ""});
   const std::size_t broken = ds.models.size() - 1;
-  r.failures.push_back({ds.models[broken].name, "load", "", "extra/broken.off: face 12 refers to vertex 99 of 40", "", "", ""});
+  r.failures.push_back(
+      {ds.models[broken].name, "load", "", "extra/broken.off: face 12 refers to vertex 99 of 40", "", "", ""});
   r.failures.push_back({ds.models[0].name, "measuring", "rmin on f2", "measuring plugin 'radius-min' returned NaN",
                         "rmin", "radius-min", "f2"});
 
@@ -121,10 +123,9 @@ SampleRun make_sample_run(bool sweep, std::size_t per_class) {
       e.training_score = metric_named(sw.criterion).value(e.training);
       sw.ranking.push_back(e);
     }
-    std::stable_sort(sw.ranking.begin(), sw.ranking.end(),
-                     [&](const SweepEntry& a, const SweepEntry& b) {
-                       return metric_named(sw.criterion).better(a.training_score, b.training_score);
-                     });
+    std::stable_sort(sw.ranking.begin(), sw.ranking.end(), [&](const SweepEntry& a, const SweepEntry& b) {
+      return metric_named(sw.criterion).better(a.training_score, b.training_score);
+    });
     // A fusion of the first two, 0.6/0.4, as the fusion stage reports one.
     FusionResult f;
     f.id = "combined";

@@ -9,8 +9,8 @@
 
 #include <tbb/parallel_for.h>
 
-#include <sfx/error.hpp>
 #include <sfx/core/registry.hpp>
+#include <sfx/error.hpp>
 #include <support/shapes.hpp>
 
 #include "descriptor_support.hpp"
@@ -184,8 +184,7 @@ TEST_CASE("descriptors are invariant under similarities and tell shapes apart", 
 
 TEST_CASE("d2 does not depend on the tessellation beyond sampling error", "[plugins][descriptor][d2]") {
   const auto d2 = make_descriptor("d2");
-  const double retessellated =
-      d2->distance(describe(*d2, sphere()), describe(*d2, sfx::testing::uv_sphere(96, 48)));
+  const double retessellated = d2->distance(describe(*d2, sphere()), describe(*d2, sfx::testing::uv_sphere(96, 48)));
   const double different = d2->distance(describe(*d2, sphere()), describe(*d2, capsule()));
   INFO(retessellated << " vs " << different);
   CHECK(retessellated < 0.1 * different);
@@ -220,9 +219,8 @@ TEST_CASE("descriptor evaluations are deterministic, also concurrently", "[plugi
     // A second instance with the same parameters gives the same values.
     CHECK(describe(*make_descriptor(name), torus()) == sequential[2]);
     std::vector<std::vector<double>> concurrent(12);
-    tbb::parallel_for(std::size_t(0), concurrent.size(), [&](std::size_t i) {
-      concurrent[i] = describe(*descriptor, *shapes[i % shapes.size()]);
-    });
+    tbb::parallel_for(std::size_t(0), concurrent.size(),
+                      [&](std::size_t i) { concurrent[i] = describe(*descriptor, *shapes[i % shapes.size()]); });
     for (std::size_t i = 0; i < concurrent.size(); ++i) CHECK(concurrent[i] == sequential[i % shapes.size()]);
     std::vector<double> distances(16);
     tbb::parallel_for(std::size_t(0), distances.size(), [&](std::size_t i) {

@@ -6,13 +6,13 @@
 #include <cmath>
 #include <map>
 
-#include <sfx/persistence/distances.hpp>
+#include <sfx/core/registry.hpp>
 #include <sfx/error.hpp>
+#include <sfx/graph/skeleton.hpp>
 #include <sfx/mesh/mesh_io.hpp>
+#include <sfx/persistence/distances.hpp>
 #include <sfx/persistence/persistence.hpp>
 #include <sfx/plugin.hpp>
-#include <sfx/core/registry.hpp>
-#include <sfx/graph/skeleton.hpp>
 
 #include "support/builtin_plugins.hpp"
 

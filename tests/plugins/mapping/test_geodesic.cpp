@@ -89,8 +89,8 @@ TEST_CASE("heat geodesics on an icosphere are within a few percent of great circ
     double worst_abs = 0;
     for (std::size_t v = 0; v < d.size(); ++v)
       worst_abs = std::max(worst_abs, std::abs(d[v] - great_circle(sphere.vertices[source], sphere.vertices[v])));
-    INFO("source " << source << ": mean relative error " << e.mean_relative << ", max beyond 0.5 "
-                   << far.max_relative << ", max absolute " << worst_abs);
+    INFO("source " << source << ": mean relative error " << e.mean_relative << ", max beyond 0.5 " << far.max_relative
+                   << ", max absolute " << worst_abs);
     CHECK(d[source] == 0.0);
     CHECK(e.mean_relative < 0.02);
     CHECK(far.max_relative < 0.05);
@@ -153,8 +153,8 @@ TEST_CASE("multi-source distances are the minimum over the sources", "[geodesic]
       worst_truth = std::max(worst_truth, std::abs(multi[v] - truth[v]));
       mean_truth += std::abs(multi[v] - truth[v]) / static_cast<double>(multi.size());
     }
-    INFO(to_string(method) << ": worst difference to the min of single solves " << worst << ", to exact "
-                           << worst_truth << " (mean " << mean_truth << ")");
+    INFO(to_string(method) << ": worst difference to the min of single solves " << worst << ", to exact " << worst_truth
+                           << " (mean " << mean_truth << ")");
     for (VertexId s : sources) CHECK(multi[s] == 0.0);
     // Rigorous bounds of the geodesic distance: Euclidean below, edge paths above.
     const std::vector<double> edge_paths = MeshGeodesicSolver(sphere, GeodesicMethod::dijkstra).distances_from(sources);
@@ -189,9 +189,9 @@ TEST_CASE("geodesic solver rejects bad meshes and bad queries with specific erro
     TriangleMesh m = sphere;
     m.vertices.push_back({5, 5, 5});
     CHECK_THROWS_AS(MeshGeodesicSolver(m, GeodesicMethod::dijkstra), MeshError);
-    CHECK_THROWS_WITH(MeshGeodesicSolver(m, GeodesicMethod::dijkstra),
-                      Catch::Contains("vertex " + std::to_string(m.vertex_count() - 1)) &&
-                          Catch::Contains("belongs to no triangle"));
+    CHECK_THROWS_WITH(
+        MeshGeodesicSolver(m, GeodesicMethod::dijkstra),
+        Catch::Contains("vertex " + std::to_string(m.vertex_count() - 1)) && Catch::Contains("belongs to no triangle"));
   }
   SECTION("index out of range") {
     TriangleMesh m = sphere;
@@ -205,9 +205,7 @@ TEST_CASE("geodesic solver rejects bad meshes and bad queries with specific erro
     CHECK_THROWS_AS(MeshGeodesicSolver(m, GeodesicMethod::heat), MeshError);
     CHECK_THROWS_WITH(MeshGeodesicSolver(m, GeodesicMethod::heat), Catch::Contains("oriented 2-manifold"));
   }
-  SECTION("empty mesh") {
-    CHECK_THROWS_AS(MeshGeodesicSolver(TriangleMesh{}, GeodesicMethod::heat), MeshError);
-  }
+  SECTION("empty mesh") { CHECK_THROWS_AS(MeshGeodesicSolver(TriangleMesh{}, GeodesicMethod::heat), MeshError); }
   SECTION("bad queries") {
     const MeshGeodesicSolver solver(sphere, GeodesicMethod::dijkstra);
     CHECK_THROWS_WITH(solver.distances_from(std::vector<VertexId>{}), Catch::Contains("at least one source"));
@@ -320,7 +318,8 @@ TEST_CASE("integral geodesic distance of a sphere is constant in every pose, not
     CHECK(*std::max_element(f.values.begin(), f.values.end()) == 0.0);
   }
   // A capsule twice as long as wide is far from constant and still spans [0, 1].
-  const ScalarField g = integral_geodesic_distance(sfx::testing::normalize_copy(sfx::testing::capsule(0.5, 1.0)), 48, GeodesicMethod::heat);
+  const ScalarField g = integral_geodesic_distance(sfx::testing::normalize_copy(sfx::testing::capsule(0.5, 1.0)), 48,
+                                                   GeodesicMethod::heat);
   CHECK(*std::max_element(g.values.begin(), g.values.end()) == 1.0);
 }
 

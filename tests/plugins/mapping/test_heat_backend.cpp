@@ -96,7 +96,10 @@ TEST_CASE("heat backend agrees with CGAL's heat method to rounding", "[geodesic]
     const MeshGeodesicSolver solver(c.mesh, GeodesicMethod::heat);
     const std::size_t n = c.mesh.vertex_count();
     const std::vector<std::vector<VertexId>> queries{
-        {0}, {static_cast<VertexId>(n / 2)}, {static_cast<VertexId>(n - 1)}, {1, static_cast<VertexId>(n / 3), static_cast<VertexId>(2 * n / 3)}};
+        {0},
+        {static_cast<VertexId>(n / 2)},
+        {static_cast<VertexId>(n - 1)},
+        {1, static_cast<VertexId>(n / 3), static_cast<VertexId>(2 * n / 3)}};
     for (const auto& sources : queries) {
       const double worst = worst_difference(solver.distances_from(sources), cgal_reference(c.mesh, sources));
       INFO(c.name << " (" << n << " vertices), " << sources.size() << " source(s) from " << sources[0]

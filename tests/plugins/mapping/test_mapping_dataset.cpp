@@ -41,7 +41,7 @@ std::map<std::string, int> genus_by_file() {
   while (std::getline(in, line)) {
     std::vector<std::string> cols;
     std::size_t start = 0;
-    for (std::size_t c = line.find(','); ; c = line.find(',', start)) {
+    for (std::size_t c = line.find(',');; c = line.find(',', start)) {
       cols.push_back(line.substr(start, c == std::string::npos ? std::string::npos : c - start));
       if (c == std::string::npos) break;
       start = c + 1;
@@ -55,8 +55,7 @@ void check_class(const std::string& cls) {
   static const std::map<std::string, int> genus = genus_by_file();
   const std::vector<std::string> files = meshes_of_class(cls);
   REQUIRE(files.size() == 20);
-  const char* names[] = {"barycenter-distance", "bounding-sphere-distance", "integral-geodesic",
-                         "curvature-geodesic"};
+  const char* names[] = {"barycenter-distance", "bounding-sphere-distance", "integral-geodesic", "curvature-geodesic"};
   std::vector<std::unique_ptr<MappingFunction>> maps;
   for (const char* n : names) maps.push_back(sfx::testing::make_builtin_mapping(n));
   for (const std::string& file : files) {

@@ -36,8 +36,7 @@ TriangleMesh pyramid(double h) {
 
 TriangleMesh box(double a, double b, double c, const Vec3& corner) {
   TriangleMesh m;
-  for (int i = 0; i < 8; ++i)
-    m.vertices.push_back(corner + Vec3((i & 1) ? a : 0, (i & 2) ? b : 0, (i & 4) ? c : 0));
+  for (int i = 0; i < 8; ++i) m.vertices.push_back(corner + Vec3((i & 1) ? a : 0, (i & 2) ? b : 0, (i & 4) ? c : 0));
   m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                  {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
   return m;
@@ -235,8 +234,7 @@ TEST_CASE("a mapping plugin that does not use the context gives the same field t
   }
 }
 
-TEST_CASE("the SDK's geodesic solver is the framework's, one per mesh and method in a context",
-          "[mapping][geodesic]") {
+TEST_CASE("the SDK's geodesic solver is the framework's, one per mesh and method in a context", "[mapping][geodesic]") {
   const TriangleMesh mesh = sfx::testing::renormalize(sfx::testing::deformed(sfx::testing::icosphere(2)));
   const std::vector<VertexId> sources = {0, 7};
   const std::unique_ptr<MeshContext> context = make_mesh_context(mesh);

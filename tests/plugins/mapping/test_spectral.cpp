@@ -16,13 +16,13 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include <sfx/persistence/distances.hpp>
 #include <sfx/error.hpp>
-#include <sfx/laplace_spectrum.hpp>
 #include <sfx/geometry/mesh_context.hpp>
+#include <sfx/graph/skeleton.hpp>
+#include <sfx/laplace_spectrum.hpp>
+#include <sfx/persistence/distances.hpp>
 #include <sfx/persistence/persistence.hpp>
 #include <sfx/plugin.hpp>
-#include <sfx/graph/skeleton.hpp>
 
 #include "mapping_support.hpp"
 #include "support/shapes.hpp"
@@ -116,8 +116,8 @@ TEST_CASE("the three spectral mapping plugins are registered with documented sch
     CHECK_FALSE(d->summary.empty());
     for (const ParamSpec& p : d->params) CHECK_FALSE(p.doc.empty());
     // The same default count everywhere, so that default instances share one eigensolve.
-    const auto eigenpairs = std::find_if(d->params.begin(), d->params.end(),
-                                         [](const ParamSpec& p) { return p.name == "eigenpairs"; });
+    const auto eigenpairs =
+        std::find_if(d->params.begin(), d->params.end(), [](const ParamSpec& p) { return p.name == "eigenpairs"; });
     REQUIRE(eigenpairs != d->params.end());
     CHECK(std::get<std::int64_t>(eigenpairs->default_value) == 40);
   }
@@ -149,7 +149,8 @@ TEST_CASE("the unit sphere's first 16 Laplace eigenvalues are l (l + 1) with mul
   const CotanLaplacian op = cotan_laplacian(sphere);
   CHECK(op.clamped_triangles == 0);
   for (Eigen::Index j = 0; j < 16; ++j) {
-    const Eigen::VectorXd r = op.stiffness * s.eigenvectors.col(j) - s.eigenvalues[j] * op.mass.cwiseProduct(s.eigenvectors.col(j));
+    const Eigen::VectorXd r =
+        op.stiffness * s.eigenvectors.col(j) - s.eigenvalues[j] * op.mass.cwiseProduct(s.eigenvectors.col(j));
     CHECK(r.norm() < 1e-7 * (1 + s.eigenvalues[j]));
   }
 }
@@ -166,16 +167,18 @@ TEST_CASE("copies of a repeated eigenvalue that one Lanczos run misses are found
   // No deflation allowed: the incompleteness is an error, not a silent gap.
   LaplaceSpectrumOptions no_deflation;
   no_deflation.max_deflations = 0;
-  CHECK_THROWS_WITH(laplace_spectrum(sfx::testing::icosphere(3, 1.0), 9, no_deflation),
-                    Catch::Contains("eigensolver missed") && Catch::Contains("(repeated ones)") && Catch::Contains("642 vertices"));
+  CHECK_THROWS_WITH(
+      laplace_spectrum(sfx::testing::icosphere(3, 1.0), 9, no_deflation),
+      Catch::Contains("eigensolver missed") && Catch::Contains("(repeated ones)") && Catch::Contains("642 vertices"));
 }
 
 TEST_CASE("the Lanczos and the dense path give the same spectrum; eigenvalues scale as 1 / length^2",
           "[mapping][spectral][spectrum]") {
   const TriangleMesh mesh = sfx::testing::deformed(sfx::testing::icosphere(2), 0.05);  // 162 vertices
-  const LaplaceSpectrum lanczos = laplace_spectrum(mesh, 30);  // 162 >= 3 * 30 + 1: Spectra
-  const LaplaceSpectrum dense = laplace_spectrum(mesh, 60);    // 162 < 3 * 60 + 1: dense
-  for (Eigen::Index i = 0; i < 30; ++i) CHECK(lanczos.eigenvalues[i] == Approx(dense.eigenvalues[i]).epsilon(1e-8).margin(1e-9));
+  const LaplaceSpectrum lanczos = laplace_spectrum(mesh, 30);                          // 162 >= 3 * 30 + 1: Spectra
+  const LaplaceSpectrum dense = laplace_spectrum(mesh, 60);                            // 162 < 3 * 60 + 1: dense
+  for (Eigen::Index i = 0; i < 30; ++i)
+    CHECK(lanczos.eigenvalues[i] == Approx(dense.eigenvalues[i]).epsilon(1e-8).margin(1e-9));
   // phi_1..phi_29 agree up to sign (the deformation makes the eigenvalues simple).
   for (Eigen::Index i = 1; i < 30; ++i) {
     const double c = std::abs(lanczos.eigenvectors.col(i).dot(dense.mass.cwiseProduct(dense.eigenvectors.col(i))));
@@ -184,7 +187,8 @@ TEST_CASE("the Lanczos and the dense path give the same spectrum; eigenvalues sc
   sfx::testing::Similarity twice;
   twice.scale = 2.0;
   const LaplaceSpectrum scaled = laplace_spectrum(sfx::testing::transformed(mesh, twice), 30);
-  for (Eigen::Index i = 1; i < 30; ++i) CHECK(scaled.eigenvalues[i] == Approx(lanczos.eigenvalues[i] / 4).epsilon(1e-8));
+  for (Eigen::Index i = 1; i < 30; ++i)
+    CHECK(scaled.eigenvalues[i] == Approx(lanczos.eigenvalues[i] / 4).epsilon(1e-8));
   CHECK(scaled.area == Approx(4 * lanczos.area).epsilon(1e-12));
 }
 
@@ -246,10 +250,9 @@ TEST_CASE("the spectral mappings on a sphere and a capsule", "[mapping][spectral
 TEST_CASE("the spectral mappings are invariant under similarity transforms", "[mapping][spectral][invariance]") {
   const TriangleMesh base = sfx::testing::deformed(sfx::testing::star(5, 0.07, 0.5, 0.15, 1.5));
   const TriangleMesh reference = sfx::testing::renormalize(base);
-  const std::vector<std::pair<std::string, Params>> cases = {
-      {"auto-diffusion", with_real("t", 2.0)},
-      {"heat-kernel-signature", {}},
-      {"laplace-eigenfunction", with_int("k", 4)}};
+  const std::vector<std::pair<std::string, Params>> cases = {{"auto-diffusion", with_real("t", 2.0)},
+                                                             {"heat-kernel-signature", {}},
+                                                             {"laplace-eigenfunction", with_int("k", 4)}};
   for (const auto& [name, params] : cases) {
     const auto f = make_builtin_mapping(name, params);
     const ScalarField expected = f->evaluate(reference);
@@ -258,7 +261,8 @@ TEST_CASE("the spectral mappings are invariant under similarity transforms", "[m
       const sfx::testing::Similarity similarity = sfx::testing::random_similarity(seed);
       // Through the framework's normalization, and (scale invariance of the definitions themselves)
       // without it.
-      const ScalarField normalized = f->evaluate(sfx::testing::renormalize(sfx::testing::transformed(base, similarity)));
+      const ScalarField normalized =
+          f->evaluate(sfx::testing::renormalize(sfx::testing::transformed(base, similarity)));
       const ScalarField raw = f->evaluate(sfx::testing::transformed(base, similarity));
       INFO(name << " " << params.canonical() << ", seed " << seed);
       CHECK(max_abs_difference(expected, normalized) < 1e-6);
@@ -287,7 +291,8 @@ TEST_CASE("the spectral mappings are nearly invariant under a near-isometric ben
   const ScalarField f1_straight = unit_range(make_builtin_mapping("barycenter-distance")->evaluate(straight));
   const ScalarField f1_curved = unit_range(make_builtin_mapping("barycenter-distance")->evaluate(curved));
   const double f1_change = max_abs_difference(f1_straight, f1_curved);
-  const double f1_distance = matching_distance(size_function_of(straight, f1_straight), size_function_of(curved, f1_curved));
+  const double f1_distance =
+      matching_distance(size_function_of(straight, f1_straight), size_function_of(curved, f1_curved));
   CHECK(f1_change > 0.1);
   for (const char* name : kSpectral) {
     const auto f = make_builtin_mapping(name);
@@ -322,8 +327,7 @@ TEST_CASE("the three plugins share one eigensolve per mesh and eigenpair count, 
   CHECK(context.made.count(laplace_spectrum_key(60)) == 1);
 }
 
-TEST_CASE("the spectral mappings give bit-identical values whatever the thread count",
-          "[mapping][spectral][threads]") {
+TEST_CASE("the spectral mappings give bit-identical values whatever the thread count", "[mapping][spectral][threads]") {
   const TriangleMesh mesh = sfx::testing::renormalize(sfx::testing::deformed(sfx::testing::star(4, 0.08)));
   for (const char* name : kSpectral) {
     const auto f = make_builtin_mapping(name);
@@ -367,9 +371,9 @@ TEST_CASE("an eigensolver failure is a PluginError naming the mesh size and what
     LaplaceSpectrumOptions hopeless;
     hopeless.max_iterations = 1;
     hopeless.tolerance = 1e-300;
-    CHECK_THROWS_WITH(laplace_spectrum(sphere, 40, hopeless),
-                      Catch::Contains("did not converge") && Catch::Contains("642 vertices") &&
-                          Catch::Contains("try fewer `eigenpairs`"));
+    CHECK_THROWS_WITH(laplace_spectrum(sphere, 40, hopeless), Catch::Contains("did not converge") &&
+                                                                  Catch::Contains("642 vertices") &&
+                                                                  Catch::Contains("try fewer `eigenpairs`"));
   }
   SECTION("non-finite coordinates") {
     TriangleMesh broken = sfx::testing::icosphere(2);

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <map>
 
-#include <sfx/region_measures.hpp>
-#include <sfx/mesh/mesh_io.hpp>
 #include <sfx/graph/skeleton.hpp>
+#include <sfx/mesh/mesh_io.hpp>
+#include <sfx/region_measures.hpp>
 
 #include "measuring_support.hpp"
 #include "support/shapes.hpp"
@@ -80,8 +80,7 @@ TriangleMesh grid_box(const Vec3& h, int nx, int ny, int nz) {
 
 }  // namespace
 
-TEST_CASE("unit sphere sliced by height: zone areas, contour lengths, flat cones, radii",
-          "[measuring][analytic]") {
+TEST_CASE("unit sphere sliced by height: zone areas, contour lengths, flat cones, radii", "[measuring][analytic]") {
   // Archimedes: the zone a < z < b of the unit sphere has area 2 pi (b - a), its centroid at
   // z = (a + b) / 2, and the mean of z over it is (a + b) / 2. The contour z = l is a circle of
   // radius sqrt(1 - l^2); with the apex at its centre the pseudo-cone is flat: area pi (1 - l^2).
@@ -196,8 +195,7 @@ TEST_CASE("region areas add up to the surface area", "[measuring][analytic]") {
   }
 }
 
-TEST_CASE("box sliced along its long axis: exact slice values and bounding-box pairs",
-          "[measuring][analytic][bbox]") {
+TEST_CASE("box sliced along its long axis: exact slice values and bounding-box pairs", "[measuring][analytic][bbox]") {
   // The box [-1,1] x [-B,B] x [-C,C], each face a grid of squares of side 0.2 / 0.2 / 0.1.
   // The minimal oriented box of a box is the box: faces normal to x are the smallest (4BC), then
   // y (4C), then z (4B), so P1,2 = (+-1,0,0), P3,4 = (0,+-B,0), P5,6 = (0,0,+-C).
@@ -274,8 +272,7 @@ TEST_CASE("graph measures return one finite value per node on various shapes", "
   check_finite_per_node(sfx::test::graph_only_measures());
 }
 
-TEST_CASE("bbox-pair measures return one finite value per node on various shapes",
-          "[measuring][analytic][bbox]") {
+TEST_CASE("bbox-pair measures return one finite value per node on various shapes", "[measuring][analytic][bbox]") {
   check_finite_per_node({"bbox-pair-1", "bbox-pair-2", "bbox-pair-3"});
 }
 
@@ -286,14 +283,12 @@ namespace {
 // The graph changes where a level meets a critical value of f (the symmetric shapes below have
 // saddles at simple fractions of the range, e.g. 0.7 on the ellipsoid, exactly a uniform level),
 // so the levels sit at generic fractions of the range instead.
-std::map<std::string, std::vector<double>> normalized_values(TriangleMesh mesh,
-                                                             const std::vector<std::string>& names) {
+std::map<std::string, std::vector<double>> normalized_values(TriangleMesh mesh, const std::vector<std::string>& names) {
   normalize(mesh);
   const auto f = sfx::testing::distance_field(mesh, sfx::testing::area_barycenter(mesh));
   const auto [lo, hi] = std::minmax_element(f.values.begin(), f.values.end());
   SkeletonSettings settings;
-  for (int i = 0; i < 15; ++i)
-    settings.explicit_levels.push_back(*lo + (*hi - *lo) * (i + 0.6180339887) / 15.5);
+  for (int i = 0; i < 15; ++i) settings.explicit_levels.push_back(*lo + (*hi - *lo) * (i + 0.6180339887) / 15.5);
   const auto g = build_skeletal_graph(mesh, f, settings);
   std::map<std::string, std::vector<double>> out;
   for (const auto& name : names) out[name] = measure(name, g, mesh, f);

@@ -16,8 +16,7 @@ namespace {
 template <class Map>
 TriangleMesh box_mesh(double a, double b, double c, Map map) {
   TriangleMesh m;
-  for (int i = 0; i < 8; ++i)
-    m.vertices.push_back(map(Vec3{(i & 1) ? a : -a, (i & 2) ? b : -b, (i & 4) ? c : -c}));
+  for (int i = 0; i < 8; ++i) m.vertices.push_back(map(Vec3{(i & 1) ? a : -a, (i & 2) ? b : -b, (i & 4) ? c : -c}));
   m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                  {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
   return m;
@@ -44,8 +43,7 @@ Vec3 rigid(const Vec3& p) {
 
 }  // namespace
 
-TEST_CASE("bbox-pair-k are distances to the nearer centre of the k-th smallest face pair",
-          "[measuring][bbox]") {
+TEST_CASE("bbox-pair-k are distances to the nearer centre of the k-th smallest face pair", "[measuring][bbox]") {
   // Half extents 3, 2, 1: the faces normal to x have the smallest area (4*2*1 = 8), then those
   // normal to y (12), then z (24). So P1,2 = (+-3,0,0), P3,4 = (0,+-2,0), P5,6 = (0,0,+-1).
   const std::vector<Vec3> embed = {{0, 0, 0}, {2, 1, 0.5}, {-2.5, 0, 0}, {0, -1.5, -0.5}};

@@ -6,20 +6,20 @@
 #include <cmath>
 #include <limits>
 
+#include <sfx/core/registry.hpp>
 #include <sfx/error.hpp>
 #include <sfx/region_measures.hpp>
-#include <sfx/core/registry.hpp>
 
 #include "measuring_support.hpp"
 
 using namespace sfx;
-using sfx::test::measure;
 using Catch::Matchers::Contains;
+using sfx::test::measure;
 
 namespace {
 
-BoundaryComponent make_arc(std::size_t level, NodeId lower, NodeId upper, std::vector<Vec3> polyline,
-                           double length, Vec3 barycenter) {
+BoundaryComponent make_arc(std::size_t level, NodeId lower, NodeId upper, std::vector<Vec3> polyline, double length,
+                           Vec3 barycenter) {
   BoundaryComponent a;
   a.level = level;
   a.lower = lower;
@@ -30,8 +30,8 @@ BoundaryComponent make_arc(std::size_t level, NodeId lower, NodeId upper, std::v
   return a;
 }
 
-Region make_region(std::size_t interval, double area, Vec3 barycenter, double f_mean,
-                   std::vector<Vec3> vertices, std::vector<ArcId> boundary) {
+Region make_region(std::size_t interval, double area, Vec3 barycenter, double f_mean, std::vector<Vec3> vertices,
+                   std::vector<ArcId> boundary) {
   Region r;
   r.interval = interval;
   r.area = area;
@@ -56,15 +56,13 @@ SkeletalGraph y_graph() {
   g.f_max = 1;
   g.levels = {0.25, 0.75};
   g.arcs.push_back(make_arc(0, 0, 1, {{1, 1, 0}, {-1, 1, 0}, {-1, -1, 0}, {1, -1, 0}}, 8, {0, 0, 0}));
-  g.arcs.push_back(make_arc(1, 1, 2, {{1, 0, 0}, {0, 1, 1}, {-1, 0, 0}, {0, -1, 1}}, 4 * std::sqrt(3.0),
-                            {0, 0, 0.5}));
+  g.arcs.push_back(make_arc(1, 1, 2, {{1, 0, 0}, {0, 1, 1}, {-1, 0, 0}, {0, -1, 1}}, 4 * std::sqrt(3.0), {0, 0, 0.5}));
   g.arcs.push_back(make_arc(1, 1, 3, {{0, 0, 2}, {3, 0, 2}, {0, 4, 2}}, 12, {1, 1.5, 2}));
   // R0: distances from (0,0,-1/2): 1/2 and four times sqrt(1+1+1/4) = 3/2; mean 6.5/5 = 1.3.
-  g.nodes.push_back(make_region(0, 3.5, {0, 0, -0.5}, 0.1,
-                                {{0, 0, -1}, {1, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0}}, {0}));
+  g.nodes.push_back(
+      make_region(0, 3.5, {0, 0, -0.5}, 0.1, {{0, 0, -1}, {1, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0}}, {0}));
   // R1: distances from (0,0,1): 2, 1, 4, 5 (a 3-4-5 offset); mean 3.
-  g.nodes.push_back(make_region(1, 10, {0, 0, 1}, 0.5, {{0, 0, 3}, {1, 0, 1}, {0, 0, -3}, {0, 3, 5}},
-                                {0, 1, 2}));
+  g.nodes.push_back(make_region(1, 10, {0, 0, 1}, 0.5, {{0, 0, 3}, {1, 0, 1}, {0, 0, -3}, {0, 3, 5}}, {0, 1, 2}));
   // R2: one vertex at distance 2. R3: two vertices at distance 5.
   g.nodes.push_back(make_region(2, 1.25, {1, 2, 5}, 0.9, {{1, 2, 3}}, {1}));
   g.nodes.push_back(make_region(2, 2.5, {3, 4, 0}, 0.8, {{0, 0, 0}, {6, 8, 0}}, {2}));
@@ -85,8 +83,7 @@ TEST_CASE("area is the region's area", "[measuring][hand]") {
   require_values(measure("area", y_graph()), {3.5, 10, 1.25, 2.5});
 }
 
-TEST_CASE("radius-min/max/avg are distances of the barycenter from the region's vertices",
-          "[measuring][hand]") {
+TEST_CASE("radius-min/max/avg are distances of the barycenter from the region's vertices", "[measuring][hand]") {
   const auto g = y_graph();
   require_values(measure("radius-min", g), {0.5, 1, 2, 5});
   require_values(measure("radius-max", g), {1.5, 5, 2, 5});
@@ -124,8 +121,7 @@ TEST_CASE("pseudo_cone_area of a polyline with an apex off its plane", "[measuri
   CHECK(pseudo_cone_area({}, {0, 0, 0}) == 0);
 }
 
-TEST_CASE("the paper's convention zeroes B+ of a minimum even with several components",
-          "[measuring][hand]") {
+TEST_CASE("the paper's convention zeroes B+ of a minimum even with several components", "[measuring][hand]") {
   // A "U" tube with f = height: the bottom region R0 has two ascending contours (both unit
   // squares of perimeter 4), so it is a minimum: B+(R0) counts as zero although it is all of
   // B(R0). The arms R1, R2 are maxima.
@@ -156,8 +152,7 @@ TEST_CASE("the paper's convention zeroes B+ of a minimum even with several compo
   require_values(measure("cone-down-area", g), {0, 1, 0, 0});
 }
 
-TEST_CASE("a single region without boundary (constant field) gives zero boundary measures",
-          "[measuring][hand]") {
+TEST_CASE("a single region without boundary (constant field) gives zero boundary measures", "[measuring][hand]") {
   SkeletalGraph g;
   g.nodes.push_back(make_region(0, 12.5, {0, 0, 0}, 0.3, {{1, 0, 0}, {0, 2, 0}}, {}));
   CHECK(is_minimum_region(g, 0));
@@ -175,8 +170,8 @@ TEST_CASE("mapping-value is the region's mean of f", "[measuring][hand]") {
 
 TEST_CASE("face_pair_distances takes the nearer of two opposite face centres", "[measuring][hand]") {
   const auto g = y_graph();  // embeddings (0,0,-1/2), (0,0,1), (1,2,5), (3,4,0)
-  const std::array<Vec3, 6> centers = {
-      Vec3{0, 0, 3}, Vec3{0, 0, -3}, Vec3{0, 2, 0}, Vec3{0, -2, 0}, Vec3{1, 0, 0}, Vec3{-1, 0, 0}};
+  const std::array<Vec3, 6> centers = {Vec3{0, 0, 3},  Vec3{0, 0, -3}, Vec3{0, 2, 0},
+                                       Vec3{0, -2, 0}, Vec3{1, 0, 0},  Vec3{-1, 0, 0}};
   // Pair 1: |b - (0,0,+-3)|: 2.5, 2, sqrt(1+4+4)=3, sqrt(9+16+9)=sqrt34.
   require_values(face_pair_distances(g, centers, 1), {2.5, 2, 3, std::sqrt(34.0)});
   // Pair 2: |b - (0,+-2,0)|: sqrt(4.25), sqrt5, sqrt(1+0+25)=sqrt26, sqrt(9+4)=sqrt13.
@@ -240,9 +235,7 @@ TEST_CASE("malformed graphs are refused with a message naming the element", "[me
     g.nodes[3].area = std::numeric_limits<double>::quiet_NaN();
     CHECK_THROWS_WITH(measure("area", g), Contains("node 3"));
   }
-  SECTION("a node out of range for the extremum tests") {
-    CHECK_THROWS_AS(is_minimum_region(y_graph(), 4), DataError);
-  }
+  SECTION("a node out of range for the extremum tests") { CHECK_THROWS_AS(is_minimum_region(y_graph(), 4), DataError); }
 }
 
 TEST_CASE("measuring plugin descriptors are complete", "[measuring][plugins]") {

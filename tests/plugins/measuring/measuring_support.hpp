@@ -19,8 +19,8 @@ inline std::unique_ptr<MeasuringFunction> make_measure(const std::string& name) 
   return sfx::testing::builtin_plugins().make<MeasuringFunction>(name);
 }
 
-inline std::vector<double> measure(const std::string& name, const SkeletalGraph& graph,
-                                   const TriangleMesh& mesh = {}, const ScalarField& f = {}) {
+inline std::vector<double> measure(const std::string& name, const SkeletalGraph& graph, const TriangleMesh& mesh = {},
+                                   const ScalarField& f = {}) {
   return make_measure(name)->evaluate(SizeGraphInput{mesh, f, graph});
 }
 

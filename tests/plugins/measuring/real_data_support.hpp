@@ -8,9 +8,9 @@
 #include <string>
 
 #include <sfx/geometry/mesh_context.hpp>
+#include <sfx/graph/skeleton.hpp>
 #include <sfx/mesh/mesh_io.hpp>
 #include <sfx/region_measures.hpp>
-#include <sfx/graph/skeleton.hpp>
 
 #include "measuring_support.hpp"
 #include "support/shapes.hpp"

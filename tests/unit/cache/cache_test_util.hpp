@@ -10,8 +10,8 @@
 
 namespace sfx_cache_test {
 
-using sfx::testing::TempDir;
 using sfx::testing::read_bytes;
+using sfx::testing::TempDir;
 void write_bytes(const std::string& path, const std::string& bytes);
 
 // Raw SQLite, bypassing sfx::DescriptorCache. Throws std::runtime_error on any SQLite error.

@@ -7,9 +7,9 @@
 
 #include <zlib.h>
 
+#include <sfx/core/registry.hpp>
 #include <sfx/params.hpp>
 #include <sfx/plugin.hpp>
-#include <sfx/core/registry.hpp>
 
 namespace sfx::testing {
 void register_builtin_plugins(sfx::Registrar& registrar);

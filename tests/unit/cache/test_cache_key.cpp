@@ -38,23 +38,22 @@ TEST_CASE("cache_key is 32 lowercase hex digits and the same for both overloads"
 }
 
 TEST_CASE("cache_key joins its parts unambiguously", "[cache][cache_key]") {
-  const std::vector<std::vector<std::string>> inputs = {
-      {},
-      {""},
-      {"", ""},
-      {"abc"},
-      {"ab", "c"},
-      {"a", "bc"},
-      {"abc", ""},
-      {"", "abc"},
-      {"a", "b", "c"},
-      {"b", "a"},
-      {"a", "b"},
-      {std::string("a\0b", 3)},
-      {"a", std::string("b\0", 2)},
-      {std::string(8, '\0')},
-      {std::string(1, '\x03'), "abc"},  // looks like a length prefix
-      {"\x03", "", "", "", "", "", "", "abc"}};
+  const std::vector<std::vector<std::string>> inputs = {{},
+                                                        {""},
+                                                        {"", ""},
+                                                        {"abc"},
+                                                        {"ab", "c"},
+                                                        {"a", "bc"},
+                                                        {"abc", ""},
+                                                        {"", "abc"},
+                                                        {"a", "b", "c"},
+                                                        {"b", "a"},
+                                                        {"a", "b"},
+                                                        {std::string("a\0b", 3)},
+                                                        {"a", std::string("b\0", 2)},
+                                                        {std::string(8, '\0')},
+                                                        {std::string(1, '\x03'), "abc"},  // looks like a length prefix
+                                                        {"\x03", "", "", "", "", "", "", "abc"}};
   std::unordered_set<std::string> seen;
   for (const auto& parts : inputs) {
     INFO("input #" << seen.size());

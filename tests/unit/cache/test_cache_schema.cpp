@@ -67,7 +67,8 @@ void write_v1_cache(const std::string& path, const std::vector<std::pair<std::st
       "PRAGMA journal_mode=WAL; BEGIN;"
       "CREATE TABLE IF NOT EXISTS entries (kind TEXT NOT NULL, key TEXT NOT NULL, value BLOB NOT NULL,"
       " checksum INTEGER NOT NULL, PRIMARY KEY (kind, key));"
-      "PRAGMA application_id=" + std::to_string(0x53465843) + "; PRAGMA user_version=1;";
+      "PRAGMA application_id=" +
+      std::to_string(0x53465843) + "; PRAGMA user_version=1;";
   for (const auto& [key, value] : entries)
     sql += "INSERT INTO entries VALUES ('size-function', '" + key + "', x'" + hex(value) + "', " +
            std::to_string(v1_checksum("size-function", key, value)) + ");";
@@ -88,7 +89,8 @@ TEST_CASE("a cache of the older schema is announced, emptied and rebuilt, never 
   TempDir dir;
   const std::string path = dir.file("cache.sqlite");
   std::vector<std::pair<std::string, std::string>> old;
-  for (int i = 0; i < 5; ++i) old.emplace_back("e85aed5dccb855069eb0b08057f1582" + std::to_string(i), test_value(i, 40 + i));
+  for (int i = 0; i < 5; ++i)
+    old.emplace_back("e85aed5dccb855069eb0b08057f1582" + std::to_string(i), test_value(i, 40 + i));
   write_v1_cache(path, old);
   REQUIRE(sql_int(path, "SELECT count(*) FROM entries") == 5);
   REQUIRE(sql_int(path, "PRAGMA user_version") == 1);

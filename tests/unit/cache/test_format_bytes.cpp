@@ -9,9 +9,9 @@
 
 #include <zlib.h>
 
-#include <sfx/persistence/diagram_io.hpp>
 #include <sfx/cache/graph_codec.hpp>
 #include <sfx/graph/skeleton.hpp>
+#include <sfx/persistence/diagram_io.hpp>
 
 #include "graph_codec_test_util.hpp"
 #include "support/shapes.hpp"
@@ -26,7 +26,8 @@ std::string hex(const std::string& bytes) {
 }
 
 std::uint32_t zlib_crc(const std::string& bytes) {
-  return static_cast<std::uint32_t>(crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size())));
+  return static_cast<std::uint32_t>(
+      crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size())));
 }
 
 }  // namespace

@@ -12,8 +12,8 @@
 
 #include <zlib.h>
 
-#include <sfx/error.hpp>
 #include <sfx/cache/graph_codec.hpp>
+#include <sfx/error.hpp>
 #include <sfx/geometry/mesh_context.hpp>
 #include <sfx/graph/skeleton.hpp>
 

@@ -11,12 +11,12 @@
 #include <iostream>
 #include <sstream>
 
-#include <sfx/error.hpp>
 #include <sfx/cache/graph_codec.hpp>
+#include <sfx/error.hpp>
 #include <sfx/geometry/mesh_context.hpp>
 #include <sfx/geometry/mesh_geometry.hpp>
-#include <sfx/mesh/mesh_io.hpp>
 #include <sfx/graph/skeleton.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 #include "graph_codec_test_util.hpp"
 

@@ -1,10 +1,10 @@
 // Experiment-file validation: every error names file:line:column and what was expected.
 #include <catch2/catch.hpp>
 
-#include <sfx/experiment/dataset.hpp>
-#include <sfx/experiment/experiment.hpp>
 #include <sfx/core/registry.hpp>
 #include <sfx/core/text.hpp>
+#include <sfx/experiment/dataset.hpp>
+#include <sfx/experiment/experiment.hpp>
 
 #include "support/temp_dir.hpp"
 
@@ -13,7 +13,9 @@ namespace {
 class Echo final : public sfx::MappingFunction {
  public:
   explicit Echo(const sfx::Params&) {}
-  sfx::ScalarField evaluate(const sfx::TriangleMesh& m) const override { return {std::vector<double>(m.vertex_count())}; }
+  sfx::ScalarField evaluate(const sfx::TriangleMesh& m) const override {
+    return {std::vector<double>(m.vertex_count())};
+  }
 };
 class Flat final : public sfx::MeasuringFunction {
  public:
@@ -30,10 +32,12 @@ class Nil final : public sfx::Distance {
 
 void register_test_plugins(sfx::Registrar& r) {
   r.add(sfx::make_mapping_plugin<Echo>(
-      {"geo-test", "1.0.0", "test mapping", "",
+      {"geo-test",
+       "1.0.0",
+       "test mapping",
+       "",
        {sfx::ParamSpec::integer("samples", 32, 1, 1000, "sample count"),
-        sfx::ParamSpec::real("scale", 0.5, 0.0, 1.0, "scale"),
-        sfx::ParamSpec::boolean("exact", false, "exactness"),
+        sfx::ParamSpec::real("scale", 0.5, 0.0, 1.0, "scale"), sfx::ParamSpec::boolean("exact", false, "exactness"),
         sfx::ParamSpec::string("label", "x", "free text"),
         sfx::ParamSpec::choice("geodesic", "heat", {"heat", "exact", "dijkstra"}, "method")}}));
   r.add(sfx::make_measuring_plugin<Flat>({"area-test", "1.0.0", "test measuring", "", {}}));
@@ -175,7 +179,8 @@ TEST_CASE("booleans take YAML's spellings in any case; a parameter without a val
     INFO(yes);
     CHECK(error_of(replace(kGood, "exact: true", std::string("exact: ") + yes)).empty());
   }
-  CHECK_THAT(error_of(replace(kGood, "exact: true", "exact: tru")), Contains("expected boolean (true or false), found 'tru'"));
+  CHECK_THAT(error_of(replace(kGood, "exact: true", "exact: tru")),
+             Contains("expected boolean (true or false), found 'tru'"));
   CHECK_THAT(error_of(replace(kGood, "scale: 0.25", "scale: ~")),
              Contains("parameter 'scale': expected real") && Contains("found nothing (null)"));
   CHECK_THAT(error_of(replace(kGood, "skeleton:\n  levels: 15", "skeleton:\n  levels: 15\n  refine: FALSE"), false),
@@ -205,16 +210,19 @@ TEST_CASE("schema version, missing sections and empty files are clear errors", "
   CHECK_THAT(error_of(replace(kGood, "sfx: 1", "sfx: 2"), false), Contains("must be in [1, 1]"));
   CHECK_THAT(error_of(replace(kGood, "sfx: 1\n", ""), false), Contains("missing 'sfx: 1'"));
   CHECK_THAT(error_of(replace(kGood, "  root: data\n", ""), false), Contains("dataset needs 'root: <folder>'"));
-  CHECK_THAT(error_of(replace(kGood, "descriptors:\n  - {mapping: [f3, f1], measuring: all, distance: match}\n", ""), false),
-             Contains("nothing to compute"));
+  CHECK_THAT(
+      error_of(replace(kGood, "descriptors:\n  - {mapping: [f3, f1], measuring: all, distance: match}\n", ""), false),
+      Contains("nothing to compute"));
 }
 
 TEST_CASE("a second document, a tab, a path as name, a 64-bit overflow: each gets its own message", "[config]") {
-  CHECK_THAT(error_of(std::string(kGood) + "---\nsfx: 1\n", false),
-             Contains("/tmp/exp.yaml:17:1: a second YAML document (after '---'); an experiment file holds exactly one"));
+  CHECK_THAT(
+      error_of(std::string(kGood) + "---\nsfx: 1\n", false),
+      Contains("/tmp/exp.yaml:17:1: a second YAML document (after '---'); an experiment file holds exactly one"));
   CHECK(error_of(std::string(kGood) + "---\n", false).empty());  // a bare separator at the end holds nothing
   CHECK(error_of("---\n" + std::string(kGood) + "...\n# done\n", false).empty());  // markers around one document
-  CHECK_THAT(error_of(std::string(kGood) + "...\n--- {sfx: 1}\n", false), Contains("/tmp/exp.yaml:17:1: a second YAML document"));
+  CHECK_THAT(error_of(std::string(kGood) + "...\n--- {sfx: 1}\n", false),
+             Contains("/tmp/exp.yaml:17:1: a second YAML document"));
   const std::string tab = error_of(replace(kGood, "  levels: 15", "\tlevels: 15"), false);
   CHECK_THAT(tab, Contains("YAML syntax error"));
   CHECK_THAT(tab, Contains("(the line holds a tab: YAML indents with spaces only)"));
@@ -241,7 +249,8 @@ TEST_CASE("explicit levels must increase, an absurd sweep is refused before any 
 }
 
 TEST_CASE("a sweep expands every mapping x measuring pair", "[config]") {
-  auto text = std::string(kGood) + "sweep: {mappings: all, measurings: [area], distance: match, training: {per_class: 2, seed: 7}}\n";
+  auto text = std::string(kGood) +
+              "sweep: {mappings: all, measurings: [area], distance: match, training: {per_class: 2, seed: 7}}\n";
   auto ex = sfx::parse_experiment_text(text, "/tmp/exp.yaml");
   CHECK(ex.sweep.enabled);
   CHECK(ex.sweep.mappings == std::vector<std::string>{"f3", "f1"});
@@ -298,7 +307,9 @@ TEST_CASE("preprocess errors: unknown step, unknown parameter, bad value, bad sh
   msg = error_of(std::string(kGood) + "preprocess:\n  - components: {policy: biggest}\n");
   CHECK_THAT(msg, Contains("preprocess step 'components', parameter 'policy': expected one of"));
   msg = error_of(std::string(kGood) + "preprocess:\n  - components: {policy: merge-by-hull, max_gap: 20}\n");
-  CHECK_THAT(msg, Contains("/tmp/exp.yaml:18:50: preprocess step 'components', parameter 'max_gap': expected a value in [0, 10]"));
+  CHECK_THAT(
+      msg,
+      Contains("/tmp/exp.yaml:18:50: preprocess step 'components', parameter 'max_gap': expected a value in [0, 10]"));
   msg = error_of(std::string(kGood) + "preprocess:\n  - fill-holes: 3\n", false);
   CHECK_THAT(msg, Contains("/tmp/exp.yaml:18:17: preprocess step 'fill-holes' takes a mapping"));
   msg = error_of(std::string(kGood) + "preprocess: orient\n", false);
@@ -307,16 +318,18 @@ TEST_CASE("preprocess errors: unknown step, unknown parameter, bad value, bad sh
   CHECK_THAT(msg, Contains("one step per list entry"));
 }
 
-TEST_CASE("robustness variants parse, resolve their degrade and repair steps, and check descriptors", "[config][robustness]") {
-  const std::string rob = "robustness:\n"
-                          "  per_class: 2\n"
-                          "  seed: 7\n"
-                          "  descriptors: [f3/area/match]\n"
-                          "  variants:\n"
-                          "    simplified: {degrade: [{simplify: {vertex_fraction: 0.1}}]}\n"
-                          "    holes:\n"
-                          "      degrade: [{punch-holes: {count: 2}}]\n"
-                          "      preprocess: [fill-holes]\n";
+TEST_CASE("robustness variants parse, resolve their degrade and repair steps, and check descriptors",
+          "[config][robustness]") {
+  const std::string rob =
+      "robustness:\n"
+      "  per_class: 2\n"
+      "  seed: 7\n"
+      "  descriptors: [f3/area/match]\n"
+      "  variants:\n"
+      "    simplified: {degrade: [{simplify: {vertex_fraction: 0.1}}]}\n"
+      "    holes:\n"
+      "      degrade: [{punch-holes: {count: 2}}]\n"
+      "      preprocess: [fill-holes]\n";
   auto ex = sfx::parse_experiment_text(std::string(kGood) + rob, "/tmp/exp.yaml");
   sfx::PluginRegistry registry;
   registry.add_static(&register_test_plugins);
@@ -338,19 +351,23 @@ TEST_CASE("robustness variants parse, resolve their degrade and repair steps, an
   msg = error_of(std::string(kGood) + replace(rob, "    simplified: {degrade:", "    simplified: {degrad:"), false);
   CHECK_THAT(msg, Contains("unknown key 'degrad' in robustness.variants.simplified; did you mean 'degrade'?"));
   // Constraints between parameters and on the order of steps, at the step's line, not per model.
-  msg = error_of(std::string(kGood) + replace(rob, "{punch-holes: {count: 2}}", "{punch-holes: {min_radius: 0.5, max_radius: 0.1}}"));
+  msg = error_of(std::string(kGood) +
+                 replace(rob, "{punch-holes: {count: 2}}", "{punch-holes: {min_radius: 0.5, max_radius: 0.1}}"));
   CHECK_THAT(msg, Contains("exp.yaml:24:") && Contains("min_radius 0.5 is above max_radius 0.1"));
-  msg = error_of(std::string(kGood) + replace(rob, "[{punch-holes: {count: 2}}]", "[{sample-points: {}}, {noise: {}}]"));
+  msg =
+      error_of(std::string(kGood) + replace(rob, "[{punch-holes: {count: 2}}]", "[{sample-points: {}}, {noise: {}}]"));
   CHECK_THAT(msg, Contains("exp.yaml:24:") && Contains("'sample-points' must be the last"));
 }
 
-TEST_CASE("command-line preprocess options parse name:param=value lists against the catalogue", "[config][preprocess]") {
+TEST_CASE("command-line preprocess options parse name:param=value lists against the catalogue",
+          "[config][preprocess]") {
   const auto step = sfx::parse_preprocess_option("fill-holes:max_hole_edges=50,fair=false");
   CHECK(step.name == "fill-holes");
   CHECK(step.params.get_int("max_hole_edges") == 50);
   CHECK_FALSE(step.params.get_bool("fair"));
   CHECK(sfx::parse_preprocess_option("orient").params.get_real("merge_tolerance") == 1e-6);
-  CHECK_THROWS_WITH(sfx::parse_preprocess_option("orient:tolerance"), Contains("expected param=value, found 'tolerance'"));
+  CHECK_THROWS_WITH(sfx::parse_preprocess_option("orient:tolerance"),
+                    Contains("expected param=value, found 'tolerance'"));
   CHECK_THROWS_WITH(sfx::parse_preprocess_option("orien"), Contains("did you mean 'orient'?"));
 }
 
@@ -368,11 +385,12 @@ TEST_CASE("sweep.distance names one distance or a list of them (an empty list wa
   const std::string sweep = "sweep: {mappings: all, measurings: all, distance: []}\n";
   CHECK_THAT(error_of(std::string(kGood) + sweep, false),
              Contains("/tmp/exp.yaml:") && Contains("sweep.distance selects no distance instance"));
-  CHECK_THAT(error_of(std::string(kGood) + "sweep: {mappings: all, measurings: all, distance: [match, match]}\n", false),
-             Contains("sweep.distance lists 'match' twice"));
+  CHECK_THAT(
+      error_of(std::string(kGood) + "sweep: {mappings: all, measurings: all, distance: [match, match]}\n", false),
+      Contains("sweep.distance lists 'match' twice"));
   const std::string two = replace(kGood, "  match: match-test\n", "  match: match-test\n  other: match-test\n");
-  const auto ex = sfx::parse_experiment_text(two + "sweep: {mappings: [f1], measurings: all, distance: [match, other]}\n",
-                                             "/tmp/exp.yaml");
+  const auto ex = sfx::parse_experiment_text(
+      two + "sweep: {mappings: [f1], measurings: all, distance: [match, other]}\n", "/tmp/exp.yaml");
   CHECK(ex.sweep.distances == std::vector<std::string>{"match", "other"});
   int f1_descriptors = 0;
   for (const auto& d : ex.descriptors) f1_descriptors += d.mapping == "f1";
@@ -381,8 +399,9 @@ TEST_CASE("sweep.distance names one distance or a list of them (an empty list wa
 
 TEST_CASE("fusion: every mistake is refused where it is written", "[config][fusion]") {
   const std::string sweep = "sweep: {mappings: all, measurings: all, distance: match, training: {per_class: 2}}\n";
-  CHECK_THAT(error_of(std::string(kGood) + sweep + "fusion: {f: {normalize: ranks}}\n", false),
-             Contains("exp.yaml:18:") && Contains("fusion.f.normalize must be rank") && Contains("did you mean 'rank'"));
+  CHECK_THAT(
+      error_of(std::string(kGood) + sweep + "fusion: {f: {normalize: ranks}}\n", false),
+      Contains("exp.yaml:18:") && Contains("fusion.f.normalize must be rank") && Contains("did you mean 'rank'"));
   CHECK_THAT(error_of(std::string(kGood) + sweep + "fusion: {f: {weights: learnt}}\n", false),
              Contains("fusion.f.weights must be equal or learned") && Contains("did you mean 'learned'"));
   CHECK_THAT(error_of(std::string(kGood) + "fusion: {f: {weights: learned}}\n", false),
@@ -398,7 +417,8 @@ TEST_CASE("fusion: every mistake is refused where it is written", "[config][fusi
   CHECK_THAT(error_of(std::string(kGood) + "sweep: {mappings: all, distance: match, combine: {top_k: 3}}\n", false),
              Contains("sweep.combine was replaced by the 'fusion:' section") && Contains("members: {top: 3}"));
   const auto ex = sfx::parse_experiment_text(
-      std::string(kGood) + sweep + "fusion:\n  a: {members: [\"f3/*\"], normalize: zscore}\n  b: {members: {top: 2}, weights: learned}\n  c:\n",
+      std::string(kGood) + sweep +
+          "fusion:\n  a: {members: [\"f3/*\"], normalize: zscore}\n  b: {members: {top: 2}, weights: learned}\n  c:\n",
       "/tmp/exp.yaml");
   REQUIRE(ex.fusions.size() == 3);
   CHECK(ex.fusions[0].members == sfx::FusionConfig::Members::list);
@@ -416,16 +436,18 @@ TEST_CASE("a sweep over an empty list and a generated dataset of one model per c
              Contains("exp.yaml:17:") && Contains("sweep.measurings selects no measuring instance"));
   CHECK_THAT(error_of(std::string(kGood) + "sweep: {mappings: [], distance: match}\n", false),
              Contains("sweep.mappings selects no mapping instance"));
-  CHECK_THAT(error_of(replace(kGood, "  classes: classes.csv", "  classes: classes.csv\n  generate: {per_class: 1}"), false),
-             Contains("exp.yaml:6:") && Contains("dataset.generate.per_class"));
+  CHECK_THAT(
+      error_of(replace(kGood, "  classes: classes.csv", "  classes: classes.csv\n  generate: {per_class: 1}"), false),
+      Contains("exp.yaml:6:") && Contains("dataset.generate.per_class"));
 }
 
 TEST_CASE("a missing class file is reported at the classes: line, a missing root at the root: line", "[config]") {
   const sfx::testing::TempDir dir("config-dataset-lines");
-  auto ex = sfx::parse_experiment_text(
-      "sfx: 1\nname: t\ndataset:\n  root: " + dir.path() + "\n  classes: none.csv\nmappings: {f1: geo-test}\n"
-      "measurings: {a: area-test}\ndistances: {m: match-test}\ndescriptors: [{mapping: f1, measuring: a, distance: m}]\n",
-      "/tmp/exp.yaml");
+  auto ex = sfx::parse_experiment_text("sfx: 1\nname: t\ndataset:\n  root: " + dir.path() +
+                                           "\n  classes: none.csv\nmappings: {f1: geo-test}\n"
+                                           "measurings: {a: area-test}\ndistances: {m: match-test}\ndescriptors: "
+                                           "[{mapping: f1, measuring: a, distance: m}]\n",
+                                       "/tmp/exp.yaml");
   try {
     sfx::load_dataset(ex.dataset);
     FAIL("no error");
@@ -442,10 +464,11 @@ TEST_CASE("a missing class file is reported at the classes: line, a missing root
 }
 
 TEST_CASE("a generated dataset's class file defaults to the classes.csv it writes", "[config]") {
-  const auto ex = sfx::parse_experiment_text(
-      replace(kGood, "  classes: classes.csv", "  generate: {per_class: 2}"), "/tmp/exp.yaml");
+  const auto ex = sfx::parse_experiment_text(replace(kGood, "  classes: classes.csv", "  generate: {per_class: 2}"),
+                                             "/tmp/exp.yaml");
   CHECK(ex.dataset.classes == "/tmp/data/classes.csv");
-  CHECK_THAT(error_of(replace(kGood, "  classes: classes.csv\n", ""), false), Contains("dataset needs 'classes: <file>'"));
+  CHECK_THAT(error_of(replace(kGood, "  classes: classes.csv\n", ""), false),
+             Contains("dataset needs 'classes: <file>'"));
 }
 
 TEST_CASE("glob_match: '*' stands for any run of characters, everything else for itself", "[config][fusion]") {

@@ -41,7 +41,8 @@ std::string error_of_file(const fs::path& dir, const std::string& name, const st
 TEST_CASE("CSV class files: order, classes, distractors, filters", "[classes]") {
   const sfx::testing::TempDir dir_scratch("dataset-csv");
   const fs::path dir = dir_scratch.path();
-  std::ofstream(dir.string() + "/c.csv") << "file,class\n# comment\na.off,cat\nb.off,dog\nc.off,cat\nd.off,\ne.off,dog\nf.off,cat\n";
+  std::ofstream(dir.string() + "/c.csv")
+      << "file,class\n# comment\na.off,cat\nb.off,dog\nc.off,cat\nd.off,\ne.off,dog\nf.off,cat\n";
   auto c = config_for(dir, "c.csv");
   auto ds = sfx::load_dataset(c);
   REQUIRE(ds.models.size() == 6);
@@ -69,7 +70,8 @@ TEST_CASE("CSV class files: order, classes, distractors, filters", "[classes]") 
   CHECK(mixed.models[3].source_class.empty());   // d.off has no class at all
   CHECK(mixed.class_names == std::vector<std::string>{"cat"});
   c.include_classes = {"cat", "dog"};  // dog both queried and a distractor: refused
-  CHECK_THAT(error_of(c), Contains("class 'dog' is in dataset.distractors.classes and also in dataset.include_classes"));
+  CHECK_THAT(error_of(c),
+             Contains("class 'dog' is in dataset.distractors.classes and also in dataset.include_classes"));
   fs::remove_all(dir);
 }
 
@@ -91,7 +93,8 @@ TEST_CASE("CSV errors name the file and line", "[classes]") {
   std::ofstream((dir / "cup" / "1.off").string()) << "OFF\n";
   fs::create_symlink("1.off", dir / "cup" / "alias.off");
   std::ofstream(dir.string() + "/f.csv") << "file,class\ncup/1.off,cup\ncup/alias.off,cup\n";
-  CHECK_THAT(error_of(config_for(dir, "f.csv")), Contains("f.csv:3: model 'cup/alias.off'") && Contains("is the same file as"));
+  CHECK_THAT(error_of(config_for(dir, "f.csv")),
+             Contains("f.csv:3: model 'cup/alias.off'") && Contains("is the same file as"));
   CHECK_THAT(error_of(config_for(dir, "missing.csv")), Contains("missing.csv: class file not found"));
   auto c = config_for(dir, "d.csv");
   std::ofstream(dir.string() + "/d.csv") << "file,class\na.off,cat\n";
@@ -103,16 +106,19 @@ TEST_CASE("CSV errors name the file and line", "[classes]") {
 TEST_CASE("CSV as spreadsheets save it: a byte-order mark, quoted fields", "[classes]") {
   const sfx::testing::TempDir dir_scratch("dataset-csv-excel");
   const fs::path dir = dir_scratch.path();
-  std::ofstream(dir.string() + "/c.csv") << "\xEF\xBB\xBF" "file,class\r\n\"a.off\",cat\r\n \"b, \"\"2\"\".off\" , \"dog\"\r\n";
+  std::ofstream(dir.string() + "/c.csv") << "\xEF\xBB\xBF"
+                                            "file,class\r\n\"a.off\",cat\r\n \"b, \"\"2\"\".off\" , \"dog\"\r\n";
   const auto ds = sfx::load_dataset(config_for(dir, "c.csv"));
   REQUIRE(ds.models.size() == 2);  // the header was recognized behind the mark
   CHECK(ds.models[0].name == "a.off");
   CHECK(ds.models[1].name == "b, \"2\".off");
   CHECK(ds.class_names == std::vector<std::string>{"cat", "dog"});
-  CHECK_THAT(error_of_file(dir, "open.csv", "file,class\n\"a.off,cat\n"), Contains("open.csv:2: a quoted field is not closed"));
+  CHECK_THAT(error_of_file(dir, "open.csv", "file,class\n\"a.off,cat\n"),
+             Contains("open.csv:2: a quoted field is not closed"));
   CHECK_THAT(error_of_file(dir, "after.csv", "file,class\n\"a.off\"x,cat\n"),
              Contains("after.csv:2: unexpected text after a quoted field: 'x,cat'"));
-  CHECK_THAT(error_of_file(dir, "three.csv", "file,class\na.off,cat,\"x\"\n"), Contains("three.csv:2: expected two columns"));
+  CHECK_THAT(error_of_file(dir, "three.csv", "file,class\na.off,cat,\"x\"\n"),
+             Contains("three.csv:2: expected two columns"));
 }
 
 TEST_CASE("a wrong dataset root or class path is a configuration error naming it", "[classes]") {
@@ -121,8 +127,10 @@ TEST_CASE("a wrong dataset root or class path is a configuration error naming it
   std::ofstream(dir.string() + "/c.csv") << "file,class\na.off,cat\n";
   auto c = config_for(dir, "c.csv");
   c.root = (dir / "nowhere").string();
-  CHECK_THROWS_MATCHES(sfx::load_dataset(c), sfx::ConfigError, Catch::Matchers::Message(
-      c.root + ": dataset folder not found (dataset.root); give the folder that holds the meshes"));
+  CHECK_THROWS_MATCHES(
+      sfx::load_dataset(c), sfx::ConfigError,
+      Catch::Matchers::Message(c.root +
+                               ": dataset folder not found (dataset.root); give the folder that holds the meshes"));
   c.root = (dir / "c.csv").string();
   CHECK_THAT(error_of(c), Contains("c.csv: dataset folder is a file"));
   c = config_for(dir, "c.csv");
@@ -149,7 +157,8 @@ TEST_CASE("PSB .cla files resolve model ids to files under the root", "[classes]
   CHECK_FALSE(fs::exists(ds.models[2].path));  // reported per model when the run reaches it
 
   std::ofstream(dir.string() + "/bad.cla") << "PSB 1\n1 2\nplane 0 two\n";
-  CHECK_THAT(error_of(config_for(dir, "bad.cla")), Contains("bad.cla:3: expected the class's model count, found 'two'"));
+  CHECK_THAT(error_of(config_for(dir, "bad.cla")),
+             Contains("bad.cla:3: expected the class's model count, found 'two'"));
   std::ofstream(dir.string() + "/short.cla") << "PSB 1\n1 2\nplane 0 2\n7\n";
   CHECK_THAT(error_of(config_for(dir, "short.cla")), Contains("truncated .cla file"));
   std::ofstream(dir.string() + "/notpsb.cla") << "hello\n";

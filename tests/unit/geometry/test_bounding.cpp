@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include <sfx/geometry/bounding.hpp>
 #include <sfx/error.hpp>
+#include <sfx/geometry/bounding.hpp>
 #include <sfx/synth/synth.hpp>
 
 using sfx::Vec3;
@@ -145,8 +145,8 @@ TEST_CASE("oriented bounding box is invariant under rotation and translation", "
   CHECK(e[2] == Approx(2.5).epsilon(1e-6));
   CHECK(sfx::distance(b.center, shift) < 1e-6);
   // The longest box axis is the rotated x axis (up to sign).
-  const int longest = static_cast<int>(std::max_element(b.half_extents.begin(), b.half_extents.end()) -
-                                       b.half_extents.begin());
+  const int longest =
+      static_cast<int>(std::max_element(b.half_extents.begin(), b.half_extents.end()) - b.half_extents.begin());
   CHECK(std::abs(sfx::dot(b.axes[longest], rotate({1, 0, 0}, axis, angle))) == Approx(1.0).epsilon(1e-6));
   for (const Vec3& p : pts) REQUIRE(contains(b, p, 1e-9));
 }
@@ -203,8 +203,7 @@ TEST_CASE("face centres are ordered by increasing face area, opposite faces pair
   }
   SECTION("on a computed box the pairs have increasing face area") {
     std::vector<Vec3> pts;
-    for (const Vec3& p : box_points({0.5, 3.0, 1.5}, 100, 2))
-      pts.push_back(rotate(p, {0, 0, 1}, 0.3));
+    for (const Vec3& p : box_points({0.5, 3.0, 1.5}, 100, 2)) pts.push_back(rotate(p, {0, 0, 1}, 0.3));
     const sfx::OrientedBox c = sfx::oriented_bounding_box(pts);
     const auto g = c.face_centers_by_area();
     // Distance between paired centres = the extent along the face normal: 1, 3, 6 (longest last).

@@ -94,7 +94,7 @@ TEST_CASE("mesh geometry refuses out-of-range vertex indices", "[mesh_geometry]"
   sfx::TriangleMesh m = corner_tetrahedron();
   m.source = "broken.off";
   m.triangles.push_back({0, 1, 7});
-  CHECK_THROWS_WITH(sfx::surface_area(m), Catch::Contains("broken.off") && Catch::Contains("face 4") &&
-                                              Catch::Contains("vertex 7"));
+  CHECK_THROWS_WITH(sfx::surface_area(m),
+                    Catch::Contains("broken.off") && Catch::Contains("face 4") && Catch::Contains("vertex 7"));
   CHECK_THROWS_AS(sfx::vertex_adjacency(m), sfx::MeshError);
 }

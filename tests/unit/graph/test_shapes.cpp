@@ -62,8 +62,7 @@ TEST_CASE("parametric torus has genus one and the analytic area", "[shapes]") {
 }
 
 TEST_CASE("marching tetrahedra gives closed manifolds: ball, torus, chains of tori", "[shapes]") {
-  const auto ball = marching_tetrahedra([](const Vec3& p) { return norm(p) - 0.7; }, {-1, -1, -1},
-                                        {1, 1, 1}, 0.05);
+  const auto ball = marching_tetrahedra([](const Vec3& p) { return norm(p) - 0.7; }, {-1, -1, -1}, {1, 1, 1}, 0.05);
   check_closed_surface(ball, 0);
   CHECK(signed_volume(ball) == Approx(4.0 / 3.0 * kPi * 0.343).epsilon(0.03));
   for (const auto& p : ball.vertices) CHECK(std::abs(norm(p) - 0.7) < 0.05);
@@ -78,9 +77,7 @@ TEST_CASE("marching tetrahedra gives closed manifolds: ball, torus, chains of to
 }
 
 TEST_CASE("two disjoint balls give two components", "[shapes]") {
-  auto phi = [](const Vec3& p) {
-    return std::min(distance(p, {-0.6, 0, 0}) - 0.4, distance(p, {0.6, 0, 0}) - 0.4);
-  };
+  auto phi = [](const Vec3& p) { return std::min(distance(p, {-0.6, 0, 0}) - 0.4, distance(p, {0.6, 0, 0}) - 0.4); };
   const auto mesh = marching_tetrahedra(phi, {-1.2, -0.6, -0.6}, {1.2, 0.6, 0.6}, 0.05);
   CHECK(manifold_problem(mesh).empty());
   CHECK(connected_component_count(mesh) == 2);
@@ -123,8 +120,7 @@ TEST_CASE("manifold_problem names what is wrong", "[shapes]") {
   CHECK(manifold_problem(pinched).find("manifold vertex") != std::string::npos);
 }
 
-TEST_CASE("random similarity preserves distance ratios and normalize_copy fits the unit sphere",
-          "[shapes]") {
+TEST_CASE("random similarity preserves distance ratios and normalize_copy fits the unit sphere", "[shapes]") {
   const auto mesh = capsule(0.3, 1.0, 16, 4, 4);
   for (std::uint64_t seed : {1u, 2u, 3u, 42u}) {
     const auto sim = random_similarity(seed);

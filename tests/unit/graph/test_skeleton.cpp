@@ -20,8 +20,8 @@ constexpr double kPi = 3.14159265358979323846;
 double integral_of_f(const TriangleMesh& mesh, const ScalarField& f) {
   double s = 0;
   for (const auto& t : mesh.triangles)
-    s += triangle_area(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]) *
-         (f[t[0]] + f[t[1]] + f[t[2]]) / 3.0;
+    s += triangle_area(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]) * (f[t[0]] + f[t[1]] + f[t[2]]) /
+         3.0;
   return s;
 }
 
@@ -165,9 +165,9 @@ TEST_CASE("genus-2 and genus-3 surfaces give two and three cycles", "[skeleton]"
     REQUIRE(mesh_genus(mesh) == genus);
     const Vec3 center = area_barycenter(mesh);
     for (int which = 0; which < 3; ++which) {
-      const auto f = which == 0 ? height_field(mesh, {1, 0, 0})
-                   : which == 1 ? height_field(mesh, {0.3, 1, 0.2})
-                                : distance_field(mesh, center);
+      const auto f = which == 0   ? height_field(mesh, {1, 0, 0})
+                     : which == 1 ? height_field(mesh, {0.3, 1, 0.2})
+                                  : distance_field(mesh, center);
       INFO("genus " << genus << " field " << which);
       const auto g = build_skeletal_graph(mesh, f);
       check_invariants(mesh, f, g);
@@ -280,9 +280,12 @@ TEST_CASE("levels through mesh vertices: exact topology, no zero-length segments
   const auto mesh = uv_sphere(slices, stacks, 1.0);
   ScalarField f;
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
-    if (v == 0) f.values.push_back(0);
-    else if (v + 1 == mesh.vertex_count()) f.values.push_back(stacks);
-    else f.values.push_back(double(1 + (v - 1) / slices));
+    if (v == 0)
+      f.values.push_back(0);
+    else if (v + 1 == mesh.vertex_count())
+      f.values.push_back(stacks);
+    else
+      f.values.push_back(double(1 + (v - 1) / slices));
   }
   SkeletonSettings s;
   for (int i = 1; i < stacks; ++i) s.explicit_levels.push_back(i);
@@ -394,7 +397,8 @@ TEST_CASE("bad fields and meshes are refused with the element named", "[skeleton
   auto f = height_field(mesh, {0, 0, 1});
   ScalarField short_f{std::vector<double>(f.values.begin(), f.values.end() - 1)};
   CHECK_THROWS_AS(build_skeletal_graph(mesh, short_f), Error);
-  CHECK_THROWS_WITH(build_skeletal_graph(mesh, short_f), Catch::Contains("161 values") && Catch::Contains("162 vertices"));
+  CHECK_THROWS_WITH(build_skeletal_graph(mesh, short_f),
+                    Catch::Contains("161 values") && Catch::Contains("162 vertices"));
   auto nan_f = f;
   nan_f.values[5] = std::nan("");
   CHECK_THROWS_WITH(build_skeletal_graph(mesh, nan_f), Catch::Contains("vertex 5") && Catch::Contains("finite"));

@@ -10,8 +10,8 @@
 
 #include <sfx/error.hpp>
 #include <sfx/geodesic/features.hpp>
-#include <sfx/mesh/mesh_io.hpp>
 #include <sfx/graph/skeleton.hpp>
+#include <sfx/mesh/mesh_io.hpp>
 
 #include "support/shapes.hpp"
 
@@ -78,20 +78,20 @@ TEST_CASE("skeletal graph cycles equal the genus on SHREC 2007 watertight", "[sk
     if (int(independent_cycles(g)) == entry.genus) {
       ++matched;
     } else {
-      failures << "  " << entry.file << ": genus " << entry.genus << ", " << independent_cycles(g)
-               << " cycles, " << g.refinement_rounds << " refinement rounds; "
+      failures << "  " << entry.file << ": genus " << entry.genus << ", " << independent_cycles(g) << " cycles, "
+               << g.refinement_rounds << " refinement rounds; "
                << (g.warnings.empty() ? std::string("no warning") : g.warnings.front()) << "\n";
     }
   }
-  std::cout << "skeletal graph on SHREC07 watertight: cycles == genus for " << matched << " / "
-            << entries.size() << " meshes (" << handles << " with handles, " << refined
-            << " needed refinement, " << unvalidated << " loaded without validation); build time "
-            << seconds << " s total\n"
+  std::cout << "skeletal graph on SHREC07 watertight: cycles == genus for " << matched << " / " << entries.size()
+            << " meshes (" << handles << " with handles, " << refined << " needed refinement, " << unvalidated
+            << " loaded without validation); build time " << seconds << " s total\n"
             << failures.str() << notes.str();
   CHECK(matched * 100 >= entries.size() * 99);
 }
 
-TEST_CASE("the default refinement resolves a handle that needs nine rounds (SHREC 5, f4, 3 levels)", "[skeleton][dataset]") {
+TEST_CASE("the default refinement resolves a handle that needs nine rounds (SHREC 5, f4, 3 levels)",
+          "[skeleton][dataset]") {
   // With 8 rounds (the former default) the region f4 in (-1.13634, -1.13495) kept its handle and
   // G^f had no cycle for this genus-1 mesh.
   const TriangleMesh mesh = load_mesh(std::string(SFX_DATASET_DIR) + "/meshes/5.off.gz");

@@ -52,8 +52,7 @@ TEST_CASE("face_regions puts each face in the region of its centroid value", "[s
     const auto lo = std::min({f[tri[0]], f[tri[1]], f[tri[2]]}), hi = std::max({f[tri[0]], f[tri[1]], f[tri[2]]});
     if ((k == 0 || lo >= g.levels[k - 1]) && (k == g.levels.size() || hi < g.levels[k])) {
       ++whole;
-      for (auto v : tri)
-        CHECK(std::binary_search(region.mesh_vertices.begin(), region.mesh_vertices.end(), v));
+      for (auto v : tri) CHECK(std::binary_search(region.mesh_vertices.begin(), region.mesh_vertices.end(), v));
     }
   }
   CHECK(whole > mesh.face_count() / 2);

@@ -139,8 +139,7 @@ std::string ply_binary_value(double v, const std::string& type, bool big) {
   } else {
     const int size = type == "char" || type == "uchar" ? 1 : type == "short" || type == "ushort" ? 2 : 4;
     const auto bits = static_cast<std::uint64_t>(static_cast<std::int64_t>(v));  // two's complement
-    for (int b = 0; b < size; ++b)
-      s.push_back(static_cast<char>((bits >> (8 * (big ? size - 1 - b : b))) & 0xff));
+    for (int b = 0; b < size; ++b) s.push_back(static_cast<char>((bits >> (8 * (big ? size - 1 - b : b))) & 0xff));
   }
   return s;
 }
@@ -149,11 +148,11 @@ std::string to_binary_ply(const sfx::TriangleMesh& m, bool big) { return to_bina
 
 std::string to_binary_ply(const sfx::TriangleMesh& m, bool big, const std::string& type) {
   std::string s = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
-                  " 1.0\nelement vertex " + std::to_string(m.vertices.size()) + "\nproperty " + type +
-                  " x\nproperty " + type + " y\nproperty " + type + " z\nelement face " +
-                  std::to_string(m.triangles.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
-  for (const auto& p : m.vertices) s += ply_binary_value(p.x, type, big) + ply_binary_value(p.y, type, big) +
-                                        ply_binary_value(p.z, type, big);
+                  " 1.0\nelement vertex " + std::to_string(m.vertices.size()) + "\nproperty " + type + " x\nproperty " +
+                  type + " y\nproperty " + type + " z\nelement face " + std::to_string(m.triangles.size()) +
+                  "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (const auto& p : m.vertices)
+    s += ply_binary_value(p.x, type, big) + ply_binary_value(p.y, type, big) + ply_binary_value(p.z, type, big);
   for (const auto& t : m.triangles) {
     s.push_back(3);
     for (auto v : t) put_u32(s, v, big);

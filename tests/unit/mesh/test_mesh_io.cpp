@@ -110,8 +110,8 @@ TEST_CASE("polygons are triangulated by ear clipping, or refused when triangulat
       "OFF\n12 8 0\n"
       "0 0 0\n2 0 0\n2 1 0\n1 1 0\n1 2 0\n0 2 0\n"
       "0 0 1\n2 0 1\n2 1 1\n1 1 1\n1 2 1\n0 2 1\n"
-      "6 3 2 1 0 5 4\n"     // bottom, seen from below (fan from 3 = the reflex corner)
-      "6 9 10 11 6 7 8\n"   // top, starting at the reflex corner
+      "6 3 2 1 0 5 4\n"    // bottom, seen from below (fan from 3 = the reflex corner)
+      "6 9 10 11 6 7 8\n"  // top, starting at the reflex corner
       "4 0 1 7 6\n4 1 2 8 7\n4 2 3 9 8\n4 3 4 10 9\n4 4 5 11 10\n4 5 0 6 11\n";
   const std::string path = dir.write("l.off", l_prism);
   const sfx::TriangleMesh m = sfx::load_mesh(path, raw());
@@ -187,8 +187,7 @@ TEST_CASE("write then read gives the same mesh", "[mesh_io]") {
     const sfx::PolygonSoup soup = sfx::read_polygon_soup(dir.file("colored.ply"));
     CHECK(soup.faces.size() == m.triangles.size());
     colors.pop_back();
-    CHECK_THROWS_WITH(sfx::write_ply(m, colors, dir.file("x.ply")),
-                      Contains("11 face colours given for 12 faces"));
+    CHECK_THROWS_WITH(sfx::write_ply(m, colors, dir.file("x.ply")), Contains("11 face colours given for 12 faces"));
   }
   SECTION("bad requests are refused") {
     CHECK_THROWS_WITH(sfx::write_mesh(m, dir.file("out.xyz")), Contains("use .off, .obj or .ply"));
@@ -252,8 +251,9 @@ TEST_CASE("max_faces is checked while reading, before a header count or a bomb a
   std::string obj_faces = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
   for (int i = 0; i < 11; ++i) obj_faces += "f 1 2 3\n";
   CHECK_THAT(error_of(dir.write("f.obj", obj_faces)), Contains("f.obj:14: the file holds at least 11 faces"));
-  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 31\nproperty float x\nproperty float y\n"
-                          "property float z\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 31\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n";
   CHECK_THAT(error_of(dir.write("v.ply", ply + points)), Contains("v.ply:3: the header declares 31 vertices"));
   sfx::TriangleMesh big = sfx_test::cube();  // 12 triangles
   CHECK_THAT(error_of(dir.write("c.stl", sfx_test::to_binary_stl(big))),
@@ -261,10 +261,12 @@ TEST_CASE("max_faces is checked while reading, before a header count or a bomb a
   CHECK_THAT(error_of(dir.write("a.stl", sfx_test::to_ascii_stl(big))), Contains("the file holds at least 11 faces"));
   // At the limit every format reads, and load_mesh applies the same limit.
   o.max_faces = 12;
-  for (const auto& [name, content] : std::vector<std::pair<std::string, std::string>>{
-           {"c.off", sfx_test::to_off(big)}, {"c.obj", sfx_test::to_obj(big)},
-           {"c.ply", sfx_test::to_binary_ply(big, false)}, {"c.stl", sfx_test::to_binary_stl(big)},
-           {"d.stl", sfx_test::to_ascii_stl(big)}})
+  for (const auto& [name, content] :
+       std::vector<std::pair<std::string, std::string>>{{"c.off", sfx_test::to_off(big)},
+                                                        {"c.obj", sfx_test::to_obj(big)},
+                                                        {"c.ply", sfx_test::to_binary_ply(big, false)},
+                                                        {"c.stl", sfx_test::to_binary_stl(big)},
+                                                        {"d.stl", sfx_test::to_ascii_stl(big)}})
     CHECK(sfx::load_mesh(dir.write(name, content), o).face_count() == 12);
   o.max_faces = 11;
   CHECK_THROWS_WITH(sfx::load_mesh(dir.file("c.obj"), o), Contains("the file holds at least 12 faces"));
@@ -276,9 +278,9 @@ TEST_CASE("a decompression bomb is refused before it fills the memory", "[mesh_i
   // 80 MiB of blanks deflate to ~80 KB: far beyond what mesh files compress to (SHREC: < 5:1).
   TempDir dir;
   const std::string path = sfx_test::write_gz(dir, "bomb.off.gz", "OFF\n" + std::string(80u << 20, ' '));
-  CHECK_THROWS_WITH(sfx::read_polygon_soup(path),
-                    Contains("bomb.off.gz: the gzip data inflates to more than") &&
-                        Contains("times its compressed size") && Contains("decompress it first"));
+  CHECK_THROWS_WITH(sfx::read_polygon_soup(path), Contains("bomb.off.gz: the gzip data inflates to more than") &&
+                                                      Contains("times its compressed size") &&
+                                                      Contains("decompress it first"));
 }
 
 TEST_CASE("PLY keeps each coordinate's declared precision", "[mesh_io]") {
@@ -302,8 +304,7 @@ TEST_CASE("PLY keeps each coordinate's declared precision", "[mesh_io]") {
   }
   // Ascii: a double property gives the double its text names, a float one the nearest float (as
   // a binary file holding the same values).
-  CHECK(sfx::read_polygon_soup_from_memory(sfx_test::to_ascii_ply(m, "double"), "ply", "d.ply").vertices ==
-        m.vertices);
+  CHECK(sfx::read_polygon_soup_from_memory(sfx_test::to_ascii_ply(m, "double"), "ply", "d.ply").vertices == m.vertices);
   CHECK(sfx::read_polygon_soup_from_memory(sfx_test::to_ascii_ply(m, "float"), "ply", "f.ply").vertices == floats);
   // Integer coordinates of every width, signed and not, both byte orders.
   sfx::TriangleMesh ints = sfx_test::cube();
@@ -321,9 +322,10 @@ TEST_CASE("PLY keeps each coordinate's declared precision", "[mesh_io]") {
 }
 
 TEST_CASE("PLY: ascii files give vertex and face lines", "[mesh_io]") {
-  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\n"
-                          "property double z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n"
-                          "0 0 0\n1 0 0\n\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\n"
+      "property double z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
   const sfx::PolygonSoup soup = sfx::read_polygon_soup_from_memory(ply, "ply", "t.ply");
   CHECK(soup.vertex_lines == std::vector<std::size_t>{10, 11, 13, 14});
   CHECK(soup.face_lines == std::vector<std::size_t>{15, 16, 17, 18});
@@ -371,8 +373,8 @@ TEST_CASE("PLY elements and properties sfx does not use are skipped, lists inclu
     check_tet(sfx::read_polygon_soup_from_memory(
         "ply\nformat ascii 1.0\nelement camera 1\nproperty list uchar float view\n" + v4 +
             "element face 4\nproperty int flags\nproperty list uint int vertex_indices\nproperty list uchar float "
-            "stuff\nelement edge 1\nproperty int a\nend_header\n2 0.5 -1e30\n" + body +
-            "7 3 0 2 1 0\n7 3 0 1 3 2 9 9\n-7 3 0 3 2 1 nan\n7 3 1 2 3 0\n5\n",
+            "stuff\nelement edge 1\nproperty int a\nend_header\n2 0.5 -1e30\n" +
+            body + "7 3 0 2 1 0\n7 3 0 1 3 2 9 9\n-7 3 0 3 2 1 nan\n7 3 1 2 3 0\n5\n",
         "ply", "before.ply"));
   }
   SECTION("faces before vertices") {

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include <sfx/geometry/bounding.hpp>
 #include <sfx/error.hpp>
+#include <sfx/geometry/bounding.hpp>
 #include <sfx/mesh/mesh_io.hpp>
 
 #include "mesh_test_support.hpp"
@@ -39,7 +39,8 @@ TEST_CASE("the recorded normalization maps original to normalized coordinates", 
   sfx::TriangleMesh m = original;
   sfx::normalize(m);
   for (std::size_t i = 0; i < m.vertices.size(); ++i)
-    CHECK(sfx::distance((original.vertices[i] - m.normalization.center) * m.normalization.scale, m.vertices[i]) < 1e-12);
+    CHECK(sfx::distance((original.vertices[i] - m.normalization.center) * m.normalization.scale, m.vertices[i]) <
+          1e-12);
 
   SECTION("a second normalization composes: the record still maps the original coordinates") {
     // A mesh already carrying a transform {c0, s0}, as if from an earlier step.
@@ -59,7 +60,8 @@ TEST_CASE("the recorded normalization maps original to normalized coordinates", 
 }
 
 TEST_CASE("a scaled and translated copy normalizes to the same vertices", "[normalize]") {
-  const std::vector<std::pair<double, Vec3>> cases = {{1e-3, {0, 0, 0}}, {250.0, {-1e3, 7, 42}}, {0.5, {1e4, 1e4, -1e4}}};
+  const std::vector<std::pair<double, Vec3>> cases = {
+      {1e-3, {0, 0, 0}}, {250.0, {-1e3, 7, 42}}, {0.5, {1e4, 1e4, -1e4}}};
   sfx::TriangleMesh reference = sfx_test::cube();
   reference.vertices[7] = {1.4, 1.2, 1.1};  // break the symmetry a little
   sfx::TriangleMesh base = reference;
@@ -68,7 +70,8 @@ TEST_CASE("a scaled and translated copy normalizes to the same vertices", "[norm
     INFO("scale " << scale);
     sfx::TriangleMesh copy = transformed(reference, scale, shift);
     sfx::normalize(copy);
-    for (std::size_t i = 0; i < base.vertices.size(); ++i) CHECK(sfx::distance(copy.vertices[i], base.vertices[i]) < 1e-9);
+    for (std::size_t i = 0; i < base.vertices.size(); ++i)
+      CHECK(sfx::distance(copy.vertices[i], base.vertices[i]) < 1e-9);
   }
 }
 

@@ -14,8 +14,7 @@ using sfx_test::TempDir;
 
 namespace {
 
-const char* kTetOff =
-    "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+const char* kTetOff = "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
 
 // The MeshError message for reading `content` as file `name`.
 std::string error_for(const TempDir& dir, const std::string& name, const std::string& content) {
@@ -63,29 +62,38 @@ TEST_CASE("OFF syntax errors", "[mesh_io][errors]") {
   CHECK_THAT(error_for(dir, "more_vertices.off",
                        "OFF\n6 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"),
              Contains("more_vertices.off:11: the file ends after 2 of the 4 faces declared on line 2"));
-  CHECK_THAT(error_for(dir, "garbage_vertex.off", "OFF\n4 4 6\n0 0 0\n1 zero 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n"
-                                                  "3 0 3 2\n3 1 2 3\n"),
+  CHECK_THAT(error_for(dir, "garbage_vertex.off",
+                       "OFF\n4 4 6\n0 0 0\n1 zero 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n"
+                       "3 0 3 2\n3 1 2 3\n"),
              Contains("garbage_vertex.off:4: vertex 1: 'zero' is not a number"));
-  CHECK_THAT(error_for(dir, "huge_vertex.off", "OFF\n4 4 6\n0 0 0\n1 1e400 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n"
-                                               "3 0 3 2\n3 1 2 3\n"),
+  CHECK_THAT(error_for(dir, "huge_vertex.off",
+                       "OFF\n4 4 6\n0 0 0\n1 1e400 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n"
+                       "3 0 3 2\n3 1 2 3\n"),
              Contains("huge_vertex.off:4: vertex 1: '1e400' is out of the range of a double"));
   // A control byte is shown, not sent to the terminal (a NUL cut the message short).
-  CHECK_THAT(error_for(dir, "nul.off", std::string("OFF\n4 4 6\n0 0 0\n1 z") + '\0' + "z 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"),
+  CHECK_THAT(error_for(dir, "nul.off",
+                       std::string("OFF\n4 4 6\n0 0 0\n1 z") + '\0' +
+                           "z 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"),
              Contains("vertex 1: 'z\\x00z' is not a number"));
-  CHECK_THAT(error_for(dir, "short_vertex.off", "OFF\n4 4 6\n0 0 0\n1 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n"
-                                                "3 0 3 2\n3 1 2 3\n"),
+  CHECK_THAT(error_for(dir, "short_vertex.off",
+                       "OFF\n4 4 6\n0 0 0\n1 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n"
+                       "3 0 3 2\n3 1 2 3\n"),
              Contains("short_vertex.off:4: vertex 1 has only 2 of its 3 values"));
-  CHECK_THAT(error_for(dir, "garbage_face.off", "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 x\n"
-                                                "3 0 3 2\n3 1 2 3\n"),
+  CHECK_THAT(error_for(dir, "garbage_face.off",
+                       "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 x\n"
+                       "3 0 3 2\n3 1 2 3\n"),
              Contains("garbage_face.off:8: face 1: vertex index 'x' is not an integer"));
-  CHECK_THAT(error_for(dir, "trailing.off", "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1 junk\n3 0 1 3\n"
-                                            "3 0 3 2\n3 1 2 3\n"),
+  CHECK_THAT(error_for(dir, "trailing.off",
+                       "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1 junk\n3 0 1 3\n"
+                       "3 0 3 2\n3 1 2 3\n"),
              Contains("trailing.off:7: face 0: unexpected token 'junk'"));
-  CHECK_THAT(error_for(dir, "short_face.off", "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2\n3 0 1 3\n"
-                                              "3 0 3 2\n3 1 2 3\n"),
+  CHECK_THAT(error_for(dir, "short_face.off",
+                       "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2\n3 0 1 3\n"
+                       "3 0 3 2\n3 1 2 3\n"),
              Contains("short_face.off:7: face 0 declares 3 vertices but only 2 indices follow"));
-  CHECK_THAT(error_for(dir, "negative.off", "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 -1\n3 0 1 3\n"
-                                            "3 0 3 2\n3 1 2 3\n"),
+  CHECK_THAT(error_for(dir, "negative.off",
+                       "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 -1\n3 0 1 3\n"
+                       "3 0 3 2\n3 1 2 3\n"),
              Contains("negative.off:7: face 0: vertex index -1 is negative"));
   // A header count no file of this size can hold is refused before anything is allocated.
   CHECK_THAT(error_for(dir, "huge.off", "OFF\n4000000000 1 0\n0 0 0\n"),
@@ -170,7 +178,8 @@ TEST_CASE("PLY syntax and structure errors", "[mesh_io][errors]") {
                Contains(name + ": face 2 (byte " + std::to_string(byte) + "): vertex index 4 is out of range"));
     bad.triangles[2][1] = 0xFFFFFFFFu;  // -1 as a signed int
     CHECK_THAT(error_for(dir, name, sfx_test::to_binary_ply(bad, big)),
-               Contains(name + ": face 2 (byte " + std::to_string(byte) + "): vertex index -1 is negative; PLY "
+               Contains(name + ": face 2 (byte " + std::to_string(byte) +
+                        "): vertex index -1 is negative; PLY "
                         "indices are 0-based"));
   }
 }
@@ -185,16 +194,17 @@ TEST_CASE("PLY values outside what their type or role allows", "[mesh_io][errors
   CHECK_THAT(error_for(dir, "float.ply", ascii + vertex + face + "end_header\n0 0 0\n1e39 0 0\n0 1 0\n0 0 1\n" + faces),
              Contains("float.ply:11: vertex 1: '1e39' (property 'x') is beyond the range of a float") &&
                  Contains("declare the property as double"));
-  CHECK_THAT(error_for(dir, "colour.ply",
-                       ascii + vertex + face + "property uchar red\nend_header\n" + vertices +
-                           "3 0 2 1 255\n3 0 1 3 256\n3 0 3 2 0\n3 1 2 3 0\n"),
-             Contains("colour.ply:16: face 1: '256' (property 'red') is out of the range of its type uchar (0 to 255)"));
+  CHECK_THAT(
+      error_for(dir, "colour.ply",
+                ascii + vertex + face + "property uchar red\nend_header\n" + vertices +
+                    "3 0 2 1 255\n3 0 1 3 256\n3 0 3 2 0\n3 1 2 3 0\n"),
+      Contains("colour.ply:16: face 1: '256' (property 'red') is out of the range of its type uchar (0 to 255)"));
   CHECK_THAT(error_for(dir, "half.ply",
                        ascii + vertex + face + "property int flag\nend_header\n" + vertices +
                            "3 0 2 1 1.5\n3 0 1 3 0\n3 0 3 2 0\n3 1 2 3 0\n"),
              Contains("half.ply:15: face 0: '1.5' (property 'flag') is not an integer"));
-  CHECK_THAT(error_for(dir, "count.ply", ascii + vertex + face + "end_header\n" + vertices +
-                                             "3 0 2 1\n300 0 1 3\n3 0 3 2\n3 1 2 3\n"),
+  CHECK_THAT(error_for(dir, "count.ply",
+                       ascii + vertex + face + "end_header\n" + vertices + "3 0 2 1\n300 0 1 3\n3 0 3 2\n3 1 2 3\n"),
              Contains("count.ply:15: face 1: the list length 300 of 'vertex_indices' is out of the range of its type "
                       "uchar"));
   CHECK_THAT(error_for(dir, "inf.ply", ascii + vertex + face + "end_header\n0 0 0\n1 0 0\n0 -inf 0\n0 0 1\n" + faces),
@@ -207,17 +217,19 @@ TEST_CASE("PLY values outside what their type or role allows", "[mesh_io][errors
                        ascii + "element vertex 1\nproperty list uchar float x\nproperty float y\nproperty float z\n" +
                            face + "end_header\n"),
              Contains("list_x.ply:3: element 'vertex': property 'x' is a list; expected a number"));
-  CHECK_THAT(error_for(dir, "no_z.ply", ascii + "element vertex 1\nproperty float x\nproperty float y\n" + face +
-                                            "end_header\n"),
+  CHECK_THAT(error_for(dir, "no_z.ply",
+                       ascii + "element vertex 1\nproperty float x\nproperty float y\n" + face + "end_header\n"),
              Contains("no_z.ply:3: element 'vertex' has no 'z' property"));
-  CHECK_THAT(error_for(dir, "float_idx.ply", ascii + vertex + "element face 4\nproperty list uchar float vertex_indices\n"
-                                                 "end_header\n"),
+  CHECK_THAT(error_for(dir, "float_idx.ply",
+                       ascii + vertex +
+                           "element face 4\nproperty list uchar float vertex_indices\n"
+                           "end_header\n"),
              Contains("float_idx.ply:7: element 'face': 'vertex_indices' holds floating-point values"));
   CHECK_THAT(error_for(dir, "format2.ply", ascii + "format ascii 1.0\n"), Contains("format2.ply:3: a second 'format'"));
   CHECK_THAT(error_for(dir, "nul.ply", ascii + std::string("comment\nel\0ement vertex 4\n", 26)),
              Contains("nul.ply:4: unknown PLY header keyword 'el\\x00ement'"));
-  CHECK_THAT(error_for(dir, "idx.ply", ascii + vertex + face + "end_header\n" + vertices +
-                                           "3 0 2 1\n3 0 1 3\n3 0 x 2\n3 1 2 3\n"),
+  CHECK_THAT(error_for(dir, "idx.ply",
+                       ascii + vertex + face + "end_header\n" + vertices + "3 0 2 1\n3 0 1 3\n3 0 x 2\n3 1 2 3\n"),
              Contains("idx.ply:16: face 2: 'x' (property 'vertex_indices') is not a number"));
 
   // Binary: the byte of the offending value.
@@ -232,9 +244,8 @@ TEST_CASE("PLY values outside what their type or role allows", "[mesh_io][errors
   for (int i = 0; i < 12; ++i) list += sfx_test::ply_binary_value(0, "float", false);
   const std::size_t count_byte = list.size();
   list += sfx_test::ply_binary_value(-3, "char", false);
-  CHECK_THAT(error_for(dir, "neg_list.ply", list),
-             Contains("neg_list.ply: face 0 (byte " + std::to_string(count_byte) +
-                      "): the list length -3 of 'vertex_indices' is negative"));
+  CHECK_THAT(error_for(dir, "neg_list.ply", list), Contains("neg_list.ply: face 0 (byte " + std::to_string(count_byte) +
+                                                            "): the list length -3 of 'vertex_indices' is negative"));
 }
 
 TEST_CASE("STL syntax and structure errors", "[mesh_io][errors]") {
@@ -261,7 +272,8 @@ TEST_CASE("STL syntax and structure errors", "[mesh_io][errors]") {
   undercount[80] = 3;  // 4 records follow, the count says 3
   CHECK_THAT(error_for(dir, "undercount.stl", undercount),
              Contains("the file holds 4 whole 50-byte triangle records, so the count (bytes 80-83) is probably "
-                      "wrong; rewrite it as 4") && !Contains("truncated"));
+                      "wrong; rewrite it as 4") &&
+                 !Contains("truncated"));
   CHECK_THAT(error_for(dir, "appended.stl", binary + "tail"),
              Contains("4 bytes follow the last declared triangle") && !Contains("truncated"));
   CHECK_THAT(error_for(dir, "tiny.stl", std::string(30, '\x01')), Contains("shorter than its 84-byte header"));
@@ -270,11 +282,14 @@ TEST_CASE("STL syntax and structure errors", "[mesh_io][errors]") {
 TEST_CASE("every truncation and random corruption is either read or refused with a MeshError", "[mesh_io][errors]") {
   TempDir dir;
   const sfx::TriangleMesh cube = sfx_test::cube();
-  const std::vector<std::pair<std::string, std::string>> files = {
-      {"c.off", sfx_test::to_off(cube)},          {"c.obj", sfx_test::to_obj(cube)},
-      {"c.ply", sfx_test::to_ascii_ply(cube)},    {"c_le.ply", sfx_test::to_binary_ply(cube, false)},
-      {"c_be.ply", sfx_test::to_binary_ply(cube, true)}, {"c.stl", sfx_test::to_ascii_stl(cube)},
-      {"cb.stl", sfx_test::to_binary_stl(cube)},  {"c.off.gz", sfx_test::gzip(sfx_test::to_off(cube))}};
+  const std::vector<std::pair<std::string, std::string>> files = {{"c.off", sfx_test::to_off(cube)},
+                                                                  {"c.obj", sfx_test::to_obj(cube)},
+                                                                  {"c.ply", sfx_test::to_ascii_ply(cube)},
+                                                                  {"c_le.ply", sfx_test::to_binary_ply(cube, false)},
+                                                                  {"c_be.ply", sfx_test::to_binary_ply(cube, true)},
+                                                                  {"c.stl", sfx_test::to_ascii_stl(cube)},
+                                                                  {"cb.stl", sfx_test::to_binary_stl(cube)},
+                                                                  {"c.off.gz", sfx_test::gzip(sfx_test::to_off(cube))}};
   std::uint32_t state = 12345;
   auto next = [&] { return state = state * 1664525u + 1013904223u; };
   for (const auto& [name, content] : files) {

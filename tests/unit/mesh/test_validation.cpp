@@ -54,8 +54,9 @@ TEST_CASE("valid closed meshes pass", "[validation]") {
   CHECK(sfx::validate_mesh(soup_of(sfx_test::tetrahedron())).ok());
   CHECK(sfx::validate_mesh(soup_of(sfx_test::cube())).ok());
   CHECK(sfx::validate_mesh(sfx_test::cube()).ok());
-  CHECK(sfx::validate_mesh(sfx::PolygonSoup{}).message("x.off") == "x.off: the mesh is empty (0 vertices, 0 faces); "
-                                                                     "the file holds no surface");
+  CHECK(sfx::validate_mesh(sfx::PolygonSoup{}).message("x.off") ==
+        "x.off: the mesh is empty (0 vertices, 0 faces); "
+        "the file holds no surface");
 }
 
 TEST_CASE("boundary edges: an open cube", "[validation]") {
@@ -65,8 +66,9 @@ TEST_CASE("boundary edges: an open cube", "[validation]") {
   const auto& p = only_problem(v);
   CHECK(p.kind == "boundary-edges");
   CHECK(p.count == 3);
-  CHECK(v.message("cube.off") == "cube.off: not a closed 2-manifold: 3 boundary edges (first: vertices 0-1, "
-                                 "vertices 0-2, vertices 1-2); fill the holes so that every edge has exactly two faces");
+  CHECK(v.message("cube.off") ==
+        "cube.off: not a closed 2-manifold: 3 boundary edges (first: vertices 0-1, "
+        "vertices 0-2, vertices 1-2); fill the holes so that every edge has exactly two faces");
 }
 
 TEST_CASE("non-manifold edges: two tetrahedra sharing an edge", "[validation]") {
@@ -74,7 +76,8 @@ TEST_CASE("non-manifold edges: two tetrahedra sharing an edge", "[validation]") 
   const auto& p = only_problem(v);
   CHECK(p.kind == "non-manifold-edges");
   CHECK(p.count == 1);
-  CHECK_THAT(p.detail, Contains("1 edge is shared by more than two faces (first: vertices 0-1 in 4 faces: 0, 1, 4, 5)"));
+  CHECK_THAT(p.detail,
+             Contains("1 edge is shared by more than two faces (first: vertices 0-1 in 4 faces: 0, 1, 4, 5)"));
 }
 
 TEST_CASE("non-manifold vertices: two tetrahedra touching at a vertex", "[validation]") {

@@ -16,7 +16,7 @@ namespace sfx::testing {
 
 struct DiagramPair {
   SizeFunction a, b;
-  double scale = 1;   // typical magnitude of the coordinates
+  double scale = 1;  // typical magnitude of the coordinates
   const char* kind = "";
 };
 
@@ -36,8 +36,7 @@ inline SizeFunction random_diagram(std::mt19937_64& rng, std::size_t points, dou
     if (repeats && rng() % 3 == 0) mult = 1 + static_cast<std::uint32_t>(rng() % 3);
     sf.cornerpoints.push_back({x, y, mult});
   }
-  for (std::size_t k = 0; k < lines; ++k)
-    sf.cornerlines.push_back({coord(), rng() % 4 == 0 ? 2u : 1u});
+  for (std::size_t k = 0; k < lines; ++k) sf.cornerlines.push_back({coord(), rng() % 4 == 0 ? 2u : 1u});
   return sf;
 }
 

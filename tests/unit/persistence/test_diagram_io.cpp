@@ -19,12 +19,12 @@
 #include <filesystem>
 #include <thread>
 
-#include <hera/bottleneck/diagram_reader.h>
 #include <gudhi/reader_utils.h>
+#include <hera/bottleneck/diagram_reader.h>
 
+#include <sfx/error.hpp>
 #include <sfx/persistence/diagram_io.hpp>
 #include <sfx/persistence/distances.hpp>
-#include <sfx/error.hpp>
 #include <sfx/persistence/persistence.hpp>
 
 #include "support/temp_dir.hpp"
@@ -47,8 +47,7 @@ std::vector<std::pair<double, double>> expanded(const SizeFunction& sf) {
   for (const auto& p : sf.cornerpoints)
     for (std::uint32_t k = 0; k < p.multiplicity; ++k) out.emplace_back(p.x, p.y);
   for (const auto& l : sf.cornerlines)
-    for (std::uint32_t k = 0; k < l.multiplicity; ++k)
-      out.emplace_back(l.x, std::numeric_limits<double>::infinity());
+    for (std::uint32_t k = 0; k < l.multiplicity; ++k) out.emplace_back(l.x, std::numeric_limits<double>::infinity());
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -106,7 +105,8 @@ TEST_CASE("diagram text is read identically by Hera and GUDHI", "[persistence][d
   }
 }
 
-TEST_CASE("diagram text parser accepts comments and blanks and spacing and infinity spellings", "[persistence][diagram_io]") {
+TEST_CASE("diagram text parser accepts comments and blanks and spacing and infinity spellings",
+          "[persistence][diagram_io]") {
   const std::string text =
       "# persistence diagram, dimension 0\n"
       "\n"
@@ -121,7 +121,10 @@ TEST_CASE("diagram text parser accepts comments and blanks and spacing and infin
   CHECK(sf.cornerlines == std::vector<sfx::Cornerline>{{0, 1}, {2.5, 1}});
   CHECK(sfx::parse_diagram_text("", "empty.txt").empty());
   // A UTF-8 byte-order mark at the start is not part of the first number.
-  CHECK(sfx::parse_diagram_text("\xEF\xBB\xBF" "1 2\n", "bom.txt").cornerpoints == std::vector<sfx::Cornerpoint>{{1, 2, 1}});
+  CHECK(sfx::parse_diagram_text("\xEF\xBB\xBF"
+                                "1 2\n",
+                                "bom.txt")
+            .cornerpoints == std::vector<sfx::Cornerpoint>{{1, 2, 1}});
 }
 
 TEST_CASE("diagram text: a size function too large for text is refused, not expanded", "[persistence][diagram_io]") {
@@ -204,8 +207,10 @@ TEST_CASE("binary descriptor decoder validates values even with a valid checksum
   // Hand-build descriptors whose checksum is right but whose content is not canonical.
   auto with_points = [](std::vector<sfx::Cornerpoint> pts) {
     std::string out = "SFXD";
-    auto u16 = [&](std::uint16_t v) { out.push_back(char(v & 0xFF));
-      out.push_back(char(v >> 8)); };
+    auto u16 = [&](std::uint16_t v) {
+      out.push_back(char(v & 0xFF));
+      out.push_back(char(v >> 8));
+    };
     auto u32 = [&](std::uint32_t v) {
       for (int i = 0; i < 4; ++i) out.push_back(char((v >> (8 * i)) & 0xFF));
     };
@@ -275,7 +280,8 @@ SizeFunction random_real_function(std::mt19937_64& rng, std::size_t nodes) {
 
 }  // namespace
 
-TEST_CASE("compact descriptors: compact_exact is lossless and re-encodes to the same bytes", "[persistence][diagram_io]") {
+TEST_CASE("compact descriptors: compact_exact is lossless and re-encodes to the same bytes",
+          "[persistence][diagram_io]") {
   std::mt19937_64 rng(11);
   for (int trial = 0; trial < 500; ++trial) {
     const SizeFunction sf = random_real_function(rng, 1 + trial % 120);
@@ -294,7 +300,8 @@ TEST_CASE("compact descriptors: compact_exact is lossless and re-encodes to the 
   CHECK(found == DescriptorEncoding::exact);
 }
 
-TEST_CASE("compact descriptors: compact_single moves no point farther than its error bound", "[persistence][diagram_io]") {
+TEST_CASE("compact descriptors: compact_single moves no point farther than its error bound",
+          "[persistence][diagram_io]") {
   std::mt19937_64 rng(12);
   int lossy = 0;
   for (int trial = 0; trial < 2000; ++trial) {
@@ -328,7 +335,8 @@ TEST_CASE("compact descriptors: rounding drops points it puts on the diagonal an
   const double one_up = std::nextafter(1.0, 2.0);  // rounds to 1.0f
   sf.cornerpoints = {{0.5, 2.0, 1}, {0.5, std::nextafter(2.0, 3.0), 2}, {1.0, one_up, 1}};
   sf.cornerlines = {{-1.0, 1}, {std::nextafter(-1.0, 0.0), 1}};
-  const SizeFunction back = sfx::decode_size_function(sfx::encode_size_function(sf, DescriptorEncoding::compact_single));
+  const SizeFunction back =
+      sfx::decode_size_function(sfx::encode_size_function(sf, DescriptorEncoding::compact_single));
   REQUIRE(back.cornerpoints.size() == 1);
   CHECK(back.cornerpoints[0] == sfx::Cornerpoint{0.5, 2.0, 3});
   REQUIRE(back.cornerlines.size() == 1);
@@ -346,7 +354,8 @@ TEST_CASE("compact descriptors: the error bound is that of the canonical form th
   sf.cornerpoints = {{1e-40, 1e-40, 1}, {0.1, 0.3, 1}, {0.0, 1e39, 0}};
   sf.cornerlines = {{0.1, 1}};
   DescriptorEncoding found = DescriptorEncoding::exact;
-  const SizeFunction back = sfx::decode_size_function(sfx::encode_size_function(sf, DescriptorEncoding::compact_single), &found);
+  const SizeFunction back =
+      sfx::decode_size_function(sfx::encode_size_function(sf, DescriptorEncoding::compact_single), &found);
   CHECK(found == DescriptorEncoding::compact_single);
   const double bound = sfx::compact_single_error_bound(sf);
   CHECK(bound == std::ldexp(0.3, -24));
@@ -459,17 +468,17 @@ TEST_CASE("compact descriptors: the decoder rejects every truncation, every bit 
   CHECK(sfx::decode_size_function(build(std::string("\x01\x00", 2) + point + "\x01", 1)).cornerpoints.size() == 1);
   CHECK_THROWS_WITH(sfx::decode_size_function(build(std::string("\x81\x00\x00", 3) + point + "\x01", 1)),
                     Contains("shortest encoding"));
-  CHECK_THROWS_WITH(sfx::decode_size_function(build(std::string("\x01\x00", 2) + point + std::string("\x81\x00", 2), 1)),
-                    Contains("shortest encoding"));
+  CHECK_THROWS_WITH(
+      sfx::decode_size_function(build(std::string("\x01\x00", 2) + point + std::string("\x81\x00", 2), 1)),
+      Contains("shortest encoding"));
   CHECK_THROWS_WITH(sfx::decode_size_function(build(std::string("\x01\x00", 2) + point + "\xFF\xFF\xFF\xFF\x1F", 1)),
                     Contains("32 bits"));
   CHECK_THROWS_WITH(sfx::decode_size_function(build(std::string("\x01\x00", 2) + point + std::string("\x00", 1), 1)),
                     Contains("multiplicity 0"));
   CHECK_THROWS_WITH(sfx::decode_size_function(build(std::string("\x01\x00", 2) + f32(2.0f) + f32(1.0f) + "\x01", 1)),
                     Contains("x < y"));
-  CHECK_THROWS_WITH(
-      sfx::decode_size_function(build(std::string("\x01\x00", 2) + f32(1e-40f) + f32(2.0f) + "\x01", 1)),
-      Contains("subnormal"));
+  CHECK_THROWS_WITH(sfx::decode_size_function(build(std::string("\x01\x00", 2) + f32(1e-40f) + f32(2.0f) + "\x01", 1)),
+                    Contains("subnormal"));
   CHECK_THROWS_WITH(sfx::decode_size_function(build(std::string("\xFF\xFF\xFF\x0F\x00", 5) + point + "\x01", 1)),
                     Contains("truncated") && Contains("33554431 cornerpoints"));
 }

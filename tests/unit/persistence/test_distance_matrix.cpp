@@ -5,15 +5,16 @@
 #include <atomic>
 #include <random>
 
-#include <sfx/persistence/distances.hpp>
 #include <sfx/error.hpp>
+#include <sfx/persistence/distances.hpp>
 
 #include "unit/persistence/random_diagrams.hpp"
 
 TEST_CASE("distance matrix equals pairwise evaluation for any thread count", "[persistence][distance_matrix]") {
   std::mt19937_64 rng(61);
   std::vector<sfx::SizeFunction> fns;
-  for (int k = 0; k < 57; ++k) fns.push_back(sfx::testing::random_diagram(rng, rng() % 20, 1, k % 3 == 0, false, true, 1));
+  for (int k = 0; k < 57; ++k)
+    fns.push_back(sfx::testing::random_diagram(rng, rng() % 20, 1, k % 3 == 0, false, true, 1));
   const auto one = sfx::distance_matrix(fns, sfx::matching_distance, 1);
   REQUIRE(one.count == fns.size());
   REQUIRE(one.values.size() == fns.size() * fns.size());
@@ -22,7 +23,8 @@ TEST_CASE("distance matrix equals pairwise evaluation for any thread count", "[p
       REQUIRE(one(i, j) == one(j, i));
       REQUIRE(one(i, j) == (i == j ? 0.0 : sfx::matching_distance(fns[i], fns[j])));
     }
-  for (int threads : {0, 2, 3}) REQUIRE(sfx::distance_matrix(fns, sfx::matching_distance, threads).values == one.values);
+  for (int threads : {0, 2, 3})
+    REQUIRE(sfx::distance_matrix(fns, sfx::matching_distance, threads).values == one.values);
   CHECK(one.at(3, 5) == one(3, 5));
   CHECK_THROWS_WITH(one.at(57, 0), Catch::Matchers::Contains("(57, 0)"));
 }

@@ -7,8 +7,8 @@
 #include <numeric>
 #include <random>
 
-#include <sfx/persistence/distances.hpp>
 #include <sfx/error.hpp>
+#include <sfx/persistence/distances.hpp>
 
 #include "unit/persistence/random_diagrams.hpp"
 
@@ -37,8 +37,7 @@ double brute_force_wasserstein(const SizeFunction& a, const SizeFunction& b, dou
   auto pa = sfx::testing::to_pairs(a), pb = sfx::testing::to_pairs(b);
   const std::size_t n = pa.size(), m = pb.size(), N = n + m;
   auto cost = [&](std::size_t i, std::size_t j) {
-    if (i < n && j < m)
-      return std::max(std::fabs(pa[i].first - pb[j].first), std::fabs(pa[i].second - pb[j].second));
+    if (i < n && j < m) return std::max(std::fabs(pa[i].first - pb[j].first), std::fabs(pa[i].second - pb[j].second));
     if (i < n) return 0.5 * pa[i].second - 0.5 * pa[i].first;
     if (j < m) return 0.5 * pb[j].second - 0.5 * pb[j].first;
     return 0.0;
@@ -167,8 +166,7 @@ TEST_CASE("Hausdorff distance equals its definition with the paper's pseudo-metr
       return worst;
     };
     INFO("trial " << trial << " (" << pair.kind << ")");
-    REQUIRE(sfx::hausdorff_distance(pair.a, pair.b) ==
-            std::max(directed(pair.a, pair.b), directed(pair.b, pair.a)));
+    REQUIRE(sfx::hausdorff_distance(pair.a, pair.b) == std::max(directed(pair.a, pair.b), directed(pair.b, pair.a)));
   }
 }
 

@@ -51,8 +51,7 @@ SizeFunction gudhi_size_function(std::size_t n, const Edges& edges, const std::v
 
 // ℓ(x, y) straight from the definition: the number of connected components of the subgraph
 // induced by {φ <= y} that contain a node with φ <= x.
-std::size_t size_function_value(std::size_t n, const Edges& edges, const std::vector<double>& phi, double x,
-                                double y) {
+std::size_t size_function_value(std::size_t n, const Edges& edges, const std::vector<double>& phi, double x, double y) {
   std::vector<std::size_t> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](std::size_t v) {
@@ -151,9 +150,7 @@ TEST_CASE("size function: cycles and components and ties and zero persistence", 
     CHECK(plain == noisy);
     CHECK(plain.cornerpoints == std::vector<Cornerpoint>{{1, 5, 1}});
   }
-  SECTION("empty graph") {
-    CHECK(sfx::size_function(0, {}, {}).empty());
-  }
+  SECTION("empty graph") { CHECK(sfx::size_function(0, {}, {}).empty()); }
 }
 
 TEST_CASE("size function obeys the definition of l(x y) on random graphs", "[persistence][size_function]") {
@@ -196,7 +193,8 @@ TEST_CASE("size function equals GUDHI on 10000 random graphs", "[persistence][si
   CHECK(lines > 10000);
 }
 
-TEST_CASE("size function: invariance under relabelling and shift and positive scaling", "[persistence][size_function]") {
+TEST_CASE("size function: invariance under relabelling and shift and positive scaling",
+          "[persistence][size_function]") {
   std::mt19937_64 rng(99);
   for (int trial = 0; trial < 200; ++trial) {
     const auto g = sfx::testing::random_size_graph(rng, 2 + trial % 50, /*dyadic_only=*/true);
@@ -244,8 +242,7 @@ TEST_CASE("size function rejects bad input with specific messages", "[persistenc
   using Catch::Matchers::Contains;
   CHECK_THROWS_WITH(sfx::size_function(3, {{0, 1}}, {1, 2}), Contains("2 values for a graph of 3 nodes"));
   CHECK_THROWS_WITH(sfx::size_function(2, {{0, 1}}, {1, std::nan("")}), Contains("node 1") && Contains("finite"));
-  CHECK_THROWS_WITH(sfx::size_function(2, {{0, 1}}, {std::numeric_limits<double>::infinity(), 0}),
-                    Contains("node 0"));
+  CHECK_THROWS_WITH(sfx::size_function(2, {{0, 1}}, {std::numeric_limits<double>::infinity(), 0}), Contains("node 0"));
   CHECK_THROWS_WITH(sfx::size_function(2, {{0, 1}, {1, 2}}, {1, 2}),
                     Contains("edge 1 joins nodes 1 and 2") && Contains("only 2 nodes"));
 }

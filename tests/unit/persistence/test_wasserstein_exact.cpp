@@ -185,8 +185,7 @@ TEST_CASE("Hera's auction with relative error 0.01 lies within it above the Wass
   }
 }
 
-TEST_CASE("Wasserstein distance: diagrams far closer than their persistence at large p",
-          "[persistence][wasserstein]") {
+TEST_CASE("Wasserstein distance: diagrams far closer than their persistence at large p", "[persistence][wasserstein]") {
   // In units of the largest diagonal cost the terms (2e-6)^100 underflow to 0; the distance must
   // still be the exact 1e-6 · 2^(1/100) (two points each moved by 1e-6 in the max-norm).
   sfx::SizeFunction a, b;
@@ -199,8 +198,7 @@ TEST_CASE("Wasserstein distance: diagrams far closer than their persistence at l
   CHECK(sfx::wasserstein_distance(a, a, 1) == 0);
 }
 
-TEST_CASE("Wasserstein distance stays exact when the diagrams nearly coincide",
-          "[persistence][wasserstein][exact]") {
+TEST_CASE("Wasserstein distance stays exact when the diagrams nearly coincide", "[persistence][wasserstein][exact]") {
   // The optimum is far below the diagonal costs: an algorithm that compares pairs through
   // differences of those costs (gains c^p − diag − diag) loses the small terms to rounding.
   std::mt19937_64 rng(63);

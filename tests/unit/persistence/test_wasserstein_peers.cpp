@@ -48,8 +48,7 @@ TEST_CASE("Wasserstein distance equals Hera's auction (relative error 1e-10) on 
     options.internal_p = q;
     const double ours = sfx::wasserstein_distance(pair.a, pair.b, p, options);
     const double peer = hera_wasserstein(pair.a, pair.b, p, q, 1e-10);
-    INFO("trial " << trial << " (" << pair.kind << ") p=" << p << " q=" << q << ": sfx " << ours << ", Hera "
-                  << peer);
+    INFO("trial " << trial << " (" << pair.kind << ") p=" << p << " q=" << q << ": sfx " << ours << ", Hera " << peer);
     if (std::isinf(peer)) {
       REQUIRE(std::isinf(ours));
       ++infinite;

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <limits>
-#include <sfx/persistence/persistence.hpp>
 #include <sfx/graph/skeleton.hpp>
+#include <sfx/persistence/persistence.hpp>
 
 #include "support/shapes.hpp"
 

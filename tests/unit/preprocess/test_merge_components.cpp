@@ -125,8 +125,8 @@ TEST_CASE("merge-by-hull: a torus united with a sphere keeps its handle, or lose
   {
     // A sphere through the tube: the hole stays open, genus 1 (Euler characteristic 0).
     PreprocessReport report;
-    const TriangleMesh u = build_preprocessed(joined({ring, moved(icosphere(3, 0.6), {1, 0, 0})}), {merge()}, raw(),
-                                              &report);
+    const TriangleMesh u =
+        build_preprocessed(joined({ring, moved(icosphere(3, 0.6), {1, 0, 0})}), {merge()}, raw(), &report);
     CHECK(manifold_problem(u).empty());
     CHECK(connected_component_count(u) == 1);
     CHECK(euler_characteristic(u) == 0);
@@ -213,8 +213,7 @@ TEST_CASE("merge-by-hull with bridge tube: a connected sum through the nearest t
 TEST_CASE("merge-by-hull: a chain of spheres out of index order is bridged along its spanning tree") {
   // Components 1, 2, 3 at x = 0, 4.25, 2.1: the tree's edges are 1-3 (gap 0.1), then 3-2 (gap
   // 0.15); 1-2 (gap 2.25) is not used.
-  const PolygonSoup soup =
-      joined({icosphere(3), moved(icosphere(3), {4.25, 0, 0}), moved(icosphere(3), {2.1, 0, 0})});
+  const PolygonSoup soup = joined({icosphere(3), moved(icosphere(3), {4.25, 0, 0}), moved(icosphere(3), {2.1, 0, 0})});
   PreprocessReport report;
   const TriangleMesh u = build_preprocessed(soup, {merge()}, raw(), &report);
   CHECK(manifold_problem(u).empty());

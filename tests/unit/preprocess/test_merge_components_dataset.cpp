@@ -7,8 +7,8 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
-#include <sfx/preprocess/degrade.hpp>
 #include <sfx/error.hpp>
+#include <sfx/preprocess/degrade.hpp>
 #include <sfx/preprocess/preprocess.hpp>
 
 #include "preprocess_checks.hpp"

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <sfx/preprocess/degrade.hpp>
 #include <sfx/error.hpp>
+#include <sfx/preprocess/degrade.hpp>
 #include <sfx/preprocess/preprocess.hpp>
 #include <sstream>
 
@@ -80,11 +80,13 @@ TEST_CASE("PLY point clouds share the mesh reader: either byte order, other elem
     std::memcpy(&s[0], &value, sizeof value);
     return std::string(s.rbegin(), s.rend());  // the test machine is little-endian
   };
-  std::string ply = "ply\nformat binary_big_endian 1.0\nelement scan 1\nproperty list uchar uchar id\n"
-                    "element vertex " + std::to_string(cloud.vertices.size()) +
-                    "\nproperty double nx\nproperty double ny\nproperty double nz\nproperty list uchar float uv\n"
-                    "property double x\nproperty double y\nproperty double z\nelement face 0\n"
-                    "property list uchar int vertex_indices\nend_header\n";
+  std::string ply =
+      "ply\nformat binary_big_endian 1.0\nelement scan 1\nproperty list uchar uchar id\n"
+      "element vertex " +
+      std::to_string(cloud.vertices.size()) +
+      "\nproperty double nx\nproperty double ny\nproperty double nz\nproperty list uchar float uv\n"
+      "property double x\nproperty double y\nproperty double z\nelement face 0\n"
+      "property list uchar int vertex_indices\nend_header\n";
   ply += std::string("\2ab");
   for (std::size_t i = 0; i < cloud.vertices.size(); ++i) {
     const Vec3 &p = cloud.vertices[i], &n = cloud.normals[i];
@@ -100,9 +102,9 @@ TEST_CASE("PLY point clouds share the mesh reader: either byte order, other elem
   std::string nan = ply;
   const std::size_t ny3 = nan.find("end_header\n") + 11 + 3 + 3 * (6 * 8 + 5) + 8;
   nan.replace(ny3, 8, be(std::nan("")));
-  CHECK_THAT(error_of(dir.write("nan.ply", nan)),
-             Catch::Contains("nan.ply: vertex 3 (byte " + std::to_string(ny3) + "): property 'ny' is not a finite "
-                             "number"));
+  CHECK_THAT(error_of(dir.write("nan.ply", nan)), Catch::Contains("nan.ply: vertex 3 (byte " + std::to_string(ny3) +
+                                                                  "): property 'ny' is not a finite "
+                                                                  "number"));
   CHECK_THAT(error_of(dir.write("empty.ply",
                                 "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
                                 "property float z\nproperty float nx\nproperty float ny\nproperty float nz\n"

@@ -5,9 +5,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
-#include <sfx/preprocess/degrade.hpp>
-#include <sfx/persistence/distances.hpp>
 #include <sfx/error.hpp>
+#include <sfx/persistence/distances.hpp>
+#include <sfx/preprocess/degrade.hpp>
 #include <sfx/preprocess/preprocess.hpp>
 
 #include "preprocess_checks.hpp"

@@ -6,16 +6,14 @@
 
 #include <boost/filesystem.hpp>
 
-#include <sfx/plugin.hpp>
 #include <sfx/core/registry.hpp>
+#include <sfx/plugin.hpp>
 
 #include "support/builtin_plugins.hpp"
 
 namespace {
 
-std::string fixture(const std::string& name) {
-  return std::string(SFX_FIXTURE_DIR) + "/" + name + "/" + name + ".so";
-}
+std::string fixture(const std::string& name) { return std::string(SFX_FIXTURE_DIR) + "/" + name + "/" + name + ".so"; }
 
 bool contains(const std::string& haystack, const std::string& needle) {
   return haystack.find(needle) != std::string::npos;
@@ -63,8 +61,9 @@ TEST_CASE("a plugin that reads an undeclared parameter is named in the error", "
     (void)sfx::make_measuring(*plugin, sfx::Params{});
     FAIL("no error");
   } catch (const sfx::PluginError& e) {
-    CHECK(contains(e.what(), "measuring plugin 'reads-undeclared' (<test>) failed to initialise: plugin asked for "
-                             "parameter 'typo', which its schema does not declare"));
+    CHECK(contains(e.what(),
+                   "measuring plugin 'reads-undeclared' (<test>) failed to initialise: plugin asked for "
+                   "parameter 'typo', which its schema does not declare"));
   }
 }
 
@@ -92,7 +91,8 @@ TEST_CASE("parameter types print as the SDK names them, and a wrong accessor say
         "declared type");
   CHECK(contains(message([&] { (void)p.get_bool("levels"); }), "with get_bool(), but its schema declares an integer"));
   CHECK(contains(message([&] { (void)p.get_real("method"); }), "declares a string (string or choice)"));
-  CHECK(contains(message([&] { (void)p.get_string("levels"); }), "with get_string(), but its schema declares an integer"));
+  CHECK(contains(message([&] { (void)p.get_string("levels"); }),
+                 "with get_string(), but its schema declares an integer"));
 }
 
 TEST_CASE("a good library registers all its plugins with their metadata", "[registry]") {
@@ -188,8 +188,8 @@ TEST_CASE("a missing file is reported, not a crash", "[registry]") {
 }
 
 TEST_CASE("directory discovery loads the good libraries and reports each bad one", "[registry]") {
-  const auto dir = folder_with({"bad_descriptor", "duplicate", "good", "no_entry", "unloadable", "wrong_abi", "wrong_api"},
-                               "mixed");
+  const auto dir =
+      folder_with({"bad_descriptor", "duplicate", "good", "no_entry", "unloadable", "wrong_abi", "wrong_api"}, "mixed");
   sfx::PluginRegistry registry;
   registry.load_directory(dir);
   // duplicate.so sorts before good.so, so it wins the name and good.so is the one refused.

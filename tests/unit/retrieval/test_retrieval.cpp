@@ -88,15 +88,14 @@ double inv_log2(double i) { return 1.0 / std::log2(i); }
 void require_same_scores(const sfx::RetrievalScores& a, const sfx::RetrievalScores& b) {
   REQUIRE(a.queries == b.queries);
   REQUIRE(a.skipped == b.skipped);
-  for (auto [x, y] :
-       std::initializer_list<std::pair<double, double>>{{a.nn, b.nn},
-                                                        {a.first_tier, b.first_tier},
-                                                        {a.second_tier, b.second_tier},
-                                                        {a.e_measure, b.e_measure},
-                                                        {a.dcg, b.dcg},
-                                                        {a.pr_area, b.pr_area},
-                                                        {a.average_rank, b.average_rank},
-                                                        {a.last_place, b.last_place}})
+  for (auto [x, y] : std::initializer_list<std::pair<double, double>>{{a.nn, b.nn},
+                                                                      {a.first_tier, b.first_tier},
+                                                                      {a.second_tier, b.second_tier},
+                                                                      {a.e_measure, b.e_measure},
+                                                                      {a.dcg, b.dcg},
+                                                                      {a.pr_area, b.pr_area},
+                                                                      {a.average_rank, b.average_rank},
+                                                                      {a.last_place, b.last_place}})
     REQUIRE(x == Approx(y).epsilon(1e-12));
   REQUIRE(a.precision_11.size() == b.precision_11.size());
   for (std::size_t j = 0; j < a.precision_11.size(); ++j)
@@ -107,8 +106,7 @@ void require_same_scores(const sfx::RetrievalScores& a, const sfx::RetrievalScor
     REQUIRE(a.pr_curve[j].second == Approx(b.pr_curve[j].second).epsilon(1e-12));
   }
   REQUIRE(a.recall_at.size() == b.recall_at.size());
-  for (std::size_t j = 0; j < a.recall_at.size(); ++j)
-    REQUIRE(a.recall_at[j] == Approx(b.recall_at[j]).epsilon(1e-12));
+  for (std::size_t j = 0; j < a.recall_at.size(); ++j) REQUIRE(a.recall_at[j] == Approx(b.recall_at[j]).epsilon(1e-12));
 }
 
 }  // namespace
@@ -283,8 +281,7 @@ TEST_CASE("a query alone in its class is skipped and counted", "[retrieval]") {
   CHECK_THROWS_WITH(sfx::evaluate_query(c.in, 6), Contains("only member of class 2"));
 }
 
-TEST_CASE("PR curve over classes of different sizes uses the union of recall levels",
-          "[retrieval]") {
+TEST_CASE("PR curve over classes of different sizes uses the union of recall levels", "[retrieval]") {
   // x = 0, 3, 1, 2, 5; class 0 = {0,1} (R = 1), class 1 = {2,3,4} (R = 2); N = 4.
   //   q0: 2(1) 3(2) 1(3) 4(5)       relevant rank 3       precision (1/3)
   //   q1: 3(1) 2(2) 4(2) 0(3)       relevant rank 4       precision (1/4)
@@ -315,8 +312,7 @@ TEST_CASE("PR curve over classes of different sizes uses the union of recall lev
   for (double r : m.recall_at) CHECK(r == Approx(1.0));
 }
 
-TEST_CASE("PR curve levels of R = 2 and R = 3 queries take the first rank reaching them",
-          "[retrieval]") {
+TEST_CASE("PR curve levels of R = 2 and R = 3 queries take the first rank reaching them", "[retrieval]") {
   // x = 0, 1, 5, 2, 3, 4, 9; class 0 = {0,1,2} (R = 2), class 1 = {3,4,5,6} (R = 3); N = 6;
   // queries q0 and q3 only.
   //   q0: 1(1) 3(2) 4(3) 5(4) 2(5) 6(9)          relevant ranks 1,5     precision (1, 2/5)
@@ -330,8 +326,7 @@ TEST_CASE("PR curve levels of R = 2 and R = 3 queries take the first rank reachi
   c.in.is_query = {1, 0, 0, 1, 0, 0, 0};
   c.in.ties = sfx::TieRule::index;  // the hand computation orders ties by index
   const auto m = sfx::evaluate_retrieval(c.in);
-  const std::vector<std::pair<double, double>> expected = {
-      {1.0 / 3, 0.75}, {0.5, 0.75}, {2.0 / 3, 0.45}, {1.0, 0.45}};
+  const std::vector<std::pair<double, double>> expected = {{1.0 / 3, 0.75}, {0.5, 0.75}, {2.0 / 3, 0.45}, {1.0, 0.45}};
   REQUIRE(m.pr_curve.size() == expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     CHECK(m.pr_curve[i].first == Approx(expected[i].first));
@@ -390,8 +385,7 @@ TEST_CASE("E-measure looks at the top 32 only and DCG discounts by log2 rank", "
 
 TEST_CASE("perfect retrieval scores 1 everywhere", "[retrieval]") {
   // Classes of sizes 2, 3 and 5 in tight clusters far apart, two distractors farther still.
-  const std::vector<double> x = {0,     0.1,   100,   100.3, 100.1, 200,
-                                 200.2, 200.4, 200.1, 200.3, 900,   1000};
+  const std::vector<double> x = {0, 0.1, 100, 100.3, 100.1, 200, 200.2, 200.4, 200.1, 200.3, 900, 1000};
   const std::vector<int> labels = {0, 0, 1, 1, 1, 2, 2, 2, 2, 2, -1, -1};
   const auto c = on_line(x, labels);
   const auto m = sfx::evaluate_retrieval(c.in, {1, 4, 11});
@@ -450,12 +444,10 @@ TEST_CASE("reverse-order retrieval gives the worst values", "[retrieval]") {
   CHECK(m.recall_at[2] == Approx(1.0));
 }
 
-TEST_CASE("metrics are invariant under relabelling models, renaming classes and rescaling",
-          "[retrieval]") {
+TEST_CASE("metrics are invariant under relabelling models, renaming classes and rescaling", "[retrieval]") {
   // Random continuous distances: no ties, so the tie-break plays no part.
   const std::size_t n = 23;
-  std::vector<int> labels = {0, 0, 0,  0,  1,  1, 1, 2, 2, 2, 2, 2,
-                             3, 3, -1, -1, -1, 4, 1, 0, 2, 3, -1};
+  std::vector<int> labels = {0, 0, 0, 0, 1, 1, 1, 2, 2, 2, 2, 2, 3, 3, -1, -1, -1, 4, 1, 0, 2, 3, -1};
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0.5, 10.0);
   Collection c(n, labels);
@@ -506,15 +498,13 @@ TEST_CASE("metrics stay within their ranges on random collections", "[retrieval]
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = i + 1; j < n; ++j) c.set(i, j, dist(rng));
     const auto m = sfx::evaluate_retrieval(c.in);
-    for (double v :
-         {m.nn, m.first_tier, m.second_tier, m.e_measure, m.dcg, m.pr_area, m.last_place}) {
+    for (double v : {m.nn, m.first_tier, m.second_tier, m.e_measure, m.dcg, m.pr_area, m.last_place}) {
       CHECK(v >= 0.0);
       CHECK(v <= 1.0 + 1e-12);
     }
     CHECK(m.first_tier <= m.second_tier + 1e-12);
     for (std::size_t j = 1; j < 11; ++j) CHECK(m.precision_11[j] <= m.precision_11[j - 1] + 1e-12);
-    for (std::size_t j = 1; j < m.pr_curve.size(); ++j)
-      CHECK(m.pr_curve[j].first > m.pr_curve[j - 1].first);
+    for (std::size_t j = 1; j < m.pr_curve.size(); ++j) CHECK(m.pr_curve[j].first > m.pr_curve[j - 1].first);
     CHECK(m.pr_curve.back().first == Approx(1.0));
     // The mean of the class means weighted by queries is the overall mean.
     double nn = 0;
@@ -593,9 +583,9 @@ TEST_CASE("under TieRule::expected a query's scores are expectations over the or
   CHECK(q.precision[0] == Approx(0.75));
   CHECK(q.precision[1] == Approx(7.0 / 12));
   CHECK(q.precision[2] == Approx(0.5));
-  CHECK(q.nn == Approx(0.5));                       // model 4 is first half of the time
-  CHECK(q.first_tier == Approx((1 + 0.5) / 3));     // top 3: model 4, and model 5 half the time
-  CHECK(q.second_tier == Approx(1.0));              // top 6 = everything
+  CHECK(q.nn == Approx(0.5));                    // model 4 is first half of the time
+  CHECK(q.first_tier == Approx((1 + 0.5) / 3));  // top 3: model 4, and model 5 half the time
+  CHECK(q.second_tier == Approx(1.0));           // top 6 = everything
   CHECK(q.average_rank == Approx(11.0 / 3));
   CHECK(q.last_place == Approx(0.0));
   const double dcg = 0.5 * (1 + 1) + 0.5 * (inv_log2(3) + inv_log2(4)) + inv_log2(6);
@@ -670,7 +660,8 @@ TEST_CASE("TieRule::expected equals the mean over every order of the models (bru
       const std::size_t R = m.relevant;
       const std::size_t first_precision = 7 + ranks.size();
       std::vector<double> mean_precision(R);
-      for (std::size_t j = 0; j < R; ++j) mean_precision[j] = sums[k][first_precision + j] / static_cast<double>(orders);
+      for (std::size_t j = 0; j < R; ++j)
+        mean_precision[j] = sums[k][first_precision + j] / static_cast<double>(orders);
       double area = 0;
       for (std::size_t j = 0; j < R; ++j)
         area += *std::max_element(mean_precision.begin() + static_cast<std::ptrdiff_t>(j), mean_precision.end());

@@ -82,5 +82,4 @@ std::string read_file(const std::string& path) {
   return s.str();
 }
 
-
 }  // namespace synth_test

@@ -20,8 +20,8 @@ using namespace synth_test;
 namespace {
 
 // The genus the brief gives each class (not read from the generator).
-const std::map<std::string, long> kExpectedGenus{{"biped", 0}, {"fourleg", 0}, {"cup", 1},
-                                                 {"glasses", 2}, {"teddy", 0}, {"part", 2}};
+const std::map<std::string, long> kExpectedGenus{{"biped", 0},   {"fourleg", 0}, {"cup", 1},
+                                                 {"glasses", 2}, {"teddy", 0},   {"part", 2}};
 
 void check_mesh(const sfx::TriangleMesh& mesh, const std::string& cls, std::size_t target) {
   INFO(cls << ": " << mesh.vertex_count() << " vertices, " << mesh.face_count() << " faces");
@@ -145,7 +145,7 @@ TEST_CASE("synth: models are placed by a random similarity", "[synth]") {
 TEST_CASE("synth: bad requests get specific errors", "[synth]") {
   CHECK_THAT(message_of<sfx::ConfigError>([&] { (void)sfx::generate_shape("dragon", 1, 4000); }),
              Catch::Matchers::Contains("unknown shape class 'dragon'") &&
-                           Catch::Matchers::Contains("biped, fourleg, cup, glasses, teddy, part"));
+                 Catch::Matchers::Contains("biped, fourleg, cup, glasses, teddy, part"));
   CHECK_THAT(message_of<sfx::ConfigError>([&] { (void)sfx::generate_shape("cup", 1, 10); }),
              Catch::Matchers::Contains("target_faces = 10") && Catch::Matchers::Contains("1000"));
   CHECK_THAT(message_of<sfx::ConfigError>([&] { (void)sfx::generate_shape("cup", 1, 50000000); }),

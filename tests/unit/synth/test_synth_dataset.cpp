@@ -7,8 +7,8 @@
 #include <map>
 #include <sstream>
 
-#include <sfx/experiment/dataset.hpp>
 #include <sfx/error.hpp>
+#include <sfx/experiment/dataset.hpp>
 #include <sfx/mesh/mesh_io.hpp>
 #include <sfx/synth/synth.hpp>
 

@@ -15,7 +15,7 @@ namespace sfx {
 
 struct RegisteredPlugin {
   PluginDescriptor descriptor;
-  std::string library_path;     // file it came from, or "<static>" for linked-in plugins
+  std::string library_path;  // file it came from, or "<static>" for linked-in plugins
   std::string library_name;
   std::string library_version;
 };

@@ -11,9 +11,9 @@
 namespace sfx {
 
 struct Model {
-  std::string name;        // as written in the class file (stable id used in outputs)
-  std::string path;        // absolute file path
-  int label = -1;          // index into Dataset::class_names; -1 = distractor (ranked, never a query)
+  std::string name;          // as written in the class file (stable id used in outputs)
+  std::string path;          // absolute file path
+  int label = -1;            // index into Dataset::class_names; -1 = distractor (ranked, never a query)
   std::string source_class;  // a distractor's class in the class file (dataset.distractors.classes), else ""
 };
 

@@ -19,32 +19,32 @@ struct Dataset;
 
 struct SourceLocation {
   std::string file;
-  int line = 0;    // 1-based; 0 = unknown
-  int column = 0;  // 1-based
+  int line = 0;             // 1-based; 0 = unknown
+  int column = 0;           // 1-based
   std::string str() const;  // "file:line:column"
 };
 
 // A parameter as written in the file, before it is checked against the plugin's schema.
 struct RawParam {
   std::string name;
-  std::string text;         // scalar text
-  bool is_scalar = true;    // false for a sequence or map (always a type error)
-  bool is_null = false;     // written without a value (`k:` or `k: ~`; always an error)
-  bool quoted = false;      // written as a quoted string
-  SourceLocation where;     // of the value
-  SourceLocation key_where; // of the parameter's name
+  std::string text;          // scalar text
+  bool is_scalar = true;     // false for a sequence or map (always a type error)
+  bool is_null = false;      // written without a value (`k:` or `k: ~`; always an error)
+  bool quoted = false;       // written as a quoted string
+  SourceLocation where;      // of the value
+  SourceLocation key_where;  // of the parameter's name
 };
 
 // A named plugin instance: `f3: {plugin: integral-geodesic, params: {samples: 64}}`.
 struct PluginInstance {
-  std::string id;           // the user's name for it
+  std::string id;  // the user's name for it
   PluginKind kind = PluginKind::mapping;
-  std::string plugin;       // plugin name
+  std::string plugin;  // plugin name
   std::vector<RawParam> raw_params;
   SourceLocation where;
   // Filled by resolve_experiment():
   const RegisteredPlugin* resolved = nullptr;
-  Params params;            // defaults + the file's values, checked against the schema
+  Params params;  // defaults + the file's values, checked against the schema
 };
 
 // One thing retrieval ranks by: a size-function descriptor (mapping, measuring, distance), a
@@ -63,19 +63,19 @@ struct Descriptor {
 };
 
 struct DatasetConfig {
-  std::string root;         // absolute
-  std::string classes;      // absolute; CSV (file,class) or PSB .cla
+  std::string root;     // absolute
+  std::string classes;  // absolute; CSV (file,class) or PSB .cla
   std::vector<std::string> include_classes, exclude_classes;
-  std::size_t max_per_class = 0;   // 0 = all
+  std::size_t max_per_class = 0;  // 0 = all
   // Models of these classes enter as distractors (ranked, never queries), at most
   // distractors_per_class of each (0 = all): the paper's 20 unclassified manufactured models.
   std::vector<std::string> distractor_classes;
   std::size_t distractors_per_class = 0;
   std::size_t max_faces = 5'000'000;  // a larger mesh is refused before any work starts
-  std::string generate;     // "synth": build the project's own dataset into root if missing
+  std::string generate;               // "synth": build the project's own dataset into root if missing
   std::size_t generate_per_class = 6;
   std::uint64_t generate_seed = 1;
-  SourceLocation where;                    // of the dataset: section
+  SourceLocation where;                      // of the dataset: section
   SourceLocation root_where, classes_where;  // of its root: and classes: values
 };
 
@@ -111,7 +111,7 @@ struct FusionConfig {
   std::string name;
   enum class Members { list, all, size_functions, top } members = Members::size_functions;
   std::vector<std::string> member_ids;  // Members::list: descriptor ids ('*' matches any text)
-  std::size_t top = 0;                   // Members::top: the sweep's first `top`
+  std::size_t top = 0;                  // Members::top: the sweep's first `top`
   // rank: each row replaced by the ranks of its entries (ties share their mean rank), over n - 1,
   // then symmetrised; zscore: each row's finite entries standardised, then symmetrised; mean:
   // divided by the mean finite distance between training models (all models without a training set).
@@ -172,12 +172,12 @@ struct RobustnessConfig {
   std::vector<VariantConfig> variants;  // empty = no robustness check
   std::size_t per_class = 0;            // models per class that get variants; 0 = every query model
   std::uint64_t seed = 1;
-  std::vector<std::string> descriptors; // Descriptor::id()s evaluated; empty = all
+  std::vector<std::string> descriptors;  // Descriptor::id()s evaluated; empty = all
   SourceLocation where;
 };
 
 struct Experiment {
-  std::string path;         // the YAML file
+  std::string path;  // the YAML file
   std::string name;
   std::vector<std::string> plugin_paths;  // absolute
   DatasetConfig dataset;

@@ -21,7 +21,7 @@ Sphere minimal_enclosing_sphere(const std::vector<Vec3>& points);
 // A minimal-volume oriented bounding box (CGAL::oriented_bounding_box).
 struct OrientedBox {
   Vec3 center;
-  std::array<Vec3, 3> axes;          // orthonormal
+  std::array<Vec3, 3> axes;            // orthonormal
   std::array<double, 3> half_extents;  // along each axis
 
   // Centres of the six faces ordered by increasing face area, so that (0,1), (2,3), (4,5) are

@@ -20,7 +20,7 @@ std::vector<double> vertex_areas(const TriangleMesh& mesh);
 struct VertexAdjacency {
   std::vector<std::size_t> offsets;  // size vertex_count + 1
   std::vector<VertexId> neighbors;
-  std::vector<double> lengths;       // lengths[k] = |v - neighbors[k]|
+  std::vector<double> lengths;  // lengths[k] = |v - neighbors[k]|
 };
 VertexAdjacency vertex_adjacency(const TriangleMesh& mesh);
 

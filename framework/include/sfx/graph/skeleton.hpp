@@ -35,13 +35,12 @@ SkeletalGraph build_skeletal_graph(const TriangleMesh& mesh, const ScalarField& 
 // G^f at `resolutions` nested resolutions: base_levels, 2 base_levels + 1, 4 base_levels + 3, ...
 // uniform levels (each resolution halves every interval of the previous one); each resolution also
 // keeps every level the previous one had, including refinement levels, so the level sets nest.
-std::vector<SkeletalGraph> build_multiresolution(const TriangleMesh& mesh, const ScalarField& f,
-                                                 int base_levels, int resolutions);
+std::vector<SkeletalGraph> build_multiresolution(const TriangleMesh& mesh, const ScalarField& f, int base_levels,
+                                                 int resolutions);
 
 // For each face, the node containing the piece of the face where f takes its centroid value
 // (the mean of its three vertex values). `graph` must have been built from this mesh and field.
-std::vector<NodeId> face_regions(const TriangleMesh& mesh, const ScalarField& f,
-                                 const SkeletalGraph& graph);
+std::vector<NodeId> face_regions(const TriangleMesh& mesh, const ScalarField& f, const SkeletalGraph& graph);
 
 // OBJ for viewers: one vertex per node at its barycenter and one `l` line per arc (object
 // "skeleton"); with `contours`, each arc's polyline as a closed `l` line (object "contours").

@@ -88,9 +88,9 @@ TriangleMesh triangulate(const PolygonSoup& soup);
 // Returns the number of flips. Expects a consistently oriented 2-manifold.
 std::size_t flip_zero_area_caps(TriangleMesh& mesh);
 
-// Validates, triangulates, repairs zero-area caps if options.repair_zero_area, orients outward (a closed mesh whose faces all point inward is flipped,
-// since TriangleMesh promises counter-clockwise seen from outside) and, if options.normalize,
-// normalizes. Throws MeshError listing every problem.
+// Validates, triangulates, repairs zero-area caps if options.repair_zero_area, orients outward (a closed mesh whose
+// faces all point inward is flipped, since TriangleMesh promises counter-clockwise seen from outside) and, if
+// options.normalize, normalizes. Throws MeshError listing every problem.
 TriangleMesh build_mesh(const PolygonSoup& soup, const MeshLoadOptions& options = {});
 
 // Throws MeshError naming `name` when `triangles` exceeds `max_faces` (0: no limit): the

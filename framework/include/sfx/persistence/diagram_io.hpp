@@ -68,10 +68,10 @@ std::string encode_size_function(const SizeFunction& sf, DescriptorEncoding enco
 double compact_single_error_bound(const SizeFunction& sf);
 
 // Decodes either version, validating everything (magic, version, flags, exact length, CRC —
-// checked before the body in version 2, so damage reads "checksum mismatch" —, varints in shortest form, finite values, x < y, canonical order, multiplicities >= 1). Throws
-// DataError saying what is wrong (truncated, wrong magic, newer version, corrupt checksum, ...).
-// If `encoding` is given it receives the encoding found, so that re-encoding with it gives the
-// same bytes.
+// checked before the body in version 2, so damage reads "checksum mismatch" —, varints in shortest form, finite values,
+// x < y, canonical order, multiplicities >= 1). Throws DataError saying what is wrong (truncated, wrong magic, newer
+// version, corrupt checksum, ...). If `encoding` is given it receives the encoding found, so that re-encoding with it
+// gives the same bytes.
 SizeFunction decode_size_function(const std::string& bytes, DescriptorEncoding* encoding = nullptr);
 
 // Files. Reading detects the form from the content: the binary magic "SFXD" (either version),

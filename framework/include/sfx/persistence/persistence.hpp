@@ -28,8 +28,7 @@ namespace sfx {
 //
 // Throws sfx::Error if phi.size() != node_count, a φ value is NaN or infinite, or an edge
 // names a node >= node_count.
-SizeFunction size_function(std::size_t node_count,
-                           const std::vector<std::array<std::uint32_t, 2>>& edges,
+SizeFunction size_function(std::size_t node_count, const std::vector<std::array<std::uint32_t, 2>>& edges,
                            const std::vector<double>& phi);
 
 // Same, for the skeletal graph: nodes are its regions, edges its arcs (lower, upper).

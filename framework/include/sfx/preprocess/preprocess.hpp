@@ -19,7 +19,7 @@
 
 #include <map>
 #include <sfx/mesh/mesh_io.hpp>  // PolygonSoup, TriangleMesh, MeshLoadOptions
-#include <sfx/params.hpp>   // ParamSpec, Params
+#include <sfx/params.hpp>        // ParamSpec, Params
 #include <string>
 #include <vector>
 

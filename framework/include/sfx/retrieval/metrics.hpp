@@ -11,14 +11,14 @@
 namespace sfx {
 
 struct Metric {
-  const char* name;                  // key: sweep.criterion, results.json, CSV columns
-  const char* title;                 // for people: report headers
-  double RetrievalScores::*score;    // the mean over queries
-  double QueryScores::*query;        // one query's value
+  const char* name;                // key: sweep.criterion, results.json, CSV columns
+  const char* title;               // for people: report headers
+  double RetrievalScores::*score;  // the mean over queries
+  double QueryScores::*query;      // one query's value
   bool lower_is_better;
-  bool headline;                     // among the measures the sweep, robustness and report tables show
-  int query_column;                  // its column in queries.csv (after descriptor, model, class)
-  const char* doc;                   // one line
+  bool headline;     // among the measures the sweep, robustness and report tables show
+  int query_column;  // its column in queries.csv (after descriptor, model, class)
+  const char* doc;   // one line
 
   double value(const RetrievalScores& s) const { return s.*score; }
   // Whether a is strictly better than b (exact comparison: scores do not depend on the order of

@@ -38,8 +38,8 @@
 //  * dcg: G_i = 1 if the rank-i item is relevant; DCG = G_1 + sum_{i=2..N} G_i / log2(i) over the
 //    whole list, divided by the ideal DCG 1 + sum_{i=2..R} 1 / log2(i) (all R relevant first).
 //  * Precision-recall. With r_k the rank of the k-th relevant item (k = 1..R), the query's curve
-//    is the points (k / R, k / r_k) (with ties: their expectations, see above). Its interpolated precision at recall r is
-//    max { k / r_k : k / R >= r }.
+//    is the points (k / R, k / r_k) (with ties: their expectations, see above). Its interpolated precision at recall r
+//    is max { k / r_k : k / R >= r }.
 //    - precision_11[j] (j = 0..10): the mean over queries of the interpolated precision at j / 10.
 //    - pr_curve: for each recall level r in the union over queries of {k / R} (ascending, equal
 //      fractions merged), the mean over queries of the precision at the first rank where the
@@ -74,10 +74,10 @@ enum class TieRule {
 };
 
 struct RetrievalInput {
-  std::size_t n = 0;                  // models in the collection
-  const double* distances = nullptr;  // n x n row-major, symmetric (relative tolerance 1e-9),
-                                      // >= 0 or +inf (incomparable), no NaN; diagonal unused
-  std::vector<int> labels;            // class index per model in [0, n), -1 = no class (distractor)
+  std::size_t n = 0;                   // models in the collection
+  const double* distances = nullptr;   // n x n row-major, symmetric (relative tolerance 1e-9),
+                                       // >= 0 or +inf (incomparable), no NaN; diagonal unused
+  std::vector<int> labels;             // class index per model in [0, n), -1 = no class (distractor)
   std::vector<std::uint8_t> is_query;  // empty = every labelled model is a query; else n flags
   TieRule ties = TieRule::expected;
 };
@@ -113,7 +113,7 @@ struct RetrievalMetrics : RetrievalScores {
 // The scores of one query (same conventions; the averages above are means of these).
 struct QueryMetrics {
   std::size_t query = 0;
-  std::size_t relevant = 0;                 // R = C - 1
+  std::size_t relevant = 0;            // R = C - 1
   std::vector<double> relevant_ranks;  // r_1 < ... < r_R (1-based; expected ranks under ties)
   double nn = 0, first_tier = 0, second_tier = 0, e_measure = 0, dcg = 0;
   double pr_area = 0;
@@ -128,8 +128,7 @@ struct QueryMetrics {
 std::vector<std::size_t> default_recall_ranks();
 
 // Runs every query and averages, overall and per class.
-RetrievalMetrics evaluate_retrieval(const RetrievalInput& input,
-                                    const std::vector<std::size_t>& recall_ranks = {});
+RetrievalMetrics evaluate_retrieval(const RetrievalInput& input, const std::vector<std::size_t>& recall_ranks = {});
 
 // One query. Throws DataError if `query` is out of range, a distractor, or alone in its class.
 QueryMetrics evaluate_query(const RetrievalInput& input, std::size_t query,

@@ -19,10 +19,10 @@ namespace sfx {
 class PluginRegistry;
 
 struct RunOptions {
-  int threads = 0;          // 0 = all cores; more than the cores counts as all of them
-  std::string out_dir;      // overrides output.dir when non-empty
+  int threads = 0;      // 0 = all cores; more than the cores counts as all of them
+  std::string out_dir;  // overrides output.dir when non-empty
   bool quiet = false;
-  bool strict = false;      // first model failure stops the run (exit 1)
+  bool strict = false;  // first model failure stops the run (exit 1)
   bool use_cache = true;
   std::function<void(const std::string&)> log;  // progress and warnings; default: stderr
 };

@@ -33,7 +33,7 @@ struct SynthOptions {
 };
 
 struct SynthModel {
-  std::string file;        // path relative to the output folder, as in classes.csv
+  std::string file;  // path relative to the output folder, as in classes.csv
   std::string class_name;
   std::size_t genus;
 };
