@@ -672,7 +672,15 @@ std::string PageBuilder::render() {
        << "<style>" << kStyle << "</style>\n</head>\n<body>\n"
        << body_.str()
        << "<footer><p>Written by sfx from results.json; every number on this page is in that file. "
-       << "<span id=\"sfx-versions\"></span></p></footer>\n";
+       << "<span id=\"sfx-versions\"></span> <a href=\"#licences\" "
+       << "onclick=\"document.getElementById('licences').open = true\">Third-party licences</a></p>\n";
+  // The inlined libraries' licences travel with every page, collapsed (the footer link opens them).
+  page << "<details id=\"licences\"><summary>Third-party licences</summary>\n<p>This page inlines Vega, Vega-Lite "
+       << "and vega-embed, which bundle d3 modules and other packages; their licences and copyright notices:</p>\n";
+  for (const auto& text : detail::report_licence_texts())
+    page << "<p><b>" << html_escape(text.name) << "</b></p>\n<pre style=\"white-space: pre-wrap\">"
+         << html_escape(text.text) << "</pre>\n";
+  page << "</details></footer>\n";
   ojson data = {{"charts", charts_}};
   if (!matrix_.is_null()) data["matrix"] = matrix_;
   page << "<script type=\"application/json\" id=\"sfx-data\">" << detail::script_json(data) << "</script>\n";

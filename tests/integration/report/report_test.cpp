@@ -90,6 +90,9 @@ TEST_CASE("report: the page is self-contained and inlines the vendored libraries
   std::string own = html;
   for (auto at = own.find("<script data-asset="); at != std::string::npos; at = own.find("<script data-asset="))
     own.erase(at, own.find("</script>", at) + 9 - at);
+  // The licence texts quote addresses as escaped plain text (the licences test checks that).
+  if (const auto at = own.find("<details id=\"licences\">"); at != std::string::npos)
+    own.erase(at, own.find("</details>", at) + 10 - at);
   CHECK(own.size() < 400000);
   for (const char* bad : {"<script src", "<link", "<img", "<iframe", "url(", "http://", "https://", "sourceMappingURL"}) {
     INFO(bad);
@@ -101,6 +104,76 @@ TEST_CASE("report: the page is self-contained and inlines the vendored libraries
   CHECK(count(html, "<script") == 5);
   CHECK(count(html, "</script>") == 5);
   CHECK(html.find("hand</script>") == std::string::npos);
+}
+
+TEST_CASE("report: every page carries the inlined libraries' licences, linked from the footer", "[report]") {
+  const auto s = make_sample_run(false);
+  const std::string html = sfx::render_report(s.results, s.run);
+  const auto footer = html.find("<footer>");
+  const auto footer_end = html.find("</footer>");
+  REQUIRE(footer != std::string::npos);
+  REQUIRE(footer_end != std::string::npos);
+  const auto link = html.find("<a href=\"#licences\"", footer);
+  CHECK(link < footer_end);
+  CHECK(html.find(">Third-party licences</a>", link) < footer_end);
+  CHECK(count(html, "id=\"licences\"") == 1);
+  const auto open = html.find("<details id=\"licences\">");  // no "open": collapsed
+  REQUIRE(open != std::string::npos);
+  const auto close = html.find("</details>", open);
+  REQUIRE(close < footer_end);
+  const std::string section = html.substr(open, close - open);
+
+  // The four files, each whole and escaped.
+  std::string notices;
+  for (const char* name : {"LICENSE.vega", "LICENSE.vega-lite", "LICENSE.vega-embed", "THIRD-PARTY-NOTICES"}) {
+    INFO(name);
+    const std::string text = read_text(std::string(SFX_SOURCE_DIR) + "/framework/report-assets/" + name);
+    CHECK(section.find(std::string("<b>") + name + "</b>") != std::string::npos);
+    CHECK(section.find(sfx::detail::html_escape(text)) != std::string::npos);
+    if (std::string(name) == "THIRD-PARTY-NOTICES") notices = text;
+  }
+  // The only markup in the section is its own (the texts' "<http://...>" are escaped).
+  for (auto at = section.find('<'); at != std::string::npos; at = section.find('<', at + 1)) {
+    const std::string tag = section.substr(at, section.find('>', at) + 1 - at);
+    INFO(tag);
+    CHECK(std::set<std::string>{"<details id=\"licences\">", "<summary>", "</summary>", "<p>", "</p>", "<b>", "</b>",
+                                "<pre style=\"white-space: pre-wrap\">", "</pre>"}
+              .count(tag) == 1);
+  }
+  // The copyright holders of the bundled packages, among them d3's and Vega's.
+  for (const char* who : {"University of Washington Interactive Data Lab", "Mike Bostock", "Michael Bostock",
+                          "Observable, Inc.", "Mapbox", "Charles Karney", "Ricky Reusser", "Cynthia Brewer",
+                          "Joachim Wester", "Simon Lydell", "Isaac Z. Schlueter", "Interactive Data Lab and contributors",
+                          "Jason Davies", "Ariya Hidayat"}) {
+    INFO(who);
+    CHECK(section.find(sfx::detail::html_escape(who)) != std::string::npos);
+  }
+  // Every package of the notices' table: its licence group names it with its own copyright lines.
+  std::istringstream rows(notices);
+  std::string row;
+  while (std::getline(rows, row) && row.rfind("-----", 0) != 0) {
+  }
+  std::set<std::string> packages;
+  while (std::getline(rows, row) && !row.empty()) {
+    std::istringstream cells(row);
+    std::string name, version, licence, in;
+    cells >> name >> version >> licence >> in;
+    if (!version.empty() && version.back() == '*') version.pop_back();
+    std::string copyright;
+    std::getline(cells >> std::ws, copyright);
+    INFO(row);
+    packages.insert(name);
+    const auto entry = section.find("\n" + name + " " + version + ":\n");
+    REQUIRE(entry != std::string::npos);
+    const std::string first = "  " + sfx::detail::html_escape(copyright.substr(0, copyright.find("; ")));
+    CHECK(section.compare(entry + name.size() + version.size() + 4, first.size(), first) == 0);
+  }
+  for (const char* pkg : {"vega", "vega-lite", "vega-embed", "vega-util", "d3-array", "d3-scale", "d3-delaunay",
+                          "delaunator", "topojson-client", "fast-json-patch", "json-stringify-pretty-compact", "semver",
+                          "vega-themes", "vega-tooltip", "vega-schema-url-parser"}) {
+    INFO(pkg);
+    CHECK(packages.count(pkg) == 1);
+  }
 }
 
 TEST_CASE("report: header, tables and failures are escaped HTML with the run's facts", "[report]") {
