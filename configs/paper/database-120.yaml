@@ -2,6 +2,9 @@
 # cup, teddy) plus 20 manufactured distractors (4 each of mech, bearing, chair, table, plier),
 # 15 levels, and the §7.4 training sweep on a 20-item training set (4 per class), selection by
 # the area under the precision-recall curve, evaluation of the selected pair on the other models.
+# Beyond the paper: spectral mapping functions (auto-diffusion, heat kernel signature) and the
+# 1-Wasserstein distance as descriptors of their own, and fused descriptors of all of them; the
+# sweep itself stays the paper's (its four mappings, the matching distance).
 sfx: 1
 name: paper-database-120
 dataset:
@@ -16,6 +19,9 @@ mappings:
   f2: bounding-sphere-distance
   f3: integral-geodesic
   f4: curvature-geodesic
+  adf-0.25: {plugin: auto-diffusion, params: {t: 0.25}}
+  adf-2: {plugin: auto-diffusion, params: {t: 2}}
+  hks-1: {plugin: heat-kernel-signature, params: {t: 1}}
 measurings:
   area: area
   radius-min: radius-min
@@ -32,8 +38,12 @@ measurings:
 distances:
   match: matching
   hausdorff: hausdorff
+  w1: {plugin: wasserstein, params: {p: 1}}
+descriptors:
+  - {mapping: [adf-0.25, adf-2, hks-1], measuring: all, distance: [match, w1]}
+  - {mapping: [f1, f2, f3, f4], measuring: all, distance: w1}
 sweep:
-  mappings: all
+  mappings: [f1, f2, f3, f4]
   measurings: all
   distance: match
   training: {per_class: 4, seed: 2008}
@@ -41,8 +51,9 @@ sweep:
   top_k: 5
 fusion:
   # Beyond the paper (its §8.2): every size-function descriptor, each matrix replaced by its
-  # per-query ranks, equal weights; and the sweep's top 3 with weights learned on its training set.
+  # per-query ranks, with equal and with learned weights; and the sweep's top 3.
   all-size-functions: {members: size-functions, normalize: rank, weights: equal}
+  all-size-functions-learned: {members: size-functions, normalize: rank, weights: learned}
   top3-learned: {members: {top: 3}, normalize: rank, weights: learned}
 evaluation:
   recall_at: [10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 119]
