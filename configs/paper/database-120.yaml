@@ -20,8 +20,17 @@ mappings:
   f3: integral-geodesic
   f4: curvature-geodesic
   adf-0.25: {plugin: auto-diffusion, params: {t: 0.25}}
+  adf-0.5: {plugin: auto-diffusion, params: {t: 0.5}}
+  adf-1: {plugin: auto-diffusion, params: {t: 1}}
   adf-2: {plugin: auto-diffusion, params: {t: 2}}
+  adf-4: {plugin: auto-diffusion, params: {t: 4}}
+  adf-8: {plugin: auto-diffusion, params: {t: 8}}
+  hks-0.25: {plugin: heat-kernel-signature, params: {t: 0.25}}
   hks-1: {plugin: heat-kernel-signature, params: {t: 1}}
+  hks-4: {plugin: heat-kernel-signature, params: {t: 4}}
+  le-1: {plugin: laplace-eigenfunction, params: {k: 1}}
+  le-2: {plugin: laplace-eigenfunction, params: {k: 2}}
+  le-3: {plugin: laplace-eigenfunction, params: {k: 3}}
 measurings:
   area: area
   radius-min: radius-min
@@ -39,9 +48,11 @@ distances:
   match: matching
   hausdorff: hausdorff
   w1: {plugin: wasserstein, params: {p: 1}}
+  w2: {plugin: wasserstein, params: {p: 2}}
 descriptors:
-  - {mapping: [adf-0.25, adf-2, hks-1], measuring: all, distance: [match, w1]}
-  - {mapping: [f1, f2, f3, f4], measuring: all, distance: w1}
+  - {mapping: [adf-0.25, adf-0.5, adf-1, adf-2, adf-4, adf-8, hks-0.25, hks-1, hks-4, le-1, le-2, le-3],
+     measuring: all, distance: [match, w1, w2]}
+  - {mapping: [f1, f2, f3, f4], measuring: all, distance: [w1, w2]}
 sweep:
   mappings: [f1, f2, f3, f4]
   measurings: all
