@@ -50,7 +50,9 @@ sfx_fuzz_sources(sfx_fuzz_diagram
   SOURCES ${src}/persistence/diagram_io.cpp ${src}/persistence/size_function.cpp
   LIBRARIES ZLIB::ZLIB)
 sfx_fuzz_sources(sfx_fuzz_experiment
-  SOURCES ${src}/experiment/config.cpp ${src}/experiment/steps.cpp ${src}/preprocess/catalogue.cpp ${src}/core/registry.cpp ${src}/core/params.cpp ${src}/core/plugin_kind.cpp
+  SOURCES ${src}/experiment/config.cpp ${src}/experiment/resolve.cpp ${src}/experiment/sampling.cpp ${src}/experiment/steps.cpp
+          ${src}/preprocess/catalogue.cpp ${src}/core/registry.cpp ${src}/core/params.cpp ${src}/core/plugin_kind.cpp
+          ${src}/retrieval/metrics.cpp
           ${src}/core/text.cpp ${src}/core/skeletal_graph.cpp
   LIBRARIES yaml-cpp Boost::filesystem ${CMAKE_DL_LIBS})
 
