@@ -266,6 +266,36 @@ ojson heatmap_chart(const std::string& title, const std::string& subtitle, std::
           {"config", {{"view", {{"fill", "#d0d0d0"}, {"stroke", nullptr}}}}}};
 }
 
+ojson descriptor_grid_chart(const std::string& title, const std::string& subtitle, const ojson& cells,
+                            const std::vector<std::string>& mappings, const std::vector<std::string>& measurings) {
+  const double step = std::clamp(360.0 / static_cast<double>(std::max<std::size_t>(1, mappings.size())), 12.0, 28.0);
+  ojson panels = ojson::array();
+  for (const auto& [field, name] : {std::pair<const char*, const char*>{"pr_area", "PR area"}, {"nn", "NN"}, {"ft", "FT"}}) {
+    panels.push_back(
+        {{"title", name},
+         {"width", {{"step", step}}},
+         {"height", {{"step", step}}},
+         {"mark", {{"type", "rect"}}},
+         {"encoding",
+          {{"x", {{"field", "mapping"}, {"type", "nominal"}, {"sort", mappings}, {"title", "mapping"},
+                  {"axis", {{"labelAngle", -60}, {"labelLimit", 120}}}}},
+           {"y", {{"field", "measuring"}, {"type", "nominal"}, {"sort", measurings}, {"title", "measuring"},
+                  {"axis", {{"labelLimit", 120}}}}},
+           {"color", {{"field", field}, {"type", "quantitative"}, {"scale", {{"scheme", "viridis"}}},
+                      {"title", name}, {"legend", {{"orient", "bottom"}, {"gradientLength", 120}}}}},
+           {"tooltip",
+            {{{"field", "descriptor"}},
+             {{"field", "pr_area"}, {"format", ".3f"}, {"title", "PR area"}},
+             {{"field", "nn"}, {"format", ".3f"}, {"title", "NN"}},
+             {{"field", "ft"}, {"format", ".3f"}, {"title", "FT"}}}}}}});
+  }
+  return {{"title", title_of(title, subtitle)},
+          {"data", {{"values", cells}}},
+          {"hconcat", panels},
+          {"resolve", {{"scale", {{"color", "independent"}}}}},
+          {"config", {{"view", {{"fill", "#eeeeee"}, {"stroke", nullptr}}}}}};
+}
+
 ojson size_function_chart(const std::string& title, const std::string& subtitle, const SizeFunction& sf, double lo,
                           double hi, std::uint32_t max_multiplicity) {
   const ojson scale = {{"domain", {lo, hi}}, {"nice", false}, {"zero", false}};

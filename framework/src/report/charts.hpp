@@ -59,6 +59,12 @@ struct ClassBlock {
 ojson heatmap_chart(const std::string& title, const std::string& subtitle, std::size_t n,
                     const std::vector<ClassBlock>& blocks, double color_max);
 
+// Size-function descriptors of one distance laid out mapping (x) by measuring (y), one panel per
+// score (PR area, NN, FT), each with its own colour scale. `cells` are {descriptor, mapping,
+// measuring, pr_area, nn, ft}; the axes keep the given orders.
+ojson descriptor_grid_chart(const std::string& title, const std::string& subtitle, const ojson& cells,
+                            const std::vector<std::string>& mappings, const std::vector<std::string>& measurings);
+
 // A size function's diagram (paper Fig. 8/9): cornerpoints as circles sized by multiplicity,
 // cornerlines x = a as vertical lines from the diagonal up, the diagonal dashed; both axes on
 // [lo, hi] so several diagrams compare at a glance.

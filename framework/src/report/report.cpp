@@ -29,6 +29,10 @@ constexpr std::size_t kMaxHeatmapModels = 500;  // 250k cells: still quick on a 
 constexpr std::size_t kMaxDiagrams = 8;
 constexpr std::size_t kMaxBarSeries = 10;
 constexpr std::size_t kMaxRecallRanks = 12;  // N = 10 .. 120 as in the paper's Fig. 14
+// A legend past a dozen entries is unreadable (and Vega warns): the line and bar charts draw the
+// selected and fused descriptors and the best ones up to this many; the tables list them all.
+constexpr std::size_t kMaxLegend = 12;
+constexpr std::size_t kTopSeries = 10;
 
 const ojson* member(const ojson& obj, const char* key) {
   if (!obj.is_object()) return nullptr;
@@ -92,6 +96,34 @@ void check_descriptor(const DescriptorResult& d, const Dataset& ds) {
                   " but the dataset has " + std::to_string(ds.models.size()) + " models");
 }
 
+// `must` (in that order, up to kMaxLegend), then `ranked` in order until kTopSeries of them are in or
+// the legend is full; returned in `ranked` order with the rest of `must` after it.
+std::vector<ChartSeries> pick_series(const std::vector<ChartSeries>& must, const std::vector<ChartSeries>& ranked) {
+  std::vector<std::string> taken;
+  auto has = [&](const std::string& l) { return std::find(taken.begin(), taken.end(), l) != taken.end(); };
+  for (const auto& s : must)
+    if (taken.size() < kMaxLegend && !has(s.label)) taken.push_back(s.label);
+  std::size_t top = 0;
+  for (const auto& s : ranked) {
+    if (top == kTopSeries || taken.size() >= kMaxLegend) break;
+    ++top;
+    if (!has(s.label)) taken.push_back(s.label);
+  }
+  std::vector<ChartSeries> out;
+  for (const auto& s : ranked)
+    if (has(s.label)) out.push_back(s);
+  for (const auto& s : must)
+    if (has(s.label) && std::none_of(out.begin(), out.end(), [&](const ChartSeries& o) { return o.label == s.label; }))
+      out.push_back(s);
+  return out;
+}
+
+std::string shown_text(std::size_t shown, std::size_t total, const char* by) {
+  if (shown >= total) return "every descriptor";
+  return std::to_string(shown) + " of " + std::to_string(total) + " descriptors: the selected, the fused and the best by " +
+         by + " (all in the metrics table)";
+}
+
 class PageBuilder {
  public:
   PageBuilder(const ojson& results, const RunResult& run) : results_(results), run_(run) {}
@@ -108,6 +140,7 @@ class PageBuilder {
   void retrieval_section();
   void sweep_section();
   void metrics_section();
+  void grid_section();
   void heatmap_section();
   void diagrams_section();
   void robustness_section();
@@ -119,11 +152,13 @@ class PageBuilder {
   std::ostringstream body_;
   ojson charts_ = ojson::array();
   ojson matrix_;  // compact matrix of the heatmap
+  ojson pr_extra_;  // {chart, curves: {descriptor: pr_curve}}: the curves the selector can add
   const ojson* descriptors_ = nullptr;
   const ojson* sweep_ = nullptr;
   std::string selected_;  // descriptor id shown in the heatmap, per-class curves and diagrams
   const DescriptorResult* selected_run_ = nullptr;
   std::vector<ChartSeries> all_, test_, featured_;
+  std::vector<ChartSeries> all_shown_, test_shown_;  // at most kMaxLegend each
   detail::Palette palette_{{}};
 };
 
@@ -186,12 +221,30 @@ void PageBuilder::retrieval_section() {
     const std::string n = text_of(*sweep_, "test_models", "?");
     add_chart("chart-pr-test",
               detail::pr_chart("Precision–recall on the test set",
-                               n + " test models; the descriptors ranked by the sweep", test_, palette_));
+                               n + " test models; " + shown_text(test_shown_.size(), test_.size(), "sweep rank"),
+                               test_shown_, palette_));
   }
   add_chart("chart-pr-all",
             detail::pr_chart("Precision–recall, all models",
-                             "each descriptor over every model it has a size function for", all_, palette_));
+                             "every model; " + shown_text(all_shown_.size(), all_.size(), "PR area"),
+                             all_shown_, palette_));
   body_ << "</div>\n";
+  if (all_shown_.size() < all_.size()) {
+    // The other curves, for the selector below the chart (plain script in the page, no network).
+    ojson curves = ojson::object();
+    body_ << "<p class=\"note\"><label>Add a descriptor to the all-models chart: <select id=\"sfx-pr-add\">"
+             "<option value=\"\">(none)</option>";
+    for (const auto& d : all_) {
+      if (std::any_of(all_shown_.begin(), all_shown_.end(), [&](const ChartSeries& s) { return s.label == d.label; }))
+        continue;
+      const ojson* curve = d.scores ? member(*d.scores, "pr_curve") : nullptr;
+      if (!curve || !curve->is_array()) continue;
+      curves[d.label] = *curve;
+      body_ << "<option>" << html_escape(d.label) << "</option>";
+    }
+    body_ << "</select></label> (drawn in black)</p>\n";
+    pr_extra_ = {{"chart", "chart-pr-all"}, {"curves", curves}};
+  }
   std::string scope = sweep_ ? "test set" : "all models";
   if (!sweep_ && all_.size() > featured_.size())
     scope += "; the " + std::to_string(featured_.size()) + " best of " + std::to_string(all_.size()) + " by PR area";
@@ -273,6 +326,7 @@ void PageBuilder::metrics_section() {
     body_ << "<p>No descriptor was computed.</p></section>\n";
     return;
   }
+  grid_section();
   body_ << "<p class=\"note\">Each descriptor over all its models. Size-function statistics are means per model "
            "(cornerpoints and cornerlines counted with multiplicity); bytes are the exact binary form's mean, "
            "compact the largest binary32 form (within 2^-24 of the largest value).</p>\n"
@@ -299,6 +353,42 @@ void PageBuilder::metrics_section() {
     body_ << "</tbody></table></details>\n";
   }
   body_ << "</section>\n";
+}
+
+// Size-function descriptors of each distance on a mapping x measuring grid: which combinations
+// work, at a glance, however many descriptors the run has.
+void PageBuilder::grid_section() {
+  std::vector<std::string> distances;
+  for (const auto& d : *descriptors_)
+    if (text_of(d, "kind") == "size-function" && !text_of(d, "distance").empty() &&
+        std::find(distances.begin(), distances.end(), text_of(d, "distance")) == distances.end())
+      distances.push_back(text_of(d, "distance"));
+  if (distances.empty()) return;
+  body_ << "<p class=\"note\">Size-function descriptors by mapping and measuring, one chart per distance (all "
+           "models; brighter is better; every panel has its own colour scale). Hover a cell for its "
+           "scores.</p>\n";
+  for (std::size_t k = 0; k < distances.size(); ++k) {
+    ojson cells = ojson::array();
+    std::vector<std::string> mappings, measurings;
+    for (const auto& d : *descriptors_) {
+      if (text_of(d, "kind") != "size-function" || text_of(d, "distance") != distances[k]) continue;
+      const std::string mapping = text_of(d, "mapping"), measuring = text_of(d, "measuring");
+      if (std::find(mappings.begin(), mappings.end(), mapping) == mappings.end()) mappings.push_back(mapping);
+      if (std::find(measurings.begin(), measurings.end(), measuring) == measurings.end())
+        measurings.push_back(measuring);
+      const ojson* m = member(d, "metrics");
+      cells.push_back({{"descriptor", text_of(d, "id")},
+                       {"mapping", mapping},
+                       {"measuring", measuring},
+                       {"pr_area", short_number(number_of(m, "pr_area"))},
+                       {"nn", short_number(number_of(m, "nn"))},
+                       {"ft", short_number(number_of(m, "ft"))}});
+    }
+    add_chart("chart-grid-" + std::to_string(k),
+              detail::descriptor_grid_chart("Mapping × measuring, distance " + distances[k],
+                                            std::to_string(cells.size()) + " descriptors", cells, mappings,
+                                            measurings));
+  }
 }
 
 void PageBuilder::heatmap_section() {
@@ -593,6 +683,25 @@ const char* const kScript = R"js(
         out.push({r: r, c: c, d: m.rows[r][c], a: m.names[r], b: m.names[c], ca: m.classes[r], cb: m.classes[c]});
     return out;
   }
+  // The selector under the all-models PR chart redraws it with one more curve, from a copy of
+  // the spec taken before the first drawing.
+  var extra = data.pr_extra, select = document.getElementById('sfx-pr-add');
+  if (extra && select) {
+    var base = null;
+    data.charts.forEach(function (c) { if (c.id === extra.chart) base = JSON.stringify(c.spec); });
+    select.addEventListener('change', function () {
+      var spec = JSON.parse(base), id = select.value;
+      if (id && extra.curves[id]) {
+        extra.curves[id].forEach(function (p) {
+          spec.data.values.push({descriptor: id, recall: p[0], precision: p[1], highlight: true});
+        });
+        spec.encoding.color.scale.domain.push(id);
+        spec.encoding.color.scale.range.push('#000000');
+      }
+      vegaEmbed('#' + extra.chart, spec, {actions: false, mode: 'vega-lite', renderer: 'svg'})
+        .catch(function (err) { problem(extra.chart + ': ' + (err && err.message || err)); });
+    });
+  }
   var drawn = 0;
   var jobs = data.charts.map(function (chart) {
     var spec = chart.spec;
@@ -634,36 +743,71 @@ std::string PageBuilder::render() {
 
   for (const auto& d : *descriptors_)
     all_.push_back({text_of(d, "id"), member(d, "metrics"), sweep_ && text_of(d, "id") == selected_});
+  std::vector<std::string> fused;  // results "fusions" and descriptors of kind fusion
+  if (const ojson* fusions = member(results_, "fusions"); fusions && fusions->is_array())
+    for (const auto& f : *fusions) fused.push_back(text_of(f, "id"));
+  for (const auto& d : *descriptors_)
+    if (text_of(d, "kind") == "fusion" && std::find(fused.begin(), fused.end(), text_of(d, "id")) == fused.end())
+      fused.push_back(text_of(d, "id"));
+  const auto is_fused = [&](const std::string& id) { return std::find(fused.begin(), fused.end(), id) != fused.end(); };
+
+  // All models: the selected, the fused, then the best by PR area, in that order of precedence.
+  {
+    std::vector<ChartSeries> by_area = all_;
+    std::stable_sort(by_area.begin(), by_area.end(), [](const ChartSeries& a, const ChartSeries& b) {
+      const double x = number_of(a.scores, "pr_area"), y = number_of(b.scores, "pr_area");
+      return (std::isnan(y) ? -1.0 : y) < (std::isnan(x) ? -1.0 : x);
+    });
+    std::vector<ChartSeries> must;
+    for (const auto& s : all_)
+      if (s.label == selected_ && sweep_) must.push_back(s);
+    for (const auto& s : all_)
+      if (is_fused(s.label) && s.label != selected_) must.push_back(s);
+    all_shown_ = pick_series(must, by_area);
+  }
   std::vector<std::string> colour_order;
   if (sweep_) {
     if (const ojson* ranking = member(*sweep_, "ranking"); ranking && ranking->is_array())
       for (const auto& e : *ranking) {
-        colour_order.push_back(text_of(e, "descriptor"));
         const ojson* test = member(e, "test");
         if (!test || test->is_null()) continue;  // beyond sweep.top_k: not scored on the test set
         test_.push_back({text_of(e, "descriptor"), test, text_of(e, "rank") == "1"});
       }
     const std::size_t ranked = test_.size();
+    std::vector<ChartSeries> fused_test;
     if (const ojson* fusions = member(results_, "fusions"); fusions && fusions->is_array())
       for (const auto& f : *fusions)
         if (const ojson* test = member(f, "test"); test && !test->is_null()) {
           test_.push_back({text_of(f, "id"), test, true});
-          colour_order.insert(colour_order.begin(), text_of(f, "id"));
+          fused_test.push_back(test_.back());
         }
+    std::vector<ChartSeries> must = fused_test;
+    if (ranked) must.insert(must.begin(), test_.front());
+    // Shown in rank order, the fused after the ranked ones.
+    std::vector<ChartSeries> ranked_only(test_.begin(), test_.begin() + static_cast<long>(ranked));
+    test_shown_ = pick_series(must, ranked_only);
     for (std::size_t k = 0; k < test_.size(); ++k)
-      if (k < 5 || k >= ranked) featured_.push_back(test_[k]);
+      if ((k < 5 || k >= ranked) && featured_.size() < kMaxLegend) featured_.push_back(test_[k]);
+    for (const auto& s : fused_test) colour_order.push_back(s.label);
+    for (const auto& s : test_shown_) colour_order.push_back(s.label);
   } else {
     featured_ = all_;
     std::stable_sort(featured_.begin(), featured_.end(), [](const ChartSeries& a, const ChartSeries& b) {
       const double x = number_of(a.scores, "pr_area"), y = number_of(b.scores, "pr_area");
       return (std::isnan(y) ? -1.0 : y) < (std::isnan(x) ? -1.0 : x);
     });
-    for (const auto& s : featured_) colour_order.push_back(s.label);
     if (featured_.size() > kMaxBarSeries) featured_.resize(kMaxBarSeries);
+    for (const auto& s : featured_) colour_order.push_back(s.label);
   }
-  for (const auto& s : all_)
-    if (std::find(colour_order.begin(), colour_order.end(), s.label) == colour_order.end())
-      colour_order.push_back(s.label);
+  // The drawn series first, so the palette's 20 colours go to them before the rest.
+  for (const auto& s : all_shown_) colour_order.push_back(s.label);
+  for (const auto& s : all_) colour_order.push_back(s.label);
+  {
+    std::vector<std::string> unique;
+    for (const auto& l : colour_order)
+      if (std::find(unique.begin(), unique.end(), l) == unique.end()) unique.push_back(l);
+    colour_order = unique;
+  }
   palette_ = detail::Palette(colour_order);
 
   header();
@@ -696,6 +840,7 @@ std::string PageBuilder::render() {
   page << "</details></footer>\n";
   ojson data = {{"charts", charts_}};
   if (!matrix_.is_null()) data["matrix"] = matrix_;
+  if (!pr_extra_.is_null()) data["pr_extra"] = pr_extra_;
   page << "<script type=\"application/json\" id=\"sfx-data\">" << detail::script_json(data) << "</script>\n";
   for (const auto& asset : detail::report_assets())
     page << "<script data-asset=\"" << html_escape(asset.name) << "\">" << detail::script_text(asset.text)

@@ -469,6 +469,143 @@ TEST_CASE("report: large collections are sampled in the heatmap", "[report]") {
         Approx(std::abs(static_cast<double>(index(3)) - static_cast<double>(index(400)))).epsilon(5e-4));
 }
 
+namespace {
+
+// Every colour encoding that draws a legend (a nominal field, legend not switched off), with the
+// number of distinct values its field takes in the data that reaches it.
+void legend_sizes(const ojson& spec, const ojson* data, const std::string& where,
+                  std::vector<std::pair<std::string, std::size_t>>& out) {
+  if (!spec.is_object()) return;
+  if (spec.contains("data") && spec.at("data").contains("values")) data = &spec.at("data").at("values");
+  if (spec.contains("encoding") && spec.at("encoding").contains("color")) {
+    const ojson& color = spec.at("encoding").at("color");
+    const bool legend = !color.contains("legend") || !color.at("legend").is_null();
+    if (legend && color.value("type", "") == "nominal" && color.contains("field")) {
+      std::set<std::string> labels;
+      if (data)
+        for (const auto& v : *data) labels.insert(v.at(color.at("field").get<std::string>()).dump());
+      out.push_back({where, labels.size()});
+      if (color.contains("scale") && color.at("scale").contains("domain"))
+        out.push_back({where + " (scale domain)", color.at("scale").at("domain").size()});
+    }
+  }
+  for (const char* key : {"layer", "hconcat", "vconcat", "concat"})
+    if (spec.contains(key))
+      for (const auto& sub : spec.at(key)) legend_sizes(sub, data, where + "/" + key, out);
+  if (spec.contains("spec")) legend_sizes(spec.at("spec"), data, where + "/spec", out);
+}
+
+std::set<std::string> labels_of(const ojson& chart) {
+  std::set<std::string> out;
+  for (const auto& v : chart.at("spec").at("data").at("values")) out.insert(v.at("descriptor").get<std::string>());
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("report: a run of 201 descriptors keeps every legend within a dozen entries", "[report]") {
+  const auto s = make_sample_run(true, 5, 200);
+  REQUIRE(s.results.at("descriptors").size() == 201);  // 200 size-function descriptors + best-four
+  const std::string html = sfx::render_report(s.results, s.run);
+  const ojson data = page_data(html);
+  const auto charts = charts_by_id(data);
+  const ojson& sweep = s.results.at("sweep");
+  const std::string selected = sweep.at("selected");
+
+  SECTION("no legend-bearing encoding has more than 12 series") {
+    std::vector<std::pair<std::string, std::size_t>> sizes;
+    for (const auto& [id, chart] : charts) legend_sizes(chart.at("spec"), nullptr, id, sizes);
+    REQUIRE(sizes.size() >= 6);  // both PR charts and the recall chart, each with its scale
+    for (const auto& [where, n] : sizes) {
+      INFO(where);
+      CHECK(n <= 12);
+      CHECK(n >= 1);
+    }
+  }
+  SECTION("all models: the selected, the fused and the 10 best by PR area") {
+    std::vector<std::pair<double, std::string>> by_area;
+    for (const auto& d : s.results.at("descriptors"))
+      by_area.push_back({d.at("metrics").at("pr_area").get<double>(), d.at("id").get<std::string>()});
+    std::stable_sort(by_area.begin(), by_area.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::set<std::string> want = {selected, "best-four"};
+    for (std::size_t k = 0; k < 10; ++k) want.insert(by_area[k].second);
+    CHECK(labels_of(charts.at("chart-pr-all")) == want);
+  }
+  SECTION("test set: the sweep's 10 best and both fusions") {
+    std::set<std::string> want = {"combined", "best-four"};
+    for (std::size_t k = 0; k < 10; ++k) want.insert(sweep.at("ranking").at(k).at("descriptor").get<std::string>());
+    CHECK(want.count(selected) == 1);
+    CHECK(labels_of(charts.at("chart-pr-test")) == want);
+    const auto recall = labels_of(charts.at("chart-recall"));
+    CHECK(recall.count("combined") == 1);
+    CHECK(recall.count("best-four") == 1);
+    CHECK(recall.count(selected) == 1);
+  }
+  SECTION("the selector offers every other descriptor's curve") {
+    const ojson& extra = data.at("pr_extra");
+    CHECK(extra.at("chart") == "chart-pr-all");
+    const auto shown = labels_of(charts.at("chart-pr-all"));
+    CHECK(extra.at("curves").size() + shown.size() == 201);
+    for (const auto& d : s.results.at("descriptors")) {
+      const std::string id = d.at("id");
+      INFO(id);
+      if (shown.count(id)) {
+        CHECK_FALSE(extra.at("curves").contains(id));
+      } else {
+        CHECK(extra.at("curves").at(id) == d.at("metrics").at("pr_curve"));
+        CHECK(html.find("<option>" + sfx::detail::html_escape(id) + "</option>") != std::string::npos);
+      }
+    }
+    CHECK(count(html, "<option>") == extra.at("curves").size());
+  }
+  SECTION("the metrics table still lists every descriptor") {
+    for (const auto& d : s.results.at("descriptors"))
+      CHECK(html.find("<td>" + sfx::detail::html_escape(d.at("id").get<std::string>()) + "</td><td class=\"num\">" +
+                      std::to_string(d.at("models").get<std::size_t>()) + "</td>") != std::string::npos);
+  }
+  SECTION("one mapping x measuring grid per distance with each descriptor's PR area, NN and FT") {
+    std::map<std::string, const ojson*> by_id;
+    for (const auto& d : s.results.at("descriptors")) by_id[d.at("id")] = &d;
+    for (const auto& [id, distance] : {std::pair<const char*, const char*>{"chart-grid-0", "match"}, {"chart-grid-1", "w1"}}) {
+      INFO(id);
+      const ojson& spec = charts.at(id).at("spec");
+      CHECK(spec.at("title").at("text") == std::string("Mapping × measuring, distance ") + distance);
+      const ojson& cells = spec.at("data").at("values");
+      REQUIRE(cells.size() == 100);
+      std::set<std::pair<std::string, std::string>> places;
+      for (const auto& c : cells) {
+        const ojson& d = *by_id.at(c.at("descriptor"));
+        CHECK(d.at("distance") == distance);
+        CHECK(c.at("mapping") == d.at("mapping"));
+        CHECK(c.at("measuring") == d.at("measuring"));
+        places.insert(std::make_pair(c.at("mapping").get<std::string>(), c.at("measuring").get<std::string>()));
+        for (const char* key : {"pr_area", "nn", "ft"})
+          CHECK(c.at(key).get<double>() == Approx(d.at("metrics").at(key).get<double>()).epsilon(5e-4));
+      }
+      CHECK(places.size() == 100);  // no two descriptors on one cell
+      std::vector<std::string> panels;
+      for (const auto& p : spec.at("hconcat")) panels.push_back(p.at("encoding").at("color").at("field"));
+      CHECK(panels == std::vector<std::string>{"pr_area", "nn", "ft"});
+      for (const auto& p : spec.at("hconcat")) CHECK(p.at("mark").at("type") == "rect");
+    }
+    CHECK(charts.count("chart-grid-2") == 0);  // shapes and fusions are not on a grid
+  }
+}
+
+TEST_CASE("report: the small run's grid holds its three descriptors", "[report]") {
+  const auto s = make_sample_run();
+  const auto charts = charts_by_id(page_data(sfx::render_report(s.results, s.run)));
+  const ojson& cells = charts.at("chart-grid-0").at("spec").at("data").at("values");
+  REQUIRE(cells.size() == 3);
+  CHECK(cells.at(0).at("descriptor") == "f1/area/match");
+  CHECK(cells.at(0).at("mapping") == "f1");
+  CHECK(cells.at(0).at("measuring") == "area");
+  CHECK(cells.at(2).at("pr_area").get<double>() ==
+        Approx(descriptor_json(s.results, "f3/rmin/match").at("metrics").at("pr_area").get<double>()).epsilon(5e-4));
+  CHECK(charts.count("chart-grid-1") == 0);
+  CHECK(charts.at("chart-pr-all").at("spec").at("data").at("values").size() > 0);
+}
+
 TEST_CASE("report: inputs that are not a run are refused with a clear error", "[report]") {
   const auto s = make_sample_run();
   CHECK_THROWS_WITH(sfx::render_report(ojson::array(), s.run),

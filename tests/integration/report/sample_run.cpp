@@ -53,7 +53,7 @@ RetrievalMetrics evaluate_on(const DistanceMatrix& m, const std::vector<int>& la
 
 }  // namespace
 
-SampleRun make_sample_run(bool sweep, std::size_t per_class) {
+SampleRun make_sample_run(bool sweep, std::size_t per_class, std::size_t descriptors) {
   SampleRun s;
   Experiment& ex = s.experiment;
   ex.name = "report sample <demo> & friends";
@@ -77,19 +77,37 @@ SampleRun make_sample_run(bool sweep, std::size_t per_class) {
   for (std::size_t i = 0; i < ds.models.size(); ++i)
     if (i != broken) ok.push_back(i);
   const std::vector<std::size_t> ranks = {5, 10, 15, 20};
-  const char* ids[3][3] = {{"f1", "area", "match"}, {"f2", "rmin", "match"}, {"f3", "rmin", "match"}};
-  const double noise[3] = {1.0, 3.0, 8.0};
-  for (std::size_t d = 0; d < 3; ++d) {
+  struct Spec {
+    std::string mapping, measuring, distance;
+    double noise;
+  };
+  std::vector<Spec> specs = {{"f1", "area", "match", 1.0}, {"f2", "rmin", "match", 3.0}, {"f3", "rmin", "match", 8.0}};
+  if (descriptors > 3) {
+    // mappings x measurings x {match, w1} >= descriptors, filled in that order.
+    specs.clear();
+    const std::size_t side = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(descriptors) / 2.0)));
+    for (std::size_t k = 0; specs.size() < descriptors; ++k) {
+      const std::size_t dist = k / (side * side), mapping = (k / side) % side, measuring = k % side;
+      specs.push_back({"m" + std::to_string(mapping), "q" + std::to_string(measuring), dist ? "w1" : "match",
+                       0.5 + 0.2 * static_cast<double>(mapping + 2 * measuring) + 0.5 * static_cast<double>(dist)});
+    }
+  }
+  for (std::size_t d = 0; d < specs.size(); ++d) {
     DescriptorResult res;
-    res.descriptor = {ids[d][0], ids[d][1], ids[d][2], "", ""};
+    res.descriptor = {specs[d].mapping, specs[d].measuring, specs[d].distance, "", ""};
     ex.descriptors.push_back(res.descriptor);
     res.models = ok;
     for (std::size_t i : ok) {
-      SizeFunction sf = pattern(ds.models[i].label, i, d, noise[d]);
+      SizeFunction sf = pattern(ds.models[i].label, i, d, specs[d].noise);
       if (i == 3 && d == 0) sf.cornerlines.push_back({0.5, 1});  // two components: +inf to every other model
       res.size_functions.push_back(sf);
     }
-    res.matrix = distance_matrix(res.size_functions, matching_distance, 1);
+    if (specs[d].distance == "w1")
+      res.matrix = distance_matrix(
+          res.size_functions, [](const SizeFunction& a, const SizeFunction& b) { return wasserstein_distance(a, b, 1); },
+          1);
+    else
+      res.matrix = distance_matrix(res.size_functions, matching_distance, 1);
     std::vector<int> labels;
     for (std::size_t i : ok) labels.push_back(ds.models[i].label);
     std::vector<std::size_t> all(ok.size());
@@ -97,7 +115,7 @@ SampleRun make_sample_run(bool sweep, std::size_t per_class) {
     res.metrics = evaluate_on(res.matrix, labels, all, ranks);
     r.descriptors.push_back(std::move(res));
   }
-  r.computed = 3 * ok.size() - 5;
+  r.computed = specs.size() * ok.size() - 5;
   r.cached = 5;
   r.stage_seconds = {{"load", 0.42}, {"mapping", 3.5}, {"distances", 0.25}, {"evaluation", 0.05}, {"total", 4.6}};
   r.exit_code = 3;
@@ -147,6 +165,36 @@ SampleRun make_sample_run(bool sweep, std::size_t per_class) {
     f.training = evaluate_on(mixed, labels, train_pos, ranks);
     f.test = evaluate_on(mixed, labels, test_pos, ranks);
     r.fusions.push_back(f);
+    if (descriptors > 3) {
+      // Equal weights of the best four, as a fused descriptor of its own (kind fusion).
+      FusionResult g;
+      g.id = "best-four";
+      g.normalize = "mean";
+      g.weighting = "equal";
+      g.weights_chosen = "equal";
+      DistanceMatrix sum;
+      sum.count = m0.count;
+      sum.values.assign(m0.values.size(), 0.0);
+      for (std::size_t k = 0; k < 4; ++k) {
+        g.members.push_back(sw.ranking[k].descriptor);
+        g.weights.push_back(0.25);
+        const DistanceMatrix& m = find(g.members.back())->matrix;
+        for (std::size_t e = 0; e < sum.values.size(); ++e) sum.values[e] += 0.25 * m.values[e];
+      }
+      g.tested = true;
+      g.training = evaluate_on(sum, labels, train_pos, ranks);
+      g.test = evaluate_on(sum, labels, test_pos, ranks);
+      r.fusions.push_back(g);
+      DescriptorResult fused;
+      fused.descriptor = {"", "", "", "", g.id};
+      ex.descriptors.push_back(fused.descriptor);
+      fused.models = ok;
+      fused.matrix = sum;
+      std::vector<std::size_t> every(ok.size());
+      std::iota(every.begin(), every.end(), 0);
+      fused.metrics = evaluate_on(sum, labels, every, ranks);
+      r.descriptors.push_back(std::move(fused));
+    }
   }
   s.results = detail::results_json(ex, r, {});
   return s;
