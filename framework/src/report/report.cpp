@@ -270,6 +270,7 @@ void PageBuilder::retrieval_section() {
       add_chart("chart-pr-class",
                 detail::class_pr_chart("Precision–recall per class: " + selected_ + " (all models)", *per_class));
   }
+  grid_section();
   body_ << "</section>\n";
 }
 
@@ -326,7 +327,6 @@ void PageBuilder::metrics_section() {
     body_ << "<p>No descriptor was computed.</p></section>\n";
     return;
   }
-  grid_section();
   body_ << "<p class=\"note\">Each descriptor over all its models. Size-function statistics are means per model "
            "(cornerpoints and cornerlines counted with multiplicity); bytes are the exact binary form's mean, "
            "compact the largest binary32 form (within 2^-24 of the largest value).</p>\n"
@@ -364,7 +364,8 @@ void PageBuilder::grid_section() {
         std::find(distances.begin(), distances.end(), text_of(d, "distance")) == distances.end())
       distances.push_back(text_of(d, "distance"));
   if (distances.empty()) return;
-  body_ << "<p class=\"note\">Size-function descriptors by mapping and measuring, one chart per distance (all "
+  body_ << "<h3>By mapping and measuring</h3>\n<p class=\"note\">Size-function descriptors by mapping and "
+           "measuring, one chart per distance (all "
            "models; brighter is better; every panel has its own colour scale). Hover a cell for its "
            "scores.</p>\n";
   for (std::size_t k = 0; k < distances.size(); ++k) {
