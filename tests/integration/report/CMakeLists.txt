@@ -19,10 +19,14 @@ add_test(NAME report.sample_page_200 COMMAND report_sample "${big}" 5 --descript
 add_test(NAME report.renders_in_chromium COMMAND bash "${check}" "${page}")
 # 200 descriptors: short legends, the mapping x measuring grids, no Vega warning.
 add_test(NAME report.renders_in_chromium_200_descriptors COMMAND bash "${check}" "${big}")
+# Picking a descriptor in the selector redraws the all-models PR chart with its curve.
+add_test(NAME report.selector_adds_a_curve_in_chromium
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/check_selector.sh" "${big}")
 # The checker itself must fail on a page whose chart does not draw, naming the chart.
 add_test(NAME report.chromium_check_catches_a_broken_chart COMMAND bash "${check}" "${broken}")
 set_tests_properties(report.sample_page report.sample_page_broken report.sample_page_200 PROPERTIES FIXTURES_SETUP report_pages LABELS report)
-set_tests_properties(report.renders_in_chromium report.renders_in_chromium_200_descriptors PROPERTIES
+set_tests_properties(report.renders_in_chromium report.renders_in_chromium_200_descriptors
+  report.selector_adds_a_curve_in_chromium PROPERTIES
   FIXTURES_REQUIRED report_pages SKIP_RETURN_CODE 77 LABELS report TIMEOUT 180)
 set_tests_properties(report.chromium_check_catches_a_broken_chart PROPERTIES
   FIXTURES_REQUIRED report_pages SKIP_RETURN_CODE 77 LABELS report TIMEOUT 180
