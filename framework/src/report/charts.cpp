@@ -271,25 +271,37 @@ ojson descriptor_grid_chart(const std::string& title, const std::string& subtitl
   // Three panels side by side within about 1100 pixels; the measuring names only left of the first.
   const double step = std::clamp(280.0 / static_cast<double>(std::max<std::size_t>(1, mappings.size())), 10.0, 26.0);
   ojson panels = ojson::array();
-  for (const auto& [field, name] : {std::pair<const char*, const char*>{"pr_area", "PR area"}, {"nn", "NN"}, {"ft", "FT"}}) {
+  for (const auto& [field, name] :
+       {std::pair<const char*, const char*>{"pr_area", "PR area"}, {"nn", "NN"}, {"ft", "FT"}}) {
     const bool first = panels.empty();
-    panels.push_back(
-        {{"title", name},
-         {"width", {{"step", step}}},
-         {"height", {{"step", step}}},
-         {"mark", {{"type", "rect"}}},
-         {"encoding",
-          {{"x", {{"field", "mapping"}, {"type", "nominal"}, {"sort", mappings}, {"title", "mapping"},
-                  {"axis", {{"labelAngle", -60}, {"labelLimit", 120}}}}},
-           {"y", {{"field", "measuring"}, {"type", "nominal"}, {"sort", measurings}, {"title", "measuring"},
-                  {"axis", first ? ojson{{"labelLimit", 120}} : ojson(nullptr)}}},
-           {"color", {{"field", field}, {"type", "quantitative"}, {"scale", {{"scheme", "viridis"}}},
-                      {"title", name}, {"legend", {{"orient", "bottom"}, {"gradientLength", 120}}}}},
-           {"tooltip",
-            {{{"field", "descriptor"}},
-             {{"field", "pr_area"}, {"format", ".3f"}, {"title", "PR area"}},
-             {{"field", "nn"}, {"format", ".3f"}, {"title", "NN"}},
-             {{"field", "ft"}, {"format", ".3f"}, {"title", "FT"}}}}}}});
+    panels.push_back({{"title", name},
+                      {"width", {{"step", step}}},
+                      {"height", {{"step", step}}},
+                      {"mark", {{"type", "rect"}}},
+                      {"encoding",
+                       {{"x",
+                         {{"field", "mapping"},
+                          {"type", "nominal"},
+                          {"sort", mappings},
+                          {"title", "mapping"},
+                          {"axis", {{"labelAngle", -60}, {"labelLimit", 120}}}}},
+                        {"y",
+                         {{"field", "measuring"},
+                          {"type", "nominal"},
+                          {"sort", measurings},
+                          {"title", "measuring"},
+                          {"axis", first ? ojson{{"labelLimit", 120}} : ojson(nullptr)}}},
+                        {"color",
+                         {{"field", field},
+                          {"type", "quantitative"},
+                          {"scale", {{"scheme", "viridis"}}},
+                          {"title", name},
+                          {"legend", {{"orient", "bottom"}, {"gradientLength", 120}}}}},
+                        {"tooltip",
+                         {{{"field", "descriptor"}},
+                          {{"field", "pr_area"}, {"format", ".3f"}, {"title", "PR area"}},
+                          {{"field", "nn"}, {"format", ".3f"}, {"title", "NN"}},
+                          {{"field", "ft"}, {"format", ".3f"}, {"title", "FT"}}}}}}});
   }
   return {{"title", title_of(title, subtitle)},
           {"data", {{"values", cells}}},

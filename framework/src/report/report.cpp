@@ -120,8 +120,8 @@ std::vector<ChartSeries> pick_series(const std::vector<ChartSeries>& must, const
 
 std::string shown_text(std::size_t shown, std::size_t total, const char* by) {
   if (shown >= total) return "every descriptor";
-  return std::to_string(shown) + " of " + std::to_string(total) + " descriptors: the selected, the fused and the best by " +
-         by + " (all in the metrics table)";
+  return std::to_string(shown) + " of " + std::to_string(total) +
+         " descriptors: the selected, the fused and the best by " + by + " (all in the metrics table)";
 }
 
 class PageBuilder {
@@ -151,7 +151,7 @@ class PageBuilder {
   const RunResult& run_;
   std::ostringstream body_;
   ojson charts_ = ojson::array();
-  ojson matrix_;  // compact matrix of the heatmap
+  ojson matrix_;    // compact matrix of the heatmap
   ojson pr_extra_;  // {chart, curves: {descriptor: pr_curve}}: the curves the selector can add
   const ojson* descriptors_ = nullptr;
   const ojson* sweep_ = nullptr;
@@ -224,10 +224,9 @@ void PageBuilder::retrieval_section() {
                                n + " test models; " + shown_text(test_shown_.size(), test_.size(), "sweep rank"),
                                test_shown_, palette_));
   }
-  add_chart("chart-pr-all",
-            detail::pr_chart("Precision–recall, all models",
-                             "every model; " + shown_text(all_shown_.size(), all_.size(), "PR area"),
-                             all_shown_, palette_));
+  add_chart("chart-pr-all", detail::pr_chart("Precision–recall, all models",
+                                             "every model; " + shown_text(all_shown_.size(), all_.size(), "PR area"),
+                                             all_shown_, palette_));
   body_ << "</div>\n";
   if (all_shown_.size() < all_.size()) {
     // The other curves, for the selector below the chart (plain script in the page, no network).
@@ -385,10 +384,10 @@ void PageBuilder::grid_section() {
                        {"nn", short_number(number_of(m, "nn"))},
                        {"ft", short_number(number_of(m, "ft"))}});
     }
-    add_chart("chart-grid-" + std::to_string(k),
-              detail::descriptor_grid_chart("Mapping × measuring, distance " + distances[k],
-                                            std::to_string(cells.size()) + " descriptors", cells, mappings,
-                                            measurings));
+    add_chart(
+        "chart-grid-" + std::to_string(k),
+        detail::descriptor_grid_chart("Mapping × measuring, distance " + distances[k],
+                                      std::to_string(cells.size()) + " descriptors", cells, mappings, measurings));
   }
 }
 

@@ -142,10 +142,10 @@ TEST_CASE("report: every page carries the inlined libraries' licences, linked fr
               .count(tag) == 1);
   }
   // The copyright holders of the bundled packages, among them d3's and Vega's.
-  for (const char* who : {"University of Washington Interactive Data Lab", "Mike Bostock", "Michael Bostock",
-                          "Observable, Inc.", "Mapbox", "Charles Karney", "Ricky Reusser", "Cynthia Brewer",
-                          "Joachim Wester", "Simon Lydell", "Isaac Z. Schlueter", "Interactive Data Lab and contributors",
-                          "Jason Davies", "Ariya Hidayat"}) {
+  for (const char* who :
+       {"University of Washington Interactive Data Lab", "Mike Bostock", "Michael Bostock", "Observable, Inc.",
+        "Mapbox", "Charles Karney", "Ricky Reusser", "Cynthia Brewer", "Joachim Wester", "Simon Lydell",
+        "Isaac Z. Schlueter", "Interactive Data Lab and contributors", "Jason Davies", "Ariya Hidayat"}) {
     INFO(who);
     CHECK(section.find(sfx::detail::html_escape(who)) != std::string::npos);
   }
@@ -566,7 +566,8 @@ TEST_CASE("report: a run of 201 descriptors keeps every legend within a dozen en
   SECTION("one mapping x measuring grid per distance with each descriptor's PR area, NN and FT") {
     std::map<std::string, const ojson*> by_id;
     for (const auto& d : s.results.at("descriptors")) by_id[d.at("id")] = &d;
-    for (const auto& [id, distance] : {std::pair<const char*, const char*>{"chart-grid-0", "match"}, {"chart-grid-1", "w1"}}) {
+    for (const auto& [id, distance] :
+         {std::pair<const char*, const char*>{"chart-grid-0", "match"}, {"chart-grid-1", "w1"}}) {
       INFO(id);
       const ojson& spec = charts.at(id).at("spec");
       CHECK(spec.at("title").at("text") == std::string("Mapping × measuring, distance ") + distance);

@@ -54,7 +54,8 @@ int main(int argc, char** argv) {
         per_class = std::stoul(arg);
     }
     if (out_path.empty()) {
-      std::cerr << "usage: " << argv[0] << " OUTPUT.html [PER_CLASS] [--descriptors N] [--from-results RESULTS.json] [--broken]\n";
+      std::cerr << "usage: " << argv[0]
+                << " OUTPUT.html [PER_CLASS] [--descriptors N] [--from-results RESULTS.json] [--broken]\n";
       return 2;
     }
     if (per_class < 3) throw std::invalid_argument("PER_CLASS must be at least 3 (2 training models + 1 test)");

@@ -104,8 +104,8 @@ SampleRun make_sample_run(bool sweep, std::size_t per_class, std::size_t descrip
     }
     if (specs[d].distance == "w1")
       res.matrix = distance_matrix(
-          res.size_functions, [](const SizeFunction& a, const SizeFunction& b) { return wasserstein_distance(a, b, 1); },
-          1);
+          res.size_functions,
+          [](const SizeFunction& a, const SizeFunction& b) { return wasserstein_distance(a, b, 1); }, 1);
     else
       res.matrix = distance_matrix(res.size_functions, matching_distance, 1);
     std::vector<int> labels;
