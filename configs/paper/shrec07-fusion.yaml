@@ -1,5 +1,5 @@
 # Beyond the paper (its §8.2): the full SHREC 2007 Watertight benchmark (400 models, 20 classes)
-# with the paper's four mapping functions and 13 spectral ones (auto-diffusion at six scales, the
+# with the paper's four mapping functions and 12 spectral ones (auto-diffusion at six scales, the
 # heat kernel signature at three, the first three Laplace eigenfunctions), the 12 measuring functions, the matching distance and the 1- and
 # 2-Wasserstein distances; the §7.4 sweep over all of them, trained on 2 models per class; fused
 # descriptors; and the whole-mesh baselines the paper compared with (D2, spherical harmonics)
@@ -61,7 +61,7 @@ sweep:
   criterion: pr_area
   top_k: 1000             # every descriptor scored on the test set too (D2 and SH beside the rest)
 fusion:
-  # Every size-function descriptor (17 x 12 x 3), each matrix replaced by its symmetrised
+  # Every size-function descriptor (16 x 12 x 3), each matrix replaced by its symmetrised
   # per-query ranks; equal weights, and weights learned on the training set.
   size-functions: {members: size-functions, normalize: rank, weights: equal}
   size-functions-learned: {members: size-functions, normalize: rank, weights: learned}
