@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include <sfx/error.hpp>
+#include <sfx/retrieval/metrics.hpp>
 
 #include "report/assets.hpp"
 #include "report/charts.hpp"
@@ -55,16 +56,17 @@ double number_of(const ojson* obj, const char* key) {
 
 std::string cell(double v, int decimals) { return "<td class=\"num\">" + fixed(v, decimals) + "</td>"; }
 
-// The standard retrieval columns of a scores object.
-const char* const kScoreHeader =
-    "<th>queries</th><th>PR area</th><th>NN</th><th>FT</th><th>ST</th><th>E</th><th>DCG</th>"
-    "<th>avg rank</th><th>last place</th>";
+// The standard retrieval columns of a scores object: queries, then every measure of the table
+// (sfx/retrieval/metrics.hpp), in its order.
+std::string score_header() {
+  std::string h = "<th>queries</th>";
+  for (const Metric& m : retrieval_metrics()) h += std::string("<th>") + m.title + "</th>";
+  return h;
+}
 std::string score_cells(const ojson* s) {
   if (s && s->is_null()) s = nullptr;  // not reported (a sweep entry beyond top_k): blank cells
   std::string out = "<td class=\"num\">" + (s ? text_of(*s, "queries", "0") : std::string()) + "</td>";
-  for (const char* key : {"pr_area", "nn", "ft", "st", "e", "dcg"}) out += cell(number_of(s, key), 3);
-  out += cell(number_of(s, "average_rank"), 1);
-  out += cell(number_of(s, "last_place"), 3);
+  for (const Metric& m : retrieval_metrics()) out += cell(number_of(s, m.name), m.decimals);
   return out;
 }
 
@@ -295,7 +297,7 @@ void PageBuilder::sweep_section() {
   }
   body_ << ".</p>\n";
   body_ << "<table><thead><tr><th>rank</th><th>descriptor</th><th>training score</th><th>training PR area</th>"
-        << kScoreHeader << "</tr></thead><tbody>\n";
+        << score_header() << "</tr></thead><tbody>\n";
   const ojson* ranking = member(sw, "ranking");
   if (ranking && ranking->is_array())
     for (const auto& e : *ranking) {
@@ -329,7 +331,7 @@ void PageBuilder::metrics_section() {
   body_ << "<p class=\"note\">Each descriptor over all its models. Size-function statistics are means per model "
            "(cornerpoints and cornerlines counted with multiplicity); bytes are the exact binary form's mean, "
            "compact the largest binary32 form (within 2^-24 of the largest value).</p>\n"
-        << "<table><thead><tr><th>descriptor</th><th>models</th>" << kScoreHeader
+        << "<table><thead><tr><th>descriptor</th><th>models</th>" << score_header()
         << "<th>cornerpoints</th><th>cornerlines</th><th>bytes</th><th>compact, max</th></tr></thead><tbody>\n";
   for (const auto& d : *descriptors_) {
     const std::string id = text_of(d, "id");
@@ -346,7 +348,7 @@ void PageBuilder::metrics_section() {
     const ojson* per_class = metrics ? member(*metrics, "per_class") : nullptr;
     if (!per_class || !per_class->is_object() || per_class->empty()) continue;
     body_ << "<details" << (id == selected_ ? " open" : "") << "><summary>Per class: " << html_escape(id)
-          << "</summary>\n<table><thead><tr><th>class</th>" << kScoreHeader << "</tr></thead><tbody>\n";
+          << "</summary>\n<table><thead><tr><th>class</th>" << score_header() << "</tr></thead><tbody>\n";
     for (const auto& [cls, scores] : per_class->items())
       body_ << "<tr><td>" << html_escape(cls) << "</td>" << score_cells(&scores) << "</tr>\n";
     body_ << "</tbody></table></details>\n";

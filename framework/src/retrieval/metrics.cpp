@@ -9,21 +9,21 @@ namespace sfx {
 
 const std::vector<Metric>& retrieval_metrics() {
   static const std::vector<Metric> table = {
-      {"pr_area", "PR area", &RetrievalScores::pr_area, &QueryScores::pr_area, false, true, 5,
+      {"pr_area", "PR area", &RetrievalScores::pr_area, &QueryScores::pr_area, false, true, 5, 3,
        "area under the interpolated precision-recall curve"},
-      {"nn", "NN", &RetrievalScores::nn, &QueryScores::nn, false, true, 0,
+      {"nn", "NN", &RetrievalScores::nn, &QueryScores::nn, false, true, 0, 3,
        "nearest neighbour: the first result is of the query's class"},
-      {"ft", "FT", &RetrievalScores::first_tier, &QueryScores::first_tier, false, true, 1,
+      {"ft", "FT", &RetrievalScores::first_tier, &QueryScores::first_tier, false, true, 1, 3,
        "first tier: share of the class among the first C-1 results"},
-      {"st", "ST", &RetrievalScores::second_tier, &QueryScores::second_tier, false, true, 2,
+      {"st", "ST", &RetrievalScores::second_tier, &QueryScores::second_tier, false, true, 2, 3,
        "second tier: share of the class among the first 2(C-1) results"},
-      {"e", "E", &RetrievalScores::e_measure, &QueryScores::e_measure, false, true, 3,
+      {"e", "E", &RetrievalScores::e_measure, &QueryScores::e_measure, false, true, 3, 3,
        "E-measure of the first 32 results"},
-      {"dcg", "DCG", &RetrievalScores::dcg, &QueryScores::dcg, false, true, 4,
+      {"dcg", "DCG", &RetrievalScores::dcg, &QueryScores::dcg, false, true, 4, 3,
        "discounted cumulative gain, normalised by the ideal list's"},
-      {"average_rank", "average rank", &RetrievalScores::average_rank, &QueryScores::average_rank, true, false, 6,
+      {"average_rank", "avg rank", &RetrievalScores::average_rank, &QueryScores::average_rank, true, false, 6, 1,
        "mean rank of the relevant models (paper Fig. 15a; lower is better)"},
-      {"last_place", "last place", &RetrievalScores::last_place, &QueryScores::last_place, false, false, 7,
+      {"last_place", "last place", &RetrievalScores::last_place, &QueryScores::last_place, false, false, 7, 3,
        "1 - (rank of the last relevant model - R) / (N - R) (paper Fig. 15b)"},
   };
   return table;

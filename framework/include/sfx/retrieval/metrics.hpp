@@ -18,6 +18,7 @@ struct Metric {
   bool lower_is_better;
   bool headline;     // among the measures the sweep, robustness and report tables show
   int query_column;  // its column in queries.csv (after descriptor, model, class)
+  int decimals;      // shown in the report's tables
   const char* doc;   // one line
 
   double value(const RetrievalScores& s) const { return s.*score; }
