@@ -29,17 +29,24 @@ const std::vector<Metric>& retrieval_metrics() {
   return table;
 }
 
-std::vector<const Metric*> headline_metrics() {
-  std::vector<const Metric*> out;
-  for (const auto& m : retrieval_metrics())
-    if (m.headline) out.push_back(&m);
+// Both views are built once: the CSV writers ask for them on every row.
+const std::vector<const Metric*>& headline_metrics() {
+  static const std::vector<const Metric*> out = [] {
+    std::vector<const Metric*> v;
+    for (const auto& m : retrieval_metrics())
+      if (m.headline) v.push_back(&m);
+    return v;
+  }();
   return out;
 }
 
-std::vector<const Metric*> query_metrics() {
-  std::vector<const Metric*> out;
-  for (const auto& m : retrieval_metrics()) out.push_back(&m);
-  std::sort(out.begin(), out.end(), [](const Metric* a, const Metric* b) { return a->query_column < b->query_column; });
+const std::vector<const Metric*>& query_metrics() {
+  static const std::vector<const Metric*> out = [] {
+    std::vector<const Metric*> v;
+    for (const auto& m : retrieval_metrics()) v.push_back(&m);
+    std::sort(v.begin(), v.end(), [](const Metric* a, const Metric* b) { return a->query_column < b->query_column; });
+    return v;
+  }();
   return out;
 }
 

@@ -30,9 +30,9 @@ struct Metric {
 // Every measure, in the order of metrics.csv and results.json.
 const std::vector<Metric>& retrieval_metrics();
 // The headline measures, in the same order.
-std::vector<const Metric*> headline_metrics();
+const std::vector<const Metric*>& headline_metrics();
 // The measures in queries.csv's column order.
-std::vector<const Metric*> query_metrics();
+const std::vector<const Metric*>& query_metrics();
 std::vector<std::string> metric_names();
 // Throws ConfigError for an unknown name, with the closest one and the list.
 const Metric& metric_named(const std::string& name);
